@@ -1,0 +1,1 @@
+//! Analyses: critical speeds with strain energy, critical speed map, damped eigenvalues, Campbell diagram.

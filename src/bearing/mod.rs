@@ -1,0 +1,1 @@
+//! Fluid films and bearings: short-bearing (Ocvirk) films with half-Sommerfeld cavitation, floating bushes, plain journals, linear coefficients.

@@ -1,0 +1,4 @@
+fn main() {
+    eprintln!("turborotor: CLI not yet available");
+    std::process::exit(2);
+}

@@ -1,0 +1,15 @@
+//! TurboRotor: rotor dynamics of a turbocharger on floating-bush bearings.
+//!
+//! Layers, top to bottom (data flows one way): `model` (files with units -> SI plain data),
+//! `fe` (Timoshenko rotor), `bearing` (fluid films, floating bushes), `system` (nonlinear
+//! state-space), `analysis` (critical speeds, eigenvalues), `transient` (time integration).
+//! `fmi` adapts the simulator to FMI 2.0 Co-Simulation and owns no physics.
+
+pub mod analysis;
+pub mod bearing;
+pub mod fe;
+pub mod fmi;
+pub mod model;
+pub mod system;
+pub mod transient;
+pub mod units;

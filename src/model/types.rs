@@ -1,0 +1,218 @@
+//! The rotor-bearing model as plain data in SI units.
+//!
+//! This is what the model-file parser produces and what every physics layer consumes. Nothing here
+//! knows about units of the file, TOML, FMI or the CLI. Axial positions `z` are measured from
+//! station 1 (the compressor-nut end of the reference turbocharger) towards the turbine.
+//!
+//! Frames and signs follow `physics.md` section 0: x horizontal, y up, spin positive from x to y.
+
+use serde::{Deserialize, Serialize};
+
+/// Isotropic linear-elastic shaft material.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Material {
+    pub name: String,
+    /// Young's modulus [Pa].
+    pub youngs_modulus: f64,
+    /// Shear modulus [Pa].
+    pub shear_modulus: f64,
+    /// Density [kg/m^3].
+    pub density: f64,
+}
+
+impl Material {
+    /// Poisson's ratio implied by E and G (used by Cowper's shear factor).
+    pub fn poisson_ratio(&self) -> f64 {
+        self.youngs_modulus / (2.0 * self.shear_modulus) - 1.0
+    }
+}
+
+/// A shaft section of constant cross-section, meshed into `elements` equal Timoshenko elements.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ShaftSection {
+    pub label: String,
+    /// Axial length [m].
+    pub length: f64,
+    /// Outer diameter used for mass and inertia [m].
+    pub outer_diameter: f64,
+    /// Bore diameter [m] (0 for a solid shaft).
+    pub inner_diameter: f64,
+    /// Outer diameter used for stiffness [m]. Equal to `outer_diameter` for an ordinary section;
+    /// smaller for a section that adds mass but not stiffness (a shrunk-on hub that loosens at
+    /// speed). Must satisfy inner_diameter < stiffness_diameter <= outer_diameter.
+    pub stiffness_diameter: f64,
+    pub material: Material,
+    /// Number of equal elements (>= 1).
+    pub elements: usize,
+}
+
+/// Rigid disk lumped at a station.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Disk {
+    pub name: String,
+    /// Axial position [m]; must coincide with a station.
+    pub z: f64,
+    /// Mass [kg].
+    pub mass: f64,
+    /// Polar moment of inertia [kg m^2].
+    pub polar_inertia: f64,
+    /// Transverse (diametral) moment of inertia [kg m^2].
+    pub transverse_inertia: f64,
+    /// Factor applied to the polar moment in the gyroscopic matrix only (1.0 = full; the source
+    /// paper uses 0.8 for the compressor wheel).
+    pub gyroscopic_factor: f64,
+}
+
+/// One row of linear bearing coefficients, F = -K q - C q' on the journal.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LinearCoefficients {
+    /// Shaft speed this row applies to [rad/s].
+    pub speed: f64,
+    /// Stiffness [[kxx, kxy], [kyx, kyy]] [N/m].
+    pub k: [[f64; 2]; 2],
+    /// Damping [[cxx, cxy], [cyx, cyy]] [N s/m].
+    pub c: [[f64; 2]; 2],
+}
+
+/// Linear bearing: constant (one row) or tabulated against speed (rows sorted by speed,
+/// interpolated linearly, held constant outside the table).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LinearBearing {
+    pub table: Vec<LinearCoefficients>,
+}
+
+/// How the ring of a floating bush spins.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum RingSpeed {
+    /// Ring speed = ratio * shaft speed (the source paper uses 0.20).
+    Ratio(f64),
+    /// Ring spin is a degree of freedom driven by the film torques (physics.md B.2).
+    TorqueBalance,
+}
+
+/// Full-floating ring (floating bush) bearing: inner film journal-to-ring, outer film ring-to-housing.
+/// All clearances are RADIAL.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FloatingBush {
+    /// Journal (shaft) diameter = ring bore [m]. Inner film radius R_i = journal_diameter / 2.
+    pub journal_diameter: f64,
+    /// Inner film axial length [m].
+    pub inner_length: f64,
+    /// Inner film radial clearance [m].
+    pub inner_clearance: f64,
+    /// Ring outside diameter [m]. Outer film radius R_o = ring_outer_diameter / 2.
+    pub ring_outer_diameter: f64,
+    /// Outer film axial length [m].
+    pub outer_length: f64,
+    /// Outer film radial clearance [m].
+    pub outer_clearance: f64,
+    /// Ring mass [kg].
+    pub ring_mass: f64,
+    /// Ring polar moment of inertia [kg m^2].
+    pub ring_polar_inertia: f64,
+    /// Inner film dynamic viscosity [Pa s].
+    pub inner_viscosity: f64,
+    /// Outer film dynamic viscosity [Pa s].
+    pub outer_viscosity: f64,
+    pub ring_speed: RingSpeed,
+    /// Ring seized (welded) to the shaft: the bearing acts as a plain journal bearing with the
+    /// outer film's geometry, clearance and viscosity, and the ring mass moves with the journal.
+    pub seized: bool,
+}
+
+/// Plain (fixed-sleeve) journal bearing, short-bearing film. Clearance is RADIAL.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlainJournal {
+    pub diameter: f64,
+    pub length: f64,
+    pub clearance: f64,
+    pub viscosity: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum BearingKind {
+    Linear(LinearBearing),
+    FloatingBush(FloatingBush),
+    PlainJournal(PlainJournal),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Bearing {
+    pub name: String,
+    /// Axial position [m]; must coincide with a station.
+    pub z: f64,
+    pub kind: BearingKind,
+}
+
+/// Unbalance U = m e at a station, mass angle theta = integral(Omega dt) + phase.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Unbalance {
+    pub z: f64,
+    /// Magnitude [kg m].
+    pub magnitude: f64,
+    /// Phase [rad].
+    pub phase: f64,
+}
+
+/// Alford aerodynamic cross-coupling at a station: K = [[0, +k], [-k, 0]] in F = -K q.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Alford {
+    pub z: f64,
+    /// Cross-coupled stiffness [N/m].
+    pub k: f64,
+}
+
+/// Named axial region for shaft strain-energy reports.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Region {
+    pub name: String,
+    pub from: f64,
+    pub to: f64,
+}
+
+/// Station whose motion is reported.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Probe {
+    pub name: String,
+    pub z: f64,
+}
+
+/// The complete model, SI units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RotorModel {
+    pub name: String,
+    pub description: String,
+    /// Shaft sections in axial order starting at z = 0.
+    pub shaft: Vec<ShaftSection>,
+    pub disks: Vec<Disk>,
+    pub bearings: Vec<Bearing>,
+    pub unbalances: Vec<Unbalance>,
+    pub alford: Vec<Alford>,
+    pub regions: Vec<Region>,
+    pub probes: Vec<Probe>,
+}
+
+impl RotorModel {
+    /// Axial positions of all stations (element boundaries), from z = 0.
+    pub fn station_positions(&self) -> Vec<f64> {
+        let mut z = vec![0.0];
+        let mut acc = 0.0;
+        for s in &self.shaft {
+            let le = s.length / s.elements as f64;
+            for i in 1..=s.elements {
+                z.push(acc + le * i as f64);
+            }
+            acc += s.length;
+        }
+        z
+    }
+
+    /// Index of the station at axial position `z` (within a tolerance of 1e-6 of the total length,
+    /// at least 1 nm), or None.
+    pub fn station_index(&self, z: f64) -> Option<usize> {
+        let stations = self.station_positions();
+        let total = *stations.last().unwrap_or(&0.0);
+        let tol = (1e-6 * total).max(1e-9);
+        stations.iter().position(|&s| (s - z).abs() <= tol)
+    }
+}

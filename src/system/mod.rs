@@ -1,0 +1,1 @@
+//! The rotor-bearing system: FE rotor + bearings + unbalance + Alford + gravity as a nonlinear state-space model.

@@ -1,0 +1,9 @@
+//! Time integration of the nonlinear rotor-bearing system.
+//!
+//! `Simulator` is the shape an FMU `doStep` needs: construct from a model and settings, set the
+//! shaft speed, `advance_to(t)`, read `outputs()`. All evolving state lives in the plain-data
+//! `SimState`, so a snapshot is a clone and serialization is serde.
+
+mod simulator;
+
+pub use simulator::{BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator};
