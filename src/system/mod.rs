@@ -1,1 +1,565 @@
-//! The rotor-bearing system: FE rotor + bearings + unbalance + Alford + gravity as a nonlinear state-space model.
+//! The rotor-bearing system: FE rotor (optionally Craig-Bampton reduced) + nonlinear bearings +
+//! unbalance + Alford cross-coupling + gravity, as a first-order ODE y' = f(t, y).
+//!
+//! State layout: [q_r (n_r), q_r' (n_r), per floating bush: ring x, y, x', y' (and ring spin in
+//! torque-balance mode), rotor angle theta]. The shaft speed Omega(t) = omega + omega_dot (t - t0)
+//! is an input set by the caller.
+
+pub mod reduction;
+
+use crate::bearing::film::{Film, FilmKinematics, FilmOptions, FilmResponse};
+use crate::fe::{Dof, Rotor};
+use crate::model::{BearingKind, LinearBearing, RingSpeed, RotorModel};
+use faer::Mat;
+use reduction::Reduction;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemOptions {
+    /// Gravity along -y [m/s^2].
+    pub gravity: f64,
+    /// Fixed-interface modes kept by the Craig-Bampton reduction; None = full-order FE model.
+    pub modes: Option<usize>,
+    pub film: FilmOptions,
+}
+
+impl Default for SystemOptions {
+    fn default() -> Self {
+        SystemOptions { gravity: 9.80665, modes: Some(DEFAULT_MODES), film: FilmOptions::default() }
+    }
+}
+
+/// Fixed-interface modes kept by default (the reference turbo's 12th is far above 10x top speed).
+pub const DEFAULT_MODES: usize = 12;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemError(pub String);
+
+impl std::fmt::Display for SystemError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for SystemError {}
+
+#[derive(Debug, Clone)]
+enum BearingElement {
+    /// Ring free: inner film journal-ring, outer film ring-housing. `ring` = state offset.
+    FloatingBush { inner: Film, outer: Film, ring_mass: f64, ring_inertia: f64, ring: usize, spin: RingSpin },
+    /// Plain film between journal and housing (also a seized floating bush).
+    Plain { film: Film },
+    Linear { table: LinearBearing, k: [[f64; 2]; 2], c: [[f64; 2]; 2] },
+}
+
+#[derive(Debug, Clone, Copy)]
+enum RingSpin {
+    Ratio(f64),
+    /// Ring spin is the state at this offset.
+    State(usize),
+}
+
+#[derive(Debug, Clone)]
+struct BearingSlot {
+    name: String,
+    /// Positions of the journal x and y inside q_r.
+    jx: usize,
+    jy: usize,
+    element: BearingElement,
+}
+
+#[derive(Debug, Clone)]
+struct UnbalanceSlot {
+    /// M_r^-1 T^T e_x and e_y at the unbalance station.
+    col_x: Vec<f64>,
+    col_y: Vec<f64>,
+    magnitude: f64,
+    phase: f64,
+}
+
+/// What one bearing does at a state (for outputs).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct BearingReport {
+    pub ring_speed: f64,
+    pub inner_eccentricity: f64,
+    pub outer_eccentricity: f64,
+    pub inner_min_film: f64,
+    pub outer_min_film: f64,
+    /// Force on the housing [N].
+    pub housing_force: [f64; 2],
+    /// Force on the journal [N].
+    pub journal_force: [f64; 2],
+    pub friction_power: f64,
+    /// Drag torque of the films on the shaft (about +z) [N m].
+    pub shaft_torque: f64,
+    pub in_contact: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct RotorBearingSystem {
+    nr: usize,
+    n_state: usize,
+    /// Row-major n_r x n_r: M^-1 K (incl. Alford) and M^-1 G.
+    a_k: Vec<f64>,
+    a_g: Vec<f64>,
+    /// M^-1 f_gravity.
+    a_grav: Vec<f64>,
+    /// Column b of M^-1 for each boundary entry b (row-major by boundary index).
+    boundary_cols: Vec<Vec<f64>>,
+    bearings: Vec<BearingSlot>,
+    unbalances: Vec<UnbalanceSlot>,
+    /// Rows of T giving the physical x and y of every probe.
+    probe_rows: Vec<(Vec<f64>, Vec<f64>)>,
+    theta: usize,
+    gravity: f64,
+    film_options: FilmOptions,
+    omega: f64,
+    omega_dot: f64,
+    t0: f64,
+    acc: Vec<f64>,
+    pub mode_frequencies: Vec<f64>,
+}
+
+fn row_major(m: &Mat<f64>) -> Vec<f64> {
+    let mut v = Vec::with_capacity(m.nrows() * m.ncols());
+    for r in 0..m.nrows() {
+        for c in 0..m.ncols() {
+            v.push(m[(r, c)]);
+        }
+    }
+    v
+}
+
+impl RotorBearingSystem {
+    pub fn new(model: &RotorModel, opts: &SystemOptions) -> Result<Self, SystemError> {
+        let rotor = Rotor::assemble(model).map_err(|e| SystemError(e.to_string()))?;
+        let n = rotor.n_dof();
+        let mut mass = rotor.mass.clone();
+        let mut stiffness = rotor.stiffness.clone();
+        let gyro = rotor.gyroscopic.clone();
+        if model.bearings.is_empty() {
+            return Err(SystemError(format!("model '{}' has no bearings: the rotor is unsupported", model.name)));
+        }
+
+        // Bearing stations become the boundary DOFs of the reduction.
+        let mut boundary = vec![];
+        let mut stations = vec![];
+        for b in &model.bearings {
+            let s = rotor
+                .station_at(b.z)
+                .ok_or_else(|| SystemError(format!("bearing '{}' at z = {} m is not at a station", b.name, b.z)))?;
+            if stations.contains(&s) {
+                return Err(SystemError(format!("bearing '{}' shares station {s} with another bearing", b.name)));
+            }
+            stations.push(s);
+            boundary.push(rotor.dof(s, Dof::X));
+            boundary.push(rotor.dof(s, Dof::Y));
+            // A seized ring moves with the journal: its mass joins the journal node.
+            if let BearingKind::FloatingBush(fb) = &b.kind {
+                if fb.seized {
+                    for d in [Dof::X, Dof::Y] {
+                        let i = rotor.dof(s, d);
+                        mass[(i, i)] += fb.ring_mass;
+                    }
+                }
+            }
+        }
+        // Alford cross-coupling K = [[0, k], [-k, 0]] joins the (non-symmetric) stiffness after
+        // reduction; keep it apart so the reduction sees the symmetric shaft only.
+        let mut alford = Mat::<f64>::zeros(n, n);
+        for a in &model.alford {
+            let s = rotor
+                .station_at(a.z)
+                .ok_or_else(|| SystemError(format!("Alford coupling at z = {} m is not at a station", a.z)))?;
+            let (ix, iy) = (rotor.dof(s, Dof::X), rotor.dof(s, Dof::Y));
+            alford[(ix, iy)] += a.k;
+            alford[(iy, ix)] -= a.k;
+        }
+        // Rigid shaft + bearings: nothing else to do to K here (bearings are nonlinear forces).
+        let _ = &mut stiffness;
+
+        let translational: Vec<bool> = (0..n).map(|i| i % 4 < 2).collect();
+        let red: Reduction = match opts.modes {
+            Some(m) => reduction::craig_bampton(&mass, &stiffness, &gyro, &boundary, m, &translational)
+                .map_err(|e| SystemError(e.to_string()))?,
+            None => reduction::identity(&mass, &stiffness, &gyro, &boundary),
+        };
+        let nr = red.t.ncols();
+        let t = &red.t;
+        let k_total = &red.stiffness + t.transpose() * &alford * t;
+        let m_llt = red
+            .mass
+            .llt(faer::Side::Lower)
+            .map_err(|_| SystemError("reduced mass matrix is not positive definite".into()))?;
+        use faer::linalg::solvers::Solve;
+        let a_k = m_llt.solve(&k_total);
+        let a_g = m_llt.solve(&red.gyroscopic);
+        // Gravity: f = -g M 1_y (consistent mass) in physical coordinates.
+        let mut one_y = Mat::<f64>::zeros(n, 1);
+        for s in 0..rotor.n_stations() {
+            one_y[(rotor.dof(s, Dof::Y), 0)] = 1.0;
+        }
+        let f_grav = (&mass * &one_y) * (-opts.gravity);
+        let a_grav = m_llt.solve(&(t.transpose() * &f_grav));
+        let boundary_cols: Vec<Vec<f64>> = red
+            .boundary
+            .iter()
+            .map(|&b| {
+                let mut e = Mat::<f64>::zeros(nr, 1);
+                e[(b, 0)] = 1.0;
+                let c = m_llt.solve(&e);
+                (0..nr).map(|r| c[(r, 0)]).collect()
+            })
+            .collect();
+
+        let mut n_state = 2 * nr;
+        let mut bearings = vec![];
+        for (ib, b) in model.bearings.iter().enumerate() {
+            let (jx, jy) = (red.boundary[2 * ib], red.boundary[2 * ib + 1]);
+            let element = match &b.kind {
+                BearingKind::FloatingBush(fb) => {
+                    let inner = Film {
+                        radius: fb.journal_diameter / 2.0,
+                        length: fb.inner_length,
+                        clearance: fb.inner_clearance,
+                        viscosity: fb.inner_viscosity,
+                    };
+                    let outer = Film {
+                        radius: fb.ring_outer_diameter / 2.0,
+                        length: fb.outer_length,
+                        clearance: fb.outer_clearance,
+                        viscosity: fb.outer_viscosity,
+                    };
+                    if fb.seized {
+                        BearingElement::Plain { film: outer }
+                    } else {
+                        let ring = n_state;
+                        n_state += 4;
+                        let spin = match fb.ring_speed {
+                            RingSpeed::Ratio(r) => RingSpin::Ratio(r),
+                            RingSpeed::TorqueBalance => {
+                                n_state += 1;
+                                RingSpin::State(ring + 4)
+                            }
+                        };
+                        BearingElement::FloatingBush {
+                            inner,
+                            outer,
+                            ring_mass: fb.ring_mass,
+                            ring_inertia: fb.ring_polar_inertia,
+                            ring,
+                            spin,
+                        }
+                    }
+                }
+                BearingKind::PlainJournal(p) => BearingElement::Plain {
+                    film: Film { radius: p.diameter / 2.0, length: p.length, clearance: p.clearance, viscosity: p.viscosity },
+                },
+                BearingKind::Linear(lb) => {
+                    let (k, c) = interpolate(lb, 0.0);
+                    BearingElement::Linear { table: lb.clone(), k, c }
+                }
+            };
+            bearings.push(BearingSlot { name: b.name.clone(), jx, jy, element });
+        }
+        let theta = n_state;
+        n_state += 1;
+
+        let t_row = |dof: usize| -> Vec<f64> { (0..nr).map(|c| t[(dof, c)]).collect() };
+        let mut unbalances = vec![];
+        for u in &model.unbalances {
+            let s = rotor
+                .station_at(u.z)
+                .ok_or_else(|| SystemError(format!("unbalance at z = {} m is not at a station", u.z)))?;
+            let col = |d: Dof| -> Vec<f64> {
+                let mut e = Mat::<f64>::zeros(nr, 1);
+                let row = t_row(rotor.dof(s, d));
+                for c in 0..nr {
+                    e[(c, 0)] = row[c];
+                }
+                let sol = m_llt.solve(&e);
+                (0..nr).map(|r| sol[(r, 0)]).collect()
+            };
+            unbalances.push(UnbalanceSlot { col_x: col(Dof::X), col_y: col(Dof::Y), magnitude: u.magnitude, phase: u.phase });
+        }
+        let mut probe_rows = vec![];
+        for p in &model.probes {
+            let s = rotor
+                .station_at(p.z)
+                .ok_or_else(|| SystemError(format!("probe '{}' at z = {} m is not at a station", p.name, p.z)))?;
+            probe_rows.push((t_row(rotor.dof(s, Dof::X)), t_row(rotor.dof(s, Dof::Y))));
+        }
+
+        Ok(RotorBearingSystem {
+            nr,
+            n_state,
+            a_k: row_major(&a_k),
+            a_g: row_major(&a_g),
+            a_grav: (0..nr).map(|r| a_grav[(r, 0)]).collect(),
+            boundary_cols,
+            bearings,
+            unbalances,
+            probe_rows,
+            theta,
+            gravity: opts.gravity,
+            film_options: opts.film,
+            omega: 0.0,
+            omega_dot: 0.0,
+            t0: 0.0,
+            acc: vec![0.0; nr],
+            mode_frequencies: red.mode_frequencies.clone(),
+        })
+    }
+
+    pub fn state_len(&self) -> usize {
+        self.n_state
+    }
+    pub fn reduced_dofs(&self) -> usize {
+        self.nr
+    }
+    pub fn bearing_names(&self) -> Vec<String> {
+        self.bearings.iter().map(|b| b.name.clone()).collect()
+    }
+
+    /// Shaft speed from time t0 on: Omega(t) = omega + omega_dot (t - t0).
+    pub fn set_speed(&mut self, omega: f64, omega_dot: f64, t0: f64) {
+        self.omega = omega;
+        self.omega_dot = omega_dot;
+        self.t0 = t0;
+        for b in &mut self.bearings {
+            if let BearingElement::Linear { table, k, c } = &mut b.element {
+                (*k, *c) = interpolate(table, omega);
+            }
+        }
+    }
+
+    fn speed_at(&self, t: f64) -> (f64, f64) {
+        (self.omega + self.omega_dot * (t - self.t0), self.omega_dot)
+    }
+
+    /// Initial state: shaft straight and centred, rings centred, ring spin from the concentric
+    /// torque balance (physics.md B3), rotor angle 0.
+    pub fn initial_state(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.n_state];
+        for b in &self.bearings {
+            if let BearingElement::FloatingBush { inner, outer, spin: RingSpin::State(i), .. } = &b.element {
+                y[*i] = concentric_ring_speed_ratio(inner, outer) * self.omega;
+            }
+        }
+        y
+    }
+
+    /// Absolute error scales per state component: positions ~ smallest clearance, velocities ~
+    /// clearance x speed, spins ~ speed.
+    pub fn error_scales(&self, omega_ref: f64) -> Vec<f64> {
+        let c_min = self
+            .bearings
+            .iter()
+            .map(|b| match &b.element {
+                BearingElement::FloatingBush { inner, outer, .. } => inner.clearance.min(outer.clearance),
+                BearingElement::Plain { film } => film.clearance,
+                BearingElement::Linear { .. } => 25e-6,
+            })
+            .fold(f64::INFINITY, f64::min);
+        let w = omega_ref.max(1000.0);
+        let mut s = vec![c_min; self.n_state];
+        for v in &mut s[self.nr..2 * self.nr] {
+            *v = c_min * w;
+        }
+        for b in &self.bearings {
+            if let BearingElement::FloatingBush { ring, spin, .. } = &b.element {
+                s[ring + 2] = c_min * w;
+                s[ring + 3] = c_min * w;
+                if let RingSpin::State(i) = spin {
+                    s[*i] = w;
+                }
+            }
+        }
+        s[self.theta] = 1.0;
+        s
+    }
+
+    fn ring_speed(&self, spin: RingSpin, y: &[f64], omega: f64) -> f64 {
+        match spin {
+            RingSpin::Ratio(r) => r * omega,
+            RingSpin::State(i) => y[i],
+        }
+    }
+
+    /// Evaluate one bearing; returns the journal force and writes ring derivatives into `dy`.
+    fn bearing_forces(&self, b: &BearingSlot, y: &[f64], dy: Option<&mut [f64]>, omega: f64) -> (BearingReport, [FilmResponse; 2]) {
+        let nr = self.nr;
+        let (xj, yj, vxj, vyj) = (y[b.jx], y[b.jy], y[nr + b.jx], y[nr + b.jy]);
+        let mut rep = BearingReport::default();
+        let mut films = [FilmResponse::default(); 2];
+        match &b.element {
+            BearingElement::FloatingBush { inner, outer, ring_mass, ring_inertia, ring, spin } => {
+                let r = *ring;
+                let (xr, yr, vxr, vyr) = (y[r], y[r + 1], y[r + 2], y[r + 3]);
+                let wr = self.ring_speed(*spin, y, omega);
+                let fi = inner.response(
+                    &FilmKinematics { x: xj - xr, y: yj - yr, vx: vxj - vxr, vy: vyj - vyr, omega_inner: omega, omega_outer: wr },
+                    &self.film_options,
+                );
+                let fo = outer.response(
+                    &FilmKinematics { x: xr, y: yr, vx: vxr, vy: vyr, omega_inner: wr, omega_outer: 0.0 },
+                    &self.film_options,
+                );
+                if let Some(dy) = dy {
+                    dy[r] = vxr;
+                    dy[r + 1] = vyr;
+                    dy[r + 2] = (-fi.fx + fo.fx) / ring_mass;
+                    dy[r + 3] = (-fi.fy + fo.fy) / ring_mass - self.gravity;
+                    if let RingSpin::State(i) = spin {
+                        dy[*i] = (fi.torque_outer + fo.torque_inner) / ring_inertia;
+                    }
+                }
+                rep.ring_speed = wr;
+                rep.inner_eccentricity = fi.eccentricity_ratio;
+                rep.outer_eccentricity = fo.eccentricity_ratio;
+                rep.inner_min_film = fi.min_thickness;
+                rep.outer_min_film = fo.min_thickness;
+                rep.journal_force = [fi.fx, fi.fy];
+                rep.housing_force = [-fo.fx, -fo.fy];
+                rep.friction_power = fi.power_loss + fo.power_loss;
+                rep.shaft_torque = fi.torque_inner;
+                rep.in_contact = fi.in_contact || fo.in_contact;
+                films = [fi, fo];
+            }
+            BearingElement::Plain { film } => {
+                let f = film.response(
+                    &FilmKinematics { x: xj, y: yj, vx: vxj, vy: vyj, omega_inner: omega, omega_outer: 0.0 },
+                    &self.film_options,
+                );
+                rep.ring_speed = omega;
+                rep.outer_eccentricity = f.eccentricity_ratio;
+                rep.outer_min_film = f.min_thickness;
+                rep.journal_force = [f.fx, f.fy];
+                rep.housing_force = [-f.fx, -f.fy];
+                rep.friction_power = f.power_loss;
+                rep.shaft_torque = f.torque_inner;
+                rep.in_contact = f.in_contact;
+                films = [FilmResponse::default(), f];
+            }
+            BearingElement::Linear { k, c, .. } => {
+                let fx = -(k[0][0] * xj + k[0][1] * yj + c[0][0] * vxj + c[0][1] * vyj);
+                let fy = -(k[1][0] * xj + k[1][1] * yj + c[1][0] * vxj + c[1][1] * vyj);
+                rep.journal_force = [fx, fy];
+                rep.housing_force = [-fx, -fy];
+                // Power dissipated by the damping part.
+                rep.friction_power = c[0][0] * vxj * vxj + (c[0][1] + c[1][0]) * vxj * vyj + c[1][1] * vyj * vyj;
+            }
+        }
+        (rep, films)
+    }
+
+    /// Bearing reports at state y and time t.
+    pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Vec<BearingReport> {
+        let (omega, _) = self.speed_at(t);
+        self.bearings.iter().map(|b| self.bearing_forces(b, y, None, omega).0).collect()
+    }
+
+    /// Physical (x, y) of every probe.
+    pub fn probe_positions(&self, y: &[f64]) -> Vec<(f64, f64)> {
+        self.probe_rows
+            .iter()
+            .map(|(rx, ry)| {
+                let (mut px, mut py) = (0.0, 0.0);
+                for c in 0..self.nr {
+                    px += rx[c] * y[c];
+                    py += ry[c] * y[c];
+                }
+                (px, py)
+            })
+            .collect()
+    }
+
+    pub fn speed(&self, t: f64) -> f64 {
+        self.speed_at(t).0
+    }
+}
+
+impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
+    fn dim(&self) -> usize {
+        self.n_state
+    }
+
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        let nr = self.nr;
+        let (omega, omega_dot) = self.speed_at(t);
+        let (q, v) = (&y[..nr], &y[nr..2 * nr]);
+        let mut acc = std::mem::take(&mut self.acc);
+        // acc = M^-1 (f_grav - (K + Omega' G) q - Omega G q').
+        for r in 0..nr {
+            let (rk, rg) = (&self.a_k[r * nr..(r + 1) * nr], &self.a_g[r * nr..(r + 1) * nr]);
+            let mut s = self.a_grav[r];
+            for c in 0..nr {
+                s -= rk[c] * q[c] + rg[c] * (omega * v[c] + omega_dot * q[c]);
+            }
+            acc[r] = s;
+        }
+        for ib in 0..self.bearings.len() {
+            let b = &self.bearings[ib];
+            let (rep, _) = self.bearing_forces(b, y, Some(&mut *dy), omega);
+            let [fx, fy] = rep.journal_force;
+            let (cx, cy) = (&self.boundary_cols[2 * ib], &self.boundary_cols[2 * ib + 1]);
+            for r in 0..nr {
+                acc[r] += cx[r] * fx + cy[r] * fy;
+            }
+        }
+        let theta = y[self.theta];
+        for u in &self.unbalances {
+            // Physics.md D1: F = U (Omega^2 [cos, sin] + Omega' [sin, -cos]).
+            let (s, c) = (theta + u.phase).sin_cos();
+            let fx = u.magnitude * (omega * omega * c + omega_dot * s);
+            let fy = u.magnitude * (omega * omega * s - omega_dot * c);
+            for r in 0..nr {
+                acc[r] += u.col_x[r] * fx + u.col_y[r] * fy;
+            }
+        }
+        dy[..nr].copy_from_slice(v);
+        dy[nr..2 * nr].copy_from_slice(&acc);
+        dy[self.theta] = omega;
+        self.acc = acc;
+        if dy.iter().all(|d| d.is_finite()) {
+            Ok(())
+        } else {
+            Err("the state derivative became non-finite".into())
+        }
+    }
+}
+
+/// Linear interpolation of a coefficient table at `speed`, held constant outside.
+fn interpolate(lb: &LinearBearing, speed: f64) -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
+    let rows = &lb.table;
+    if rows.is_empty() {
+        return ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+    }
+    if speed <= rows[0].speed || rows.len() == 1 {
+        return (rows[0].k, rows[0].c);
+    }
+    for w in rows.windows(2) {
+        if speed <= w[1].speed {
+            let f = (speed - w[0].speed) / (w[1].speed - w[0].speed);
+            let lerp = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+                let mut o = [[0.0; 2]; 2];
+                for i in 0..2 {
+                    for j in 0..2 {
+                        o[i][j] = a[i][j] + f * (b[i][j] - a[i][j]);
+                    }
+                }
+                o
+            };
+            return (lerp(w[0].k, w[1].k), lerp(w[0].c, w[1].c));
+        }
+    }
+    let last = rows.last().unwrap();
+    (last.k, last.c)
+}
+
+/// Concentric ring speed ratio (physics.md B3).
+pub fn concentric_ring_speed_ratio(inner: &Film, outer: &Film) -> f64 {
+    1.0 / (1.0
+        + (outer.viscosity / inner.viscosity)
+            * (outer.length / inner.length)
+            * (outer.radius / inner.radius).powi(3)
+            * (inner.clearance / outer.clearance))
+}

@@ -4,6 +4,7 @@
 //! shaft speed, `advance_to(t)`, read `outputs()`. All evolving state lives in the plain-data
 //! `SimState`, so a snapshot is a clone and serialization is serde.
 
+pub mod integrator;
 mod simulator;
 
-pub use simulator::{BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator};
+pub use simulator::{BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator, MAX_SHAFT_SPEED};

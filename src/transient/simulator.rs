@@ -1,7 +1,9 @@
-//! PROVISIONAL: API of the simulator the FMU drives. The physics body is being written; until it
-//! lands `advance_to` only advances time. Signatures are the contract for the FMI layer.
+//! The simulator an FMU `doStep` (and the CLI transient) drives: the nonlinear rotor-bearing system
+//! integrated with error control, landing exactly on the requested times.
 
+use super::integrator::{DormandPrince, StepControl};
 use crate::model::RotorModel;
+use crate::system::{RotorBearingSystem, SystemOptions};
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -10,11 +12,15 @@ pub struct SimSettings {
     pub gravity: f64,
     /// Relative tolerance of the error-controlled integrator.
     pub relative_tolerance: f64,
+    /// Fixed-interface modes of the reduced rotor; None = full-order FE rotor.
+    pub modes: Option<usize>,
+    /// Longest interval one `advance_to` call may cover [s] (guards against a hang).
+    pub max_advance: f64,
 }
 
 impl Default for SimSettings {
     fn default() -> Self {
-        SimSettings { gravity: 9.80665, relative_tolerance: 1e-6 }
+        SimSettings { gravity: 9.80665, relative_tolerance: 1e-6, modes: Some(crate::system::DEFAULT_MODES), max_advance: 10.0 }
     }
 }
 
@@ -24,7 +30,7 @@ pub enum SimError {
     InvalidInput { field: String, value: f64, expected: String },
     /// The model cannot be simulated (missing bearings, etc.).
     Model(String),
-    /// The integrator failed (step size underflow, non-finite state, film contact...).
+    /// The integrator failed (step size underflow, non-finite state...).
     Solver(String),
 }
 
@@ -53,11 +59,11 @@ pub struct ProbeOutput {
 /// Quantities of one bearing.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct BearingOutput {
-    /// Ring spin [rad/s].
+    /// Ring spin [rad/s] (shaft speed for a seized bush).
     pub ring_speed: f64,
     /// Ring speed / shaft speed [-] (0 when the shaft is at rest).
     pub ring_speed_ratio: f64,
-    /// Inner film eccentricity ratio [-].
+    /// Inner film eccentricity ratio [-] (0 for a seized bush).
     pub inner_eccentricity: f64,
     /// Outer film eccentricity ratio [-].
     pub outer_eccentricity: f64,
@@ -69,7 +75,7 @@ pub struct BearingOutput {
     pub force_x: f64,
     /// Force transmitted to the housing, y [N].
     pub force_y: f64,
-    /// Friction power dissipated in both films [W].
+    /// Friction power dissipated in the films [W].
     pub friction_power: f64,
 }
 
@@ -89,29 +95,61 @@ pub struct SimState {
     pub time: f64,
     /// Prescribed shaft speed [rad/s].
     pub shaft_speed: f64,
+    /// ODE state of the rotor-bearing system.
+    pub y: Vec<f64>,
+    /// Integrator controller memory.
+    pub control: StepControl,
     pub outputs: SimOutputs,
 }
 
 pub struct Simulator {
+    system: RotorBearingSystem,
+    integrator: DormandPrince,
+    settings: SimSettings,
     state: SimState,
 }
 
+/// Upper bound of the shaft speed input [rad/s] (about 477,000 rpm).
+pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
+
 impl Simulator {
-    /// Build the simulator for a model. The initial time is `start_time`.
-    pub fn new(model: &RotorModel, _settings: &SimSettings, start_time: f64) -> Result<Self, SimError> {
-        let outputs = SimOutputs {
-            probes: vec![ProbeOutput::default(); model.probes.len()],
-            bearings: vec![BearingOutput::default(); model.bearings.len()],
-            total_friction_power: 0.0,
+    /// Build the simulator for a model. The initial time is `start_time`, the shaft at rest and
+    /// centred; call `set_shaft_speed` before advancing.
+    pub fn new(model: &RotorModel, settings: &SimSettings, start_time: f64) -> Result<Self, SimError> {
+        check_settings(settings)?;
+        if !start_time.is_finite() {
+            return Err(SimError::InvalidInput { field: "start_time".into(), value: start_time, expected: "a finite time".into() });
+        }
+        let opts = SystemOptions { gravity: settings.gravity, modes: settings.modes, ..SystemOptions::default() };
+        let mut system = RotorBearingSystem::new(model, &opts).map_err(|e| SimError::Model(e.to_string()))?;
+        system.set_speed(0.0, 0.0, start_time);
+        let y = system.initial_state();
+        let integrator = Self::make_integrator(&system, settings, 0.0);
+        let mut sim = Simulator {
+            system,
+            integrator,
+            settings: settings.clone(),
+            state: SimState { time: start_time, shaft_speed: 0.0, y, control: StepControl::default(), outputs: SimOutputs::default() },
         };
-        Ok(Simulator { state: SimState { time: start_time, shaft_speed: 0.0, outputs } })
+        sim.update_outputs();
+        Ok(sim)
+    }
+
+    fn make_integrator(system: &RotorBearingSystem, settings: &SimSettings, omega: f64) -> DormandPrince {
+        let rtol = settings.relative_tolerance;
+        let atol = system.error_scales(omega).into_iter().map(|s| s * rtol).collect();
+        DormandPrince::new(system.state_len(), rtol, atol, 1e-3)
     }
 
     pub fn time(&self) -> f64 {
         self.state.time
     }
 
-    /// Set the shaft speed [rad/s] used from now on. Must be finite, 0 <= speed <= 50,000 rad/s.
+    pub fn settings(&self) -> &SimSettings {
+        &self.settings
+    }
+
+    /// Set the shaft speed [rad/s] used from now on. Must be finite, 0 <= speed <= MAX_SHAFT_SPEED.
     pub fn set_shaft_speed(&mut self, speed: f64) -> Result<(), SimError> {
         if !speed.is_finite() || !(0.0..=MAX_SHAFT_SPEED).contains(&speed) {
             return Err(SimError::InvalidInput {
@@ -120,21 +158,65 @@ impl Simulator {
                 expected: format!("a finite speed in [0, {MAX_SHAFT_SPEED}] rad/s"),
             });
         }
-        self.state.shaft_speed = speed;
+        if speed != self.state.shaft_speed {
+            self.state.shaft_speed = speed;
+            self.apply_speed();
+        }
         Ok(())
     }
 
-    /// Integrate from the current time to `t_end` (> current time), landing exactly on it.
+    fn apply_speed(&mut self) {
+        let w = self.state.shaft_speed;
+        self.system.set_speed(w, 0.0, self.state.time);
+        let rtol = self.settings.relative_tolerance;
+        for (a, s) in self.integrator.atol.iter_mut().zip(self.system.error_scales(w)) {
+            *a = s * rtol;
+        }
+        self.integrator.invalidate();
+        self.update_outputs();
+    }
+
+    /// Integrate from the current time to `t_end` (>= current time), landing exactly on it.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
-        if !t_end.is_finite() || t_end < self.state.time {
+        let t0 = self.state.time;
+        if !t_end.is_finite() || t_end < t0 || t_end - t0 > self.settings.max_advance {
             return Err(SimError::InvalidInput {
                 field: "t_end".into(),
                 value: t_end,
-                expected: format!("a finite time >= {}", self.state.time),
+                expected: format!("a finite time in [{t0}, {}] s (at most max_advance = {} s ahead)", t0 + self.settings.max_advance, self.settings.max_advance),
             });
         }
-        self.state.time = t_end;
-        Ok(())
+        // The speed input is held over the interval; re-anchor the speed profile at t0.
+        self.system.set_speed(self.state.shaft_speed, 0.0, t0);
+        let st = &mut self.state;
+        let mut t = st.time;
+        let res = self.integrator.advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control);
+        st.time = t;
+        self.update_outputs();
+        res.map_err(|e| SimError::Solver(e.to_string()))
+    }
+
+    fn update_outputs(&mut self) {
+        let st = &mut self.state;
+        let w = st.shaft_speed;
+        let reports = self.system.bearing_reports(st.time, &st.y);
+        let probes = self.system.probe_positions(&st.y);
+        let out = &mut st.outputs;
+        out.probes.clear();
+        out.probes.extend(probes.iter().map(|&(x, y)| ProbeOutput { x, y }));
+        out.bearings.clear();
+        out.bearings.extend(reports.iter().map(|r| BearingOutput {
+            ring_speed: r.ring_speed,
+            ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
+            inner_eccentricity: r.inner_eccentricity,
+            outer_eccentricity: r.outer_eccentricity,
+            inner_min_film: r.inner_min_film,
+            outer_min_film: r.outer_min_film,
+            force_x: r.housing_force[0],
+            force_y: r.housing_force[1],
+            friction_power: r.friction_power,
+        }));
+        out.total_friction_power = reports.iter().map(|r| r.friction_power).sum();
     }
 
     pub fn outputs(&self) -> &SimOutputs {
@@ -145,17 +227,42 @@ impl Simulator {
         &self.state
     }
 
-    /// Restore a snapshot taken from a simulator of the same model.
+    pub fn system(&self) -> &RotorBearingSystem {
+        &self.system
+    }
+
+    /// Restore a snapshot taken from a simulator of the same model and settings.
     pub fn restore(&mut self, state: &SimState) -> Result<(), SimError> {
-        if state.outputs.probes.len() != self.state.outputs.probes.len()
-            || state.outputs.bearings.len() != self.state.outputs.bearings.len()
-        {
-            return Err(SimError::Model("snapshot does not belong to this model".into()));
+        if state.y.len() != self.system.state_len() || state.y.iter().any(|v| !v.is_finite()) {
+            return Err(SimError::Model(format!(
+                "snapshot does not belong to this model (state length {} vs {}, or non-finite values)",
+                state.y.len(),
+                self.system.state_len()
+            )));
         }
         self.state = state.clone();
+        self.apply_speed();
         Ok(())
     }
 }
 
-/// Upper bound of the shaft speed input [rad/s] (about 477,000 rpm).
-pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
+fn check_settings(s: &SimSettings) -> Result<(), SimError> {
+    let bad = |field: &str, value: f64, expected: &str| {
+        Err(SimError::InvalidInput { field: field.into(), value, expected: expected.into() })
+    };
+    if !s.gravity.is_finite() || s.gravity.abs() > 1000.0 {
+        return bad("gravity", s.gravity, "a finite acceleration in [-1000, 1000] m/s^2");
+    }
+    if !(1e-12..=1e-2).contains(&s.relative_tolerance) {
+        return bad("relative_tolerance", s.relative_tolerance, "a value in [1e-12, 1e-2]");
+    }
+    if !(s.max_advance > 0.0 && s.max_advance.is_finite()) {
+        return bad("max_advance", s.max_advance, "a finite positive time in s");
+    }
+    if let Some(m) = s.modes {
+        if m > 400 {
+            return bad("modes", m as f64, "at most 400 fixed-interface modes");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,329 @@
+//! Error-controlled explicit Runge-Kutta integrator: Dormand-Prince 5(4) with FSAL and a PI
+//! step-size controller.
+//!
+//! The integrator owns its scratch (allocated once); `advance` allocates nothing. It lands exactly
+//! on the requested end time by shortening the last step, and remembers the step size the
+//! controller proposed before that shortening, so a continuation is independent of where the
+//! communication points fall (up to the forced landings themselves).
+
+use serde::{Deserialize, Serialize};
+
+/// A first-order ODE y' = f(t, y).
+pub trait OdeSystem {
+    fn dim(&self) -> usize;
+    /// Evaluate f(t, y) into `dy`. An error aborts the integration (non-finite state, contact...).
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String>;
+}
+
+/// Controller memory that must survive a snapshot for an identical continuation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StepControl {
+    /// Next step size to try [s] (0 = choose automatically).
+    pub h: f64,
+    /// Error norm of the last accepted step (PI controller memory).
+    pub err_prev: f64,
+    /// Accepted and rejected steps since construction.
+    pub accepted: u64,
+    pub rejected: u64,
+}
+
+impl Default for StepControl {
+    fn default() -> Self {
+        StepControl { h: 0.0, err_prev: 1e-4, accepted: 0, rejected: 0 }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum IntegrationError {
+    Rhs { t: f64, message: String },
+    StepSizeUnderflow { t: f64, h: f64 },
+    TooManySteps { t: f64, steps: u64 },
+}
+
+impl std::fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            IntegrationError::Rhs { t, message } => write!(f, "at t = {t:.9} s: {message}"),
+            IntegrationError::StepSizeUnderflow { t, h } => {
+                write!(f, "step size fell to {h:.3e} s at t = {t:.9} s (the system is too stiff or singular there)")
+            }
+            IntegrationError::TooManySteps { t, steps } => {
+                write!(f, "gave up after {steps} steps at t = {t:.9} s; shorten the communication step")
+            }
+        }
+    }
+}
+
+/// Dormand-Prince 5(4) tableau.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const B1: f64 = 35.0 / 384.0;
+const B3: f64 = 500.0 / 1113.0;
+const B4: f64 = 125.0 / 192.0;
+const B5: f64 = -2187.0 / 6784.0;
+const B6: f64 = 11.0 / 84.0;
+// Error coefficients b - b_hat.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+pub struct DormandPrince {
+    k: [Vec<f64>; 7],
+    y_stage: Vec<f64>,
+    y_new: Vec<f64>,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance per component.
+    pub atol: Vec<f64>,
+    /// Upper bound of the step [s].
+    pub h_max: f64,
+    /// Steps allowed per `advance` call.
+    pub max_steps: u64,
+    fsal_valid: bool,
+}
+
+impl DormandPrince {
+    pub fn new(dim: usize, rtol: f64, atol: Vec<f64>, h_max: f64) -> Self {
+        assert_eq!(atol.len(), dim, "atol length must equal the system dimension");
+        DormandPrince {
+            k: std::array::from_fn(|_| vec![0.0; dim]),
+            y_stage: vec![0.0; dim],
+            y_new: vec![0.0; dim],
+            rtol,
+            atol,
+            h_max,
+            max_steps: 5_000_000,
+            fsal_valid: false,
+        }
+    }
+
+    /// Forget the cached derivative (call when the right-hand side changed, e.g. a new input).
+    pub fn invalidate(&mut self) {
+        self.fsal_valid = false;
+    }
+
+    fn error_norm(&self, y: &[f64], h: f64) -> f64 {
+        let mut sum = 0.0;
+        let n = y.len();
+        for i in 0..n {
+            let e = h
+                * (E1 * self.k[0][i] + E3 * self.k[2][i] + E4 * self.k[3][i] + E5 * self.k[4][i]
+                    + E6 * self.k[5][i]
+                    + E7 * self.k[6][i]);
+            let sc = self.atol[i] + self.rtol * y[i].abs().max(self.y_new[i].abs());
+            let r = e / sc;
+            sum += r * r;
+        }
+        (sum / n as f64).sqrt()
+    }
+
+    fn initial_step(&self, y: &[f64], t_span: f64) -> f64 {
+        // Hairer's heuristic from the first derivative only: h ~ 0.01 * |y| / |f|.
+        let n = y.len();
+        let (mut d0, mut d1) = (0.0, 0.0);
+        for i in 0..n {
+            let sc = self.atol[i] + self.rtol * y[i].abs();
+            d0 += (y[i] / sc).powi(2);
+            d1 += (self.k[0][i] / sc).powi(2);
+        }
+        let (d0, d1) = ((d0 / n as f64).sqrt(), (d1 / n as f64).sqrt());
+        let h = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        h.min(self.h_max).min(t_span.max(f64::MIN_POSITIVE))
+    }
+
+    /// Integrate from `*t` to `t_end`, updating `y`, `*t` and `ctl`. Lands exactly on `t_end`.
+    pub fn advance<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        ctl: &mut StepControl,
+    ) -> Result<(), IntegrationError> {
+        let n = y.len();
+        if t_end <= *t {
+            return Ok(());
+        }
+        if !self.fsal_valid {
+            sys.rhs(*t, y, &mut self.k[0]).map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+            self.fsal_valid = true;
+        }
+        if ctl.h <= 0.0 || !ctl.h.is_finite() {
+            ctl.h = self.initial_step(y, t_end - *t);
+        }
+        let mut steps = 0u64;
+        let end_tol = 1e-12 * t_end.abs().max(1e-3);
+        while *t < t_end {
+            steps += 1;
+            if steps > self.max_steps {
+                return Err(IntegrationError::TooManySteps { t: *t, steps: steps - 1 });
+            }
+            let proposed = ctl.h.min(self.h_max);
+            let remaining = t_end - *t;
+            // Land exactly on t_end; absorb a tiny remainder instead of taking a micro step.
+            let last = proposed >= remaining - end_tol;
+            let h = if last { remaining } else { proposed };
+            if h < 1e-14 * t.abs().max(1.0) {
+                return Err(IntegrationError::StepSizeUnderflow { t: *t, h });
+            }
+            self.stages(sys, *t, y, h).map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+            let err = self.error_norm(y, h);
+            if err <= 1.0 && err.is_finite() {
+                // PI controller (Hairer & Wanner II, beta = 0.04).
+                let fac = if err == 0.0 {
+                    5.0
+                } else {
+                    (0.9 * err.powf(-0.7 / 5.0) * ctl.err_prev.powf(0.04)).clamp(0.2, 5.0)
+                };
+                ctl.err_prev = err.max(1e-4);
+                ctl.accepted += 1;
+                *t = if last { t_end } else { *t + h };
+                y.copy_from_slice(&self.y_new[..n]);
+                self.k.swap(0, 6);
+                // A forced landing keeps the controller's own proposal for the next step.
+                ctl.h = if last { proposed.max(h * fac).min(proposed * 5.0) } else { h * fac };
+            } else {
+                ctl.rejected += 1;
+                let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.1, 0.9) } else { 0.1 };
+                ctl.h = h * fac;
+            }
+        }
+        Ok(())
+    }
+
+    fn stages<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], h: f64) -> Result<(), String> {
+        let n = y.len();
+        let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
+        let ys = &mut self.y_stage;
+        for i in 0..n {
+            ys[i] = y[i] + h * A21 * k1[i];
+        }
+        sys.rhs(t + C2 * h, ys, k2)?;
+        for i in 0..n {
+            ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+        }
+        sys.rhs(t + C3 * h, ys, k3)?;
+        for i in 0..n {
+            ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+        }
+        sys.rhs(t + C4 * h, ys, k4)?;
+        for i in 0..n {
+            ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+        }
+        sys.rhs(t + C5 * h, ys, k5)?;
+        for i in 0..n {
+            ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+        }
+        sys.rhs(t + h, ys, k6)?;
+        let yn = &mut self.y_new;
+        for i in 0..n {
+            yn[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
+        }
+        sys.rhs(t + h, yn, k7)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Damped oscillator x'' + 2 zeta w x' + w^2 x = 0 with a closed-form solution.
+    struct Oscillator {
+        w: f64,
+        zeta: f64,
+    }
+    impl OdeSystem for Oscillator {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+            dy[0] = y[1];
+            dy[1] = -2.0 * self.zeta * self.w * y[1] - self.w * self.w * y[0];
+            Ok(())
+        }
+    }
+
+    fn exact(w: f64, zeta: f64, t: f64) -> f64 {
+        let wd = w * (1.0 - zeta * zeta).sqrt();
+        (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin())
+    }
+
+    #[test]
+    fn oscillator_matches_closed_form_and_converges_with_tolerance() {
+        let mut errors = vec![];
+        for rtol in [1e-5, 1e-7, 1e-9] {
+            let mut sys = Oscillator { w: 50.0, zeta: 0.05 };
+            let mut dp = DormandPrince::new(2, rtol, vec![rtol * 1e-3; 2], 1.0);
+            let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
+            // Many communication points, one not commensurate with the others.
+            for k in 1..=37 {
+                dp.advance(&mut sys, &mut t, &mut y, k as f64 * 0.027, &mut ctl).unwrap();
+                assert_eq!(t, k as f64 * 0.027, "lands exactly on the communication point");
+            }
+            errors.push((y[0] - exact(50.0, 0.05, t)).abs());
+        }
+        assert!(errors[0] < 1e-4, "{errors:?}");
+        assert!(errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0, "{errors:?}");
+    }
+
+    #[test]
+    fn snapshot_continuation_is_bitwise_identical() {
+        let mut sys = Oscillator { w: 80.0, zeta: 0.01 };
+        let mut dp = DormandPrince::new(2, 1e-8, vec![1e-12; 2], 1.0);
+        let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
+        dp.advance(&mut sys, &mut t, &mut y, 0.1, &mut ctl).unwrap();
+        let snap = (t, y, ctl);
+        dp.advance(&mut sys, &mut t, &mut y, 0.2, &mut ctl).unwrap();
+        let mut dp2 = DormandPrince::new(2, 1e-8, vec![1e-12; 2], 1.0);
+        let (mut t2, mut y2, mut ctl2) = snap;
+        dp2.advance(&mut sys, &mut t2, &mut y2, 0.2, &mut ctl2).unwrap();
+        assert_eq!((t, y), (t2, y2));
+    }
+
+    #[test]
+    fn rhs_errors_and_step_limits_are_reported() {
+        struct Failing;
+        impl OdeSystem for Failing {
+            fn dim(&self) -> usize {
+                1
+            }
+            fn rhs(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+                if t > 0.5 {
+                    return Err("contact".into());
+                }
+                dy[0] = 1.0;
+                Ok(())
+            }
+        }
+        let mut dp = DormandPrince::new(1, 1e-6, vec![1e-9], 0.01);
+        let (mut t, mut y, mut ctl) = (0.0, [0.0], StepControl::default());
+        let e = dp.advance(&mut Failing, &mut t, &mut y, 1.0, &mut ctl).unwrap_err();
+        assert!(matches!(e, IntegrationError::Rhs { .. }), "{e:?}");
+        let mut dp = DormandPrince::new(2, 1e-6, vec![1e-9; 2], 1e-3);
+        dp.max_steps = 10;
+        let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
+        let e = dp.advance(&mut Oscillator { w: 1.0, zeta: 0.0 }, &mut t, &mut y, 1.0, &mut ctl).unwrap_err();
+        assert!(matches!(e, IntegrationError::TooManySteps { .. }), "{e:?}");
+    }
+}
