@@ -1,0 +1,360 @@
+//! Short-bearing (Ocvirk) fluid film with half-Sommerfeld (pi-film) cavitation under dynamic load,
+//! friction torques, dissipated power, a rub contact model and the analytic force Jacobian.
+//!
+//! Equations: physics.md A.1-A.4 and B.1. A film has an inner member (the "journal", spin
+//! `omega_inner`) and an outer member (the "sleeve", spin `omega_outer`). The kinematics are the
+//! inner-member centre relative to the outer-member centre. Forces are on the inner member; the
+//! outer member receives the opposite force.
+//!
+//! # Near-contact model (eccentricity ratio close to 1)
+//!
+//! Short-bearing theory diverges as (1 - eps^2)^-5/2 at eps = 1, so the response is made finite
+//! and continuous everywhere:
+//! * the film pressure is evaluated at `eps_eff = min(eps, max_eccentricity_ratio)` along the
+//!   actual line of centres with the actual velocities (default limit 0.995). Above the limit the
+//!   film force no longer stiffens with position but keeps its full squeeze and whirl damping;
+//! * once the eccentricity e exceeds the clearance C (metal contact), a penalty force
+//!   `-k_c (e - C)` along the line of centres acts on the inner member, plus Coulomb friction
+//!   `-mu_c k_c (e - C) g(v_slip)` along e_t, where v_slip is the tangential speed of the inner
+//!   surface relative to the outer surface at the contact point and g(v) = v / sqrt(v^2 + v_reg^2)
+//!   is a smooth signum (so the force is continuous in the velocity too);
+//! * `FilmResponse::clamped` and `FilmResponse::in_contact` report both regimes.
+//!
+//! The contact friction torques are placed so that the angular-momentum identity
+//! T_inner + T_outer + e F_t = 0 holds for the total (film + contact) response.
+//!
+//! # Dissipated power
+//!
+//! `power_loss` is the total mechanical power the film (and a rub) removes from the two members:
+//! Couette shear T_c (Omega_in - Omega_out), plus the pressure (Poiseuille) dissipation
+//! -C (F_r eps_dot - F_t eps omega_e) = C F* integral of (eps_dot cos T - eps omega_e sin T)^2 / D^3 >= 0,
+//! plus the rub friction mu_c k_c (e - C) g(v_slip) v_slip >= 0. Whenever the film is not clamped
+//! and the pressure torque is on, it equals -(F . v_rel + T_inner Omega_in + T_outer Omega_out)
+//! exactly (the penalty spring is conservative and excluded); a test asserts this.
+
+use super::integrals::{booker_j, booker_j_with_eps_derivative};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Below this eccentricity ratio the line of centres is taken along the velocity (physics.md A.4).
+const CENTRED_EPS: f64 = 1e-12;
+/// Below this eccentricity ratio the Jacobian is evaluated at this ratio (see `force_jacobian`).
+const JACOBIAN_MIN_EPS: f64 = 1e-8;
+
+/// Invalid film or option parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FilmError {
+    InvalidParameter {
+        field: &'static str,
+        value: f64,
+        expected: &'static str,
+    },
+}
+
+impl std::fmt::Display for FilmError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FilmError::InvalidParameter {
+                field,
+                value,
+                expected,
+            } => {
+                write!(
+                    f,
+                    "film parameter {field} = {value} is out of range: expected {expected}"
+                )
+            }
+        }
+    }
+}
+impl std::error::Error for FilmError {}
+
+fn check(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<(), FilmError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(FilmError::InvalidParameter {
+            field,
+            value,
+            expected,
+        })
+    }
+}
+
+/// Geometry and lubricant of one film. SI units; the clearance is RADIAL.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Film {
+    /// Film radius R (the inner member's radius) [m].
+    pub radius: f64,
+    /// Axial length L [m].
+    pub length: f64,
+    /// Radial clearance C [m].
+    pub clearance: f64,
+    /// Dynamic viscosity mu [Pa s].
+    pub viscosity: f64,
+}
+
+/// Model switches of the film.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FilmOptions {
+    /// Include the pressure term -(e/2) F_t in the friction torques (physics.md B.1). Default on.
+    pub pressure_torque: bool,
+    /// Largest eccentricity ratio at which the film pressure is evaluated, in (0, 1). Default 0.995.
+    pub max_eccentricity_ratio: f64,
+    /// Rub penalty stiffness k_c once e > C [N/m]. Default 1e9.
+    pub contact_stiffness: f64,
+    /// Rub Coulomb friction coefficient mu_c [-]. Default 0.1.
+    pub contact_friction: f64,
+    /// Slip speed that regularises the friction signum [m/s]. Default 1e-3.
+    pub friction_regularisation_speed: f64,
+}
+
+impl Default for FilmOptions {
+    fn default() -> Self {
+        FilmOptions {
+            pressure_torque: true,
+            max_eccentricity_ratio: 0.995,
+            contact_stiffness: 1e9,
+            contact_friction: 0.1,
+            friction_regularisation_speed: 1e-3,
+        }
+    }
+}
+
+impl FilmOptions {
+    pub fn validate(&self) -> Result<(), FilmError> {
+        let m = self.max_eccentricity_ratio;
+        check(
+            "max_eccentricity_ratio",
+            m,
+            m > 0.0 && m < 1.0,
+            "0 < value < 1",
+        )?;
+        check(
+            "contact_stiffness",
+            self.contact_stiffness,
+            self.contact_stiffness >= 0.0,
+            "value >= 0 N/m",
+        )?;
+        check(
+            "contact_friction",
+            self.contact_friction,
+            self.contact_friction >= 0.0,
+            "value >= 0",
+        )?;
+        let v = self.friction_regularisation_speed;
+        check("friction_regularisation_speed", v, v > 0.0, "value > 0 m/s")
+    }
+}
+
+/// Relative kinematics: inner-member centre relative to the outer-member centre, and both spins.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FilmKinematics {
+    pub x: f64,
+    pub y: f64,
+    pub vx: f64,
+    pub vy: f64,
+    /// Spin of the inner member [rad/s].
+    pub omega_inner: f64,
+    /// Spin of the outer member [rad/s].
+    pub omega_outer: f64,
+}
+
+/// Everything one film evaluation produces.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FilmResponse {
+    /// Force on the inner member, x [N] (the outer member receives -fx).
+    pub fx: f64,
+    /// Force on the inner member, y [N].
+    pub fy: f64,
+    /// Radial (line-of-centres) component of the force on the inner member [N]; < 0 restoring.
+    pub radial_force: f64,
+    /// Tangential component (90 deg ahead of the displacement in the +Omega sense) [N].
+    pub tangential_force: f64,
+    /// Torque on the inner member about its own centre, +z [N m].
+    pub torque_inner: f64,
+    /// Torque on the outer member about its own centre, +z [N m].
+    pub torque_outer: f64,
+    /// Couette torque T_c = 2 pi mu R^3 L (Omega_in - Omega_out) / (C sqrt(1 - eps^2)) [N m].
+    pub couette_torque: f64,
+    /// Actual eccentricity ratio e / C (may exceed 1 in contact) [-].
+    pub eccentricity_ratio: f64,
+    /// Minimum film thickness max(C - e, 0) [m].
+    pub min_thickness: f64,
+    /// Rub penetration max(e - C, 0) [m].
+    pub penetration: f64,
+    /// Total dissipated power (see module docs) [W].
+    pub power_loss: f64,
+    /// Pressure evaluated at the eccentricity limit (eps > max_eccentricity_ratio).
+    pub clamped: bool,
+    /// Metal contact (e > C): the penalty force is active.
+    pub in_contact: bool,
+}
+
+/// Polar description of the relative state.
+#[derive(Clone, Copy)]
+struct Polar {
+    e: f64,
+    cos: f64,
+    sin: f64,
+    /// Radial and tangential relative velocity.
+    vr: f64,
+    vt: f64,
+    eps: f64,
+    eps_eff: f64,
+    clamped: bool,
+}
+
+#[inline(always)]
+fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
+    let e = k.x.hypot(k.y);
+    let eps = e / clearance;
+    let (cos, sin) = if eps >= CENTRED_EPS {
+        (k.x / e, k.y / e)
+    } else {
+        // Centred: the force is continuous, take e_r along the velocity.
+        let v = k.vx.hypot(k.vy);
+        if v > 0.0 {
+            (k.vx / v, k.vy / v)
+        } else {
+            (1.0, 0.0)
+        }
+    };
+    let vr = k.vx * cos + k.vy * sin;
+    let vt = -k.vx * sin + k.vy * cos;
+    let clamped = eps > eps_max;
+    let eps_eff = if clamped { eps_max } else { eps };
+    Polar {
+        e,
+        cos,
+        sin,
+        vr,
+        vt,
+        eps,
+        eps_eff,
+        clamped,
+    }
+}
+
+impl Film {
+    /// A validated film.
+    pub fn new(
+        radius: f64,
+        length: f64,
+        clearance: f64,
+        viscosity: f64,
+    ) -> Result<Film, FilmError> {
+        let f = Film {
+            radius,
+            length,
+            clearance,
+            viscosity,
+        };
+        f.validate()?;
+        Ok(f)
+    }
+
+    pub fn validate(&self) -> Result<(), FilmError> {
+        check("radius", self.radius, self.radius > 0.0, "value > 0 m")?;
+        check("length", self.length, self.length > 0.0, "value > 0 m")?;
+        check(
+            "clearance",
+            self.clearance,
+            self.clearance > 0.0,
+            "value > 0 m (radial)",
+        )?;
+        check(
+            "viscosity",
+            self.viscosity,
+            self.viscosity > 0.0,
+            "value > 0 Pa s",
+        )
+    }
+
+    /// Force scale F* / omega = mu R L^3 / C^2 of (A5) [N s].
+    #[inline(always)]
+    pub fn force_scale(&self) -> f64 {
+        self.viscosity * self.radius * self.length.powi(3) / (self.clearance * self.clearance)
+    }
+
+    /// Centred-film damping c0 = (pi/2) mu R L^3 / C^3 [N s/m] (physics.md C.1).
+    #[inline(always)]
+    pub fn centred_damping(&self) -> f64 {
+        FRAC_PI_2 * self.force_scale() / self.clearance
+    }
+
+    /// Couette torque coefficient 2 pi mu R^3 L / C (multiply by dOmega / sqrt(1 - eps^2)) [N m s].
+    #[inline(always)]
+    pub fn couette_coefficient(&self) -> f64 {
+        2.0 * PI * self.viscosity * self.radius.powi(3) * self.length / self.clearance
+    }
+
+    /// Forces, torques, power and contact state at one relative state.
+    #[inline]
+    pub fn response(&self, k: &FilmKinematics, opts: &FilmOptions) -> FilmResponse {
+        let c = self.clearance;
+        let p = polar(k, c, opts.max_eccentricity_ratio);
+        let wbar = 0.5 * (k.omega_inner + k.omega_outer);
+        let scale = self.force_scale();
+        // a = eps_dot, b = eps omega_e = eps wbar - eps phi_dot (eps phi_dot = v_t / C).
+        let a = p.vr / c;
+        let b = p.eps_eff * wbar - p.vt / c;
+        let (fr_film, ft_film) = if a == 0.0 && b == 0.0 {
+            (0.0, 0.0)
+        } else {
+            let theta1 = FRAC_PI_2 - b.atan2(a);
+            let [j20, j11, j02] = booker_j(p.eps_eff, theta1);
+            (-scale * (a * j02 - b * j11), -scale * (a * j11 - b * j20))
+        };
+
+        let d_omega = k.omega_inner - k.omega_outer;
+        let couette =
+            self.couette_coefficient() * d_omega / ((1.0 - p.eps_eff) * (1.0 + p.eps_eff)).sqrt();
+        let pressure_torque = if opts.pressure_torque {
+            0.5 * p.e * ft_film
+        } else {
+            0.0
+        };
+        let mut torque_inner = -couette - pressure_torque;
+        let mut torque_outer = couette - pressure_torque;
+        // Film dissipation: Couette shear plus pressure flow (>= 0 by construction).
+        let mut power = couette * d_omega - c * (fr_film * a - ft_film * b);
+
+        let mut fr = fr_film;
+        let mut ft = ft_film;
+        let in_contact = p.e > c;
+        if in_contact {
+            let delta = p.e - c;
+            let normal = opts.contact_stiffness * delta;
+            let slip = p.vt + k.omega_inner * self.radius - k.omega_outer * (self.radius + p.e);
+            let g = slip / slip.hypot(opts.friction_regularisation_speed);
+            let friction = -opts.contact_friction * normal * g;
+            fr -= normal;
+            ft += friction;
+            // Friction acts at the contact point: radius R from the inner centre, R + e from the outer.
+            torque_inner += self.radius * friction;
+            torque_outer -= (self.radius + p.e) * friction;
+            power -= friction * slip;
+        }
+
+        FilmResponse {
+            fx: fr * p.cos - ft * p.sin,
+            fy: fr * p.sin + ft * p.cos,
+            radial_force: fr,
+            tangential_force: ft,
+            torque_inner,
+            torque_outer,
+            couette_torque: couette,
+            eccentricity_ratio: p.eps,
+            min_thickness: (c - p.e).max(0.0),
+            penetration: (p.e - c).max(0.0),
+            power_loss: power,
+            clamped: p.clamped,
+            in_contact,
+        }
+    }
+}

@@ -1,0 +1,252 @@
+//! Booker-type integrals of the short-bearing pi-film (physics.md A.4, (A6)).
+//!
+//! J_lm(eps, theta1) = integral over (theta1, theta1 + pi) of sin^l(T) cos^m(T) / (1 + eps cos T)^3,
+//! for (l, m) = (2, 0), (1, 1), (0, 2). The antiderivatives are the continuous, eps -> 0 regular
+//! forms of (A6). The code is generic over a tiny scalar trait so that the same expressions also
+//! give the exact partial derivative with respect to eps (forward-mode dual numbers), which the
+//! analytic force Jacobian needs. Everything is `Copy`, monomorphised, allocation free.
+
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// The few operations the integrals need.
+pub(crate) trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    fn cst(v: f64) -> Self;
+    fn sqrt(self) -> Self;
+    fn atan2(self, x: Self) -> Self;
+    fn scale(self, k: f64) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn cst(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn atan2(self, x: Self) -> Self {
+        f64::atan2(self, x)
+    }
+    #[inline(always)]
+    fn scale(self, k: f64) -> Self {
+        self * k
+    }
+}
+
+/// Value and first derivative with respect to one parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Dual {
+    pub v: f64,
+    pub d: f64,
+}
+
+impl Add for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn add(self, o: Dual) -> Dual {
+        Dual {
+            v: self.v + o.v,
+            d: self.d + o.d,
+        }
+    }
+}
+impl Sub for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn sub(self, o: Dual) -> Dual {
+        Dual {
+            v: self.v - o.v,
+            d: self.d - o.d,
+        }
+    }
+}
+impl Mul for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn mul(self, o: Dual) -> Dual {
+        Dual {
+            v: self.v * o.v,
+            d: self.d * o.v + self.v * o.d,
+        }
+    }
+}
+impl Div for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn div(self, o: Dual) -> Dual {
+        let q = self.v / o.v;
+        Dual {
+            v: q,
+            d: (self.d - q * o.d) / o.v,
+        }
+    }
+}
+impl Neg for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn neg(self) -> Dual {
+        Dual {
+            v: -self.v,
+            d: -self.d,
+        }
+    }
+}
+impl Real for Dual {
+    #[inline(always)]
+    fn cst(v: f64) -> Self {
+        Dual { v, d: 0.0 }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        let r = self.v.sqrt();
+        Dual {
+            v: r,
+            d: 0.5 * self.d / r,
+        }
+    }
+    #[inline(always)]
+    fn atan2(self, x: Self) -> Self {
+        let r2 = self.v * self.v + x.v * x.v;
+        Dual {
+            v: self.v.atan2(x.v),
+            d: (x.v * self.d - self.v * x.d) / r2,
+        }
+    }
+    #[inline(always)]
+    fn scale(self, k: f64) -> Self {
+        Dual {
+            v: self.v * k,
+            d: self.d * k,
+        }
+    }
+}
+
+/// Antiderivatives (I20, I11, I02) at angle theta (given by its sine and cosine) without the
+/// angle-linear part of K1; `k1_atan` is the atan2 part so the caller can difference it.
+#[inline(always)]
+fn antiderivative_parts<T: Real>(
+    eps: T,
+    s: T,
+    beta: T,
+    one_m_e2: T,
+    sin_t: f64,
+    cos_t: f64,
+) -> [T; 4] {
+    let one = T::cst(1.0);
+    let d = one + eps.scale(cos_t);
+    let d2 = d * d;
+    // K1 = (theta - 2 atan2(beta sin, 1 + beta cos)) / s; keep the atan2 term apart.
+    let k1_atan = (beta.scale(sin_t))
+        .atan2(one + beta.scale(cos_t))
+        .scale(-2.0)
+        / s;
+    let i20_rest = -((eps + T::cst(cos_t)).scale(sin_t) / d2);
+    let i11 = T::cst(-0.5 * cos_t * cos_t) / d2;
+    let i02_rest = -(eps.scale(3.0 * sin_t) / d) + one_m_e2.scale(sin_t * cos_t) / d2;
+    [k1_atan, i20_rest, i11, i02_rest]
+}
+
+/// J20, J11, J02 over the half circle (theta1, theta1 + pi). Requires 0 <= eps < 1.
+#[inline(always)]
+pub(crate) fn booker_j<T: Real>(eps: T, theta1: f64) -> [T; 3] {
+    let one = T::cst(1.0);
+    let one_m_e2 = (one - eps) * (one + eps);
+    let s = one_m_e2.sqrt();
+    let beta = eps / (one + s);
+    let (st, ct) = theta1.sin_cos();
+    let lo = antiderivative_parts(eps, s, beta, one_m_e2, st, ct);
+    let hi = antiderivative_parts(eps, s, beta, one_m_e2, -st, -ct);
+    // K1(theta1 + pi) - K1(theta1): the linear part contributes pi / s.
+    let dk1 = T::cst(std::f64::consts::PI) / s + (hi[0] - lo[0]);
+    let j20 = (dk1 + (hi[1] - lo[1])) / one_m_e2.scale(2.0);
+    let j11 = hi[2] - lo[2];
+    let j02 =
+        ((one + (eps * eps).scale(2.0)) * dk1 + (hi[3] - lo[3])) / (one_m_e2 * one_m_e2).scale(2.0);
+    [j20, j11, j02]
+}
+
+/// J integrals and their partial derivatives with respect to eps at fixed theta1.
+#[inline(always)]
+pub(crate) fn booker_j_with_eps_derivative(eps: f64, theta1: f64) -> ([f64; 3], [f64; 3]) {
+    let j = booker_j(Dual { v: eps, d: 1.0 }, theta1);
+    ([j[0].v, j[1].v, j[2].v], [j[0].d, j[1].d, j[2].d])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Composite Gauss-Legendre (5 points) quadrature of the defining integrals.
+    fn quadrature(eps: f64, theta1: f64) -> [f64; 3] {
+        let nodes = [
+            (0.0, 128.0 / 225.0),
+            (-0.5384693101056831, 0.47862867049936647),
+            (0.5384693101056831, 0.47862867049936647),
+            (-0.906179845938664, 0.23692688505618908),
+            (0.906179845938664, 0.23692688505618908),
+        ];
+        let n = 400;
+        let h = std::f64::consts::PI / n as f64;
+        let mut acc = [0.0; 3];
+        for k in 0..n {
+            let mid = theta1 + (k as f64 + 0.5) * h;
+            for &(x, w) in &nodes {
+                let t = mid + 0.5 * h * x;
+                let d = 1.0 + eps * t.cos();
+                let d3 = d * d * d;
+                acc[0] += 0.5 * h * w * t.sin() * t.sin() / d3;
+                acc[1] += 0.5 * h * w * t.sin() * t.cos() / d3;
+                acc[2] += 0.5 * h * w * t.cos() * t.cos() / d3;
+            }
+        }
+        acc
+    }
+
+    #[test]
+    fn closed_forms_match_quadrature() {
+        for &eps in &[0.0, 1e-9, 0.1, 0.5, 0.8, 0.95] {
+            for &t1 in &[-2.0, -0.3, 0.0, 0.7, 1.5707963, 2.9, 4.0, 6.0] {
+                let j: [f64; 3] = booker_j(eps, t1);
+                let q = quadrature(eps, t1);
+                for i in 0..3 {
+                    let scale = q[i].abs().max(1.0);
+                    assert!(
+                        (j[i] - q[i]).abs() < 1e-10 * scale,
+                        "eps {eps} t1 {t1} i {i}: {} vs {}",
+                        j[i],
+                        q[i]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn eps_derivative_matches_central_difference() {
+        for &eps in &[0.05, 0.3, 0.6, 0.9] {
+            for &t1 in &[-1.0, 0.2, 2.0, 3.5] {
+                let (_, dj) = booker_j_with_eps_derivative(eps, t1);
+                let h = 1e-6;
+                let p: [f64; 3] = booker_j(eps + h, t1);
+                let m: [f64; 3] = booker_j(eps - h, t1);
+                for i in 0..3 {
+                    let fd = (p[i] - m[i]) / (2.0 * h);
+                    assert!(
+                        (dj[i] - fd).abs() < 1e-6 * fd.abs().max(1.0),
+                        "{eps} {t1} {i}: {} vs {fd}",
+                        dj[i]
+                    );
+                }
+            }
+        }
+    }
+}
