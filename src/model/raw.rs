@@ -1,0 +1,223 @@
+//! The model file's tables exactly as written (quantities still text with units). Each struct
+//! denies unknown keys; `parse.rs` converts and validates them into the SI `RotorModel`.
+
+use serde::de::{self, Deserializer, Visitor};
+use serde::Deserialize;
+use serde_json::Value;
+use std::fmt;
+
+/// A quantity as written: normally a string with a unit ("0.25 in"); a bare number is kept so the
+/// parser can say that a unit is required (or accept it for a dimensionless value).
+#[derive(Debug, Clone, PartialEq)]
+pub enum QText {
+    Text(String),
+    Number(f64),
+}
+
+impl QText {
+    /// The value as the user wrote it, quoted when it was a string.
+    pub fn shown(&self) -> String {
+        match self {
+            QText::Text(t) => format!("\"{t}\""),
+            QText::Number(x) => format!("{x}"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for QText {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct QVisitor;
+        impl<'de> Visitor<'de> for QVisitor {
+            type Value = QText;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a quantity with its unit as a string, such as \"0.25 in\"")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<QText, E> {
+                Ok(QText::Text(v.to_string()))
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<QText, E> {
+                Ok(QText::Number(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<QText, E> {
+                Ok(QText::Number(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<QText, E> {
+                Ok(QText::Number(v as f64))
+            }
+        }
+        deserializer.deserialize_any(QVisitor)
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHeader {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMaterial {
+    pub youngs_modulus: QText,
+    pub shear_modulus: Option<QText>,
+    pub poisson_ratio: Option<f64>,
+    pub density: QText,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShaft {
+    pub label: Option<String>,
+    pub length: QText,
+    pub outer_diameter: QText,
+    pub inner_diameter: Option<QText>,
+    pub stiffness_diameter: Option<QText>,
+    pub material: String,
+    pub elements: usize,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDisk {
+    pub name: String,
+    pub z: QText,
+    pub mass: QText,
+    pub polar_inertia: Option<QText>,
+    pub transverse_inertia: Option<QText>,
+    pub gyroscopic_factor: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRegion {
+    pub name: String,
+    pub from: QText,
+    pub to: QText,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawProbe {
+    pub name: String,
+    pub z: QText,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFloatingBush {
+    pub name: String,
+    pub z: QText,
+    pub journal_diameter: QText,
+    pub inner_length: QText,
+    pub inner_clearance_radial: Option<QText>,
+    pub inner_clearance_diametral: Option<QText>,
+    pub ring_outer_diameter: QText,
+    pub outer_length: QText,
+    pub outer_clearance_radial: Option<QText>,
+    pub outer_clearance_diametral: Option<QText>,
+    pub ring_mass: QText,
+    pub ring_polar_inertia: QText,
+    pub inner_viscosity: QText,
+    pub outer_viscosity: QText,
+    pub ring_speed: Option<String>,
+    pub ring_speed_ratio: Option<f64>,
+    pub seized: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPlainJournal {
+    pub name: String,
+    pub z: QText,
+    pub diameter: QText,
+    pub length: QText,
+    pub clearance_radial: Option<QText>,
+    pub clearance_diametral: Option<QText>,
+    pub viscosity: QText,
+}
+
+/// The eight linear coefficients, each optional (missing = 0).
+#[derive(Debug, Clone, Default)]
+pub struct RawCoefficients {
+    pub kxx: Option<QText>,
+    pub kxy: Option<QText>,
+    pub kyx: Option<QText>,
+    pub kyy: Option<QText>,
+    pub cxx: Option<QText>,
+    pub cxy: Option<QText>,
+    pub cyx: Option<QText>,
+    pub cyy: Option<QText>,
+}
+
+impl RawCoefficients {
+    pub fn any(&self) -> bool {
+        [
+            &self.kxx, &self.kxy, &self.kyx, &self.kyy, &self.cxx, &self.cxy, &self.cyx, &self.cyy,
+        ]
+        .iter()
+        .any(|c| c.is_some())
+    }
+}
+
+// serde's `flatten` cannot be combined with `deny_unknown_fields`, so the coefficient keys are
+// spelled out in both structs below.
+macro_rules! coefficient_struct {
+    ($(#[$m:meta])* $name:ident { $($extra:ident : $ty:ty),* }) => {
+        $(#[$m])*
+        #[derive(Debug, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name {
+            $(pub $extra: $ty,)*
+            pub kxx: Option<QText>,
+            pub kxy: Option<QText>,
+            pub kyx: Option<QText>,
+            pub kyy: Option<QText>,
+            pub cxx: Option<QText>,
+            pub cxy: Option<QText>,
+            pub cyx: Option<QText>,
+            pub cyy: Option<QText>,
+        }
+
+        impl $name {
+            pub fn coefficients(&self) -> RawCoefficients {
+                RawCoefficients {
+                    kxx: self.kxx.clone(),
+                    kxy: self.kxy.clone(),
+                    kyx: self.kyx.clone(),
+                    kyy: self.kyy.clone(),
+                    cxx: self.cxx.clone(),
+                    cxy: self.cxy.clone(),
+                    cyx: self.cyx.clone(),
+                    cyy: self.cyy.clone(),
+                }
+            }
+        }
+    };
+}
+
+coefficient_struct!(
+    /// Linear bearing: constant coefficients or a `table` of rows (kept as raw values so each row
+    /// is deserialized with its own path).
+    RawLinear { name: String, z: QText, table: Option<Vec<Value>> }
+);
+coefficient_struct!(
+    /// One row of a linear bearing table.
+    RawLinearRow { speed: QText }
+);
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawUnbalance {
+    pub z: QText,
+    pub magnitude: QText,
+    pub phase: Option<QText>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAlford {
+    pub z: QText,
+    pub k: QText,
+}
