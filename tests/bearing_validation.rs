@@ -251,3 +251,261 @@ fn s2_power_loss_equals_mechanical_power_removed() {
         assert!(out.power_loss >= 0.0);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Analytic Jacobian vs central finite differences
+
+fn fd_jacobian(film: &Film, k: &FilmKinematics, opts: &FilmOptions) -> [[f64; 4]; 2] {
+    let hp = 1e-5 * film.clearance;
+    let hv = 1e-5
+        * (k.vx.hypot(k.vy) + film.clearance * (k.omega_inner.abs() + k.omega_outer.abs()))
+            .max(1e-6);
+    let mut j = [[0.0; 4]; 2];
+    for col in 0..4 {
+        let h = if col < 2 { hp } else { hv };
+        let shift = |d: f64| {
+            let mut q = *k;
+            match col {
+                0 => q.x += d,
+                1 => q.y += d,
+                2 => q.vx += d,
+                _ => q.vy += d,
+            }
+            film.response(&q, opts)
+        };
+        let p = shift(h);
+        let m = shift(-h);
+        j[0][col] = (p.fx - m.fx) / (2.0 * h);
+        j[1][col] = (p.fy - m.fy) / (2.0 * h);
+    }
+    j
+}
+
+fn assert_jacobian(film: &Film, k: &FilmKinematics, opts: &FilmOptions, tol: f64) {
+    let an = film.force_jacobian(k, opts);
+    let fd = fd_jacobian(film, k, opts);
+    // Compare each block (position, velocity) relative to its largest entry.
+    for (lo, hi) in [(0, 2), (2, 4)] {
+        let mut big = 0.0f64;
+        for r in 0..2 {
+            for c in lo..hi {
+                big = big.max(fd[r][c].abs());
+            }
+        }
+        for r in 0..2 {
+            for c in lo..hi {
+                assert!(
+                    (an[r][c] - fd[r][c]).abs() <= tol * big + 1e-9,
+                    "J[{r}][{c}] analytic {} vs FD {} at {k:?}",
+                    an[r][c],
+                    fd[r][c]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn analytic_jacobian_matches_central_differences() {
+    let film = s2_film();
+    let opts = FilmOptions::default();
+    for k in invariant_states() {
+        if k.vx == 0.0 && k.vy == 0.0 && k.omega_inner + k.omega_outer == 0.0 {
+            continue; // no pressure at all: F is not differentiable there (half-film flips)
+        }
+        assert_jacobian(&film, &k, &opts, 1e-6);
+    }
+    // Pressure-term and centred states, clamped and in-contact states away from the kinks.
+    let c = film.clearance;
+    for &(x, y, vx, vy, wi, wo) in &[
+        (0.997, 0.01, 0.01, -0.02, 10000.0, 1000.0),
+        (-0.2, 1.01, 0.02, 0.01, 10000.0, 1000.0),
+        (0.7, 0.75, -0.01, 0.0, 3000.0, -1000.0),
+    ] {
+        let k = FilmKinematics {
+            x: x * c,
+            y: y * c,
+            vx,
+            vy,
+            omega_inner: wi,
+            omega_outer: wo,
+        };
+        assert_jacobian(&film, &k, &opts, 1e-6);
+    }
+}
+
+/// validation.md S7: centred short film C = c0 I, K = c0 wbar [[0, 1], [-1, 0]]. At the centre
+/// the force is C1 but not C2 (F_r ~ e^2), so it is compared with the analytic limit instead of FD.
+#[test]
+fn s7_centred_film_jacobian_limit() {
+    let film = s2_film();
+    let opts = FilmOptions::default();
+    let c0 = film.centred_damping();
+    for &(x, y, wi, wo) in &[
+        (0.0, 0.0, 10000.0, 0.0),
+        (3e-15, -1e-15, 10000.0, 2000.0),
+        (0.0, 0.0, -4000.0, 1000.0),
+    ] {
+        let k = FilmKinematics {
+            x,
+            y,
+            vx: 0.0,
+            vy: 0.0,
+            omega_inner: wi,
+            omega_outer: wo,
+        };
+        let j = film.force_jacobian(&k, &opts);
+        let wbar = 0.5 * (wi + wo);
+        let kxy = c0 * wbar;
+        let want = [[0.0, -kxy, -c0, 0.0], [kxy, 0.0, 0.0, -c0]];
+        for r in 0..2 {
+            for col in 0..4 {
+                let s = if col < 2 { kxy.abs() } else { c0 };
+                assert!(
+                    (j[r][col] - want[r][col]).abs() <= 1e-6 * s,
+                    "J[{r}][{col}] = {} want {}",
+                    j[r][col],
+                    want[r][col]
+                );
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Near-contact model
+
+fn at_ratio(film: &Film, ratio: f64, ang: f64, vx: f64, vy: f64) -> FilmKinematics {
+    let e = ratio * film.clearance;
+    FilmKinematics {
+        x: e * ang.cos(),
+        y: e * ang.sin(),
+        vx,
+        vy,
+        omega_inner: 10000.0,
+        omega_outer: 2000.0,
+    }
+}
+
+fn all_finite(r: &turborotor::bearing::FilmResponse) -> bool {
+    [
+        r.fx,
+        r.fy,
+        r.radial_force,
+        r.tangential_force,
+        r.torque_inner,
+        r.torque_outer,
+        r.couette_torque,
+        r.power_loss,
+        r.min_thickness,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+}
+
+#[test]
+fn contact_model_is_finite_continuous_and_repelling() {
+    let film = s2_film();
+    let opts = FilmOptions::default();
+    let em = opts.max_eccentricity_ratio;
+    for &(ang, vx, vy) in &[(-1.2, 0.0, 0.0), (0.4, 0.01, -0.02), (2.8, -0.03, 0.0)] {
+        // Continuity across both switching points.
+        for &limit in &[em, 1.0] {
+            let below = film.response(&at_ratio(&film, limit - 1e-10, ang, vx, vy), &opts);
+            let at = film.response(&at_ratio(&film, limit, ang, vx, vy), &opts);
+            let above = film.response(&at_ratio(&film, limit + 1e-10, ang, vx, vy), &opts);
+            for r in [&below, &at, &above] {
+                assert!(all_finite(r));
+            }
+            let s = at.fx.hypot(at.fy);
+            for r in [&below, &above] {
+                assert!(
+                    (r.fx - at.fx).hypot(r.fy - at.fy) <= 1e-6 * s,
+                    "jump at {limit}: {below:?} {above:?}"
+                );
+                assert!((r.torque_inner - at.torque_inner).abs() <= 1e-6 * at.torque_inner.abs());
+            }
+            assert!(!below.clamped && above.clamped || limit == 1.0);
+            assert!(!below.in_contact && (limit < 1.0 || above.in_contact));
+        }
+        // Deep into contact: finite, repelling, growing with penetration, identity still exact.
+        let mut last = 0.0;
+        for &ratio in &[1.0001, 1.01, 1.1, 2.0, 10.0, 1e4] {
+            let k = at_ratio(&film, ratio, ang, vx, vy);
+            let r = film.response(&k, &opts);
+            assert!(all_finite(&r) && r.in_contact && r.clamped);
+            assert!(r.radial_force < 0.0, "not repelling at {ratio}");
+            assert!(-r.radial_force > last);
+            last = -r.radial_force;
+            assert_eq!(r.min_thickness, 0.0);
+            let e = k.x.hypot(k.y);
+            assert!((r.penetration - (e - film.clearance)).abs() <= 1e-12 * e);
+            let sum = r.torque_inner + r.torque_outer + e * r.tangential_force;
+            assert!(
+                sum.abs()
+                    <= 1e-9
+                        * (r.torque_inner.abs()
+                            + r.torque_outer.abs()
+                            + e * r.tangential_force.abs())
+            );
+            assert!(r.power_loss >= 0.0);
+        }
+    }
+}
+
+#[test]
+fn contact_friction_opposes_slip() {
+    let film = s2_film();
+    let opts = FilmOptions {
+        contact_friction: 0.3,
+        ..FilmOptions::default()
+    };
+    let c = film.clearance;
+    // Journal spinning forward, sleeve fixed, rubbing at the bottom: friction on the journal is -e_t.
+    let k = FilmKinematics {
+        x: 0.0,
+        y: -1.02 * c,
+        vx: 0.0,
+        vy: 0.0,
+        omega_inner: 10000.0,
+        omega_outer: 0.0,
+    };
+    let with = film.response(&k, &opts);
+    let without = film.response(
+        &k,
+        &FilmOptions {
+            contact_friction: 0.0,
+            ..opts
+        },
+    );
+    let normal = opts.contact_stiffness * 0.02 * c;
+    let friction = with.tangential_force - without.tangential_force;
+    let slip = film.radius * 10000.0;
+    let g = slip / slip.hypot(opts.friction_regularisation_speed);
+    assert_rel("rub friction", friction, -0.3 * normal * g, 1e-12);
+    // It brakes the journal spin and drives the sleeve.
+    assert!(with.torque_inner < without.torque_inner);
+    assert!(with.torque_outer > without.torque_outer);
+    assert!(with.power_loss > without.power_loss);
+}
+
+#[test]
+fn film_rejects_bad_parameters_with_a_message() {
+    let err = Film::new(4e-3, 5e-3, -1e-6, 0.01).unwrap_err();
+    let msg = err.to_string();
+    assert!(
+        msg.contains("clearance") && msg.contains("-0.000001"),
+        "{msg}"
+    );
+    assert!(Film::new(f64::NAN, 5e-3, 1e-6, 0.01).is_err());
+    let bad = FilmOptions {
+        max_eccentricity_ratio: 1.0,
+        ..FilmOptions::default()
+    };
+    assert!(bad
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("max_eccentricity_ratio"));
+    assert!(FilmOptions::default().validate().is_ok());
+}

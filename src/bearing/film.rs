@@ -357,4 +357,104 @@ impl Film {
             in_contact,
         }
     }
+
+    /// Analytic Jacobian of (Fx, Fy) on the inner member with respect to the relative state
+    /// (x, y, vx, vy): rows (Fx, Fy), columns (x, y, vx, vy). Linear coefficients follow as
+    /// K = -dF/dq, C = -dF/dq'.
+    ///
+    /// Derived by the chain rule through e, phi, eps_dot, eps omega_e and the J integrals; the
+    /// moving boundary of the pi-film contributes nothing at first order because the pressure
+    /// vanishes there. It includes the eccentricity clamp (d eps_eff / d e = 0 above the limit)
+    /// and the rub contact force. Below eps = 1e-8 (where the 1/e of the polar chain rule would
+    /// cost accuracy) it is evaluated at eps = 1e-8 along the same direction; the error is
+    /// O(1e-8) relative. The force is not differentiable where eps_dot = eps omega_e = 0 (the
+    /// film flips halves); there the derivative of the limit from eps_dot > 0 is returned.
+    pub fn force_jacobian(&self, k: &FilmKinematics, opts: &FilmOptions) -> [[f64; 4]; 2] {
+        let c = self.clearance;
+        let mut kk = *k;
+        let e = k.x.hypot(k.y);
+        if e < JACOBIAN_MIN_EPS * c {
+            let (cx, sx) = if e > 0.0 {
+                (k.x / e, k.y / e)
+            } else {
+                let v = k.vx.hypot(k.vy);
+                if v > 0.0 {
+                    (k.vx / v, k.vy / v)
+                } else {
+                    (1.0, 0.0)
+                }
+            };
+            kk.x = JACOBIAN_MIN_EPS * c * cx;
+            kk.y = JACOBIAN_MIN_EPS * c * sx;
+        }
+        let p = polar(&kk, c, opts.max_eccentricity_ratio);
+        let wbar = 0.5 * (kk.omega_inner + kk.omega_outer);
+        let scale = self.force_scale();
+        let a = p.vr / c;
+        let b = p.eps_eff * wbar - p.vt / c;
+        let theta1 = FRAC_PI_2 - b.atan2(a);
+        let ([j20, j11, j02], [dj20, dj11, dj02]) = booker_j_with_eps_derivative(p.eps_eff, theta1);
+
+        // Film: F_r(eps_eff, a, b), F_t(eps_eff, a, b).
+        let mut fr = -scale * (a * j02 - b * j11);
+        let mut ft = -scale * (a * j11 - b * j20);
+        let fr_eps = -scale * (a * dj02 - b * dj11);
+        let ft_eps = -scale * (a * dj11 - b * dj20);
+        let (fr_a, fr_b) = (-scale * j02, scale * j11);
+        let (ft_a, ft_b) = (-scale * j11, scale * j20);
+        let deps_de = if p.clamped { 0.0 } else { 1.0 / c };
+        // Partials of a and b: e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
+        // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C).
+        let mut fr_e = (fr_eps + fr_b * wbar) * deps_de;
+        let mut ft_e = (ft_eps + ft_b * wbar) * deps_de;
+        let mut fr_phi = (fr_a * p.vt + fr_b * p.vr) / c;
+        let mut ft_phi = (ft_a * p.vt + ft_b * p.vr) / c;
+        let mut fr_vx = (fr_a * p.cos + fr_b * p.sin) / c;
+        let mut ft_vx = (ft_a * p.cos + ft_b * p.sin) / c;
+        let mut fr_vy = (fr_a * p.sin - fr_b * p.cos) / c;
+        let mut ft_vy = (ft_a * p.sin - ft_b * p.cos) / c;
+
+        if p.e > c {
+            let delta = p.e - c;
+            let kc = opts.contact_stiffness;
+            let mu = opts.contact_friction;
+            let vreg = opts.friction_regularisation_speed;
+            let slip = p.vt + kk.omega_inner * self.radius - kk.omega_outer * (self.radius + p.e);
+            let h = slip.hypot(vreg);
+            let g = slip / h;
+            let dg = vreg * vreg / (h * h * h);
+            fr -= kc * delta;
+            ft -= mu * kc * delta * g;
+            fr_e -= kc;
+            // slip partials: e -> -omega_outer, phi -> -vr, vx -> -sin, vy -> cos.
+            let q = -mu * kc * delta * dg;
+            ft_e += -mu * kc * g + q * (-kk.omega_outer);
+            ft_phi += q * (-p.vr);
+            ft_vx += q * (-p.sin);
+            ft_vy += q * p.cos;
+        }
+
+        let (cs, sn) = (p.cos, p.sin);
+        let fx = fr * cs - ft * sn;
+        let fy = fr * sn + ft * cs;
+        let fx_e = fr_e * cs - ft_e * sn;
+        let fy_e = fr_e * sn + ft_e * cs;
+        let fx_phi = fr_phi * cs - ft_phi * sn - fy;
+        let fy_phi = fr_phi * sn + ft_phi * cs + fx;
+        let inv_e = 1.0 / p.e;
+        [
+            [
+                fx_e * cs - fx_phi * sn * inv_e,
+                fx_e * sn + fx_phi * cs * inv_e,
+                fr_vx * cs - ft_vx * sn,
+                fr_vy * cs - ft_vy * sn,
+            ],
+            [
+                fy_e * cs - fy_phi * sn * inv_e,
+                fy_e * sn + fy_phi * cs * inv_e,
+                fr_vx * sn + ft_vx * cs,
+                fr_vy * sn + ft_vy * cs,
+            ],
+        ]
+    }
 }
