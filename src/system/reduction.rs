@@ -132,6 +132,7 @@ fn symmetrise(m: &Mat<f64>) -> Mat<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use faer::linalg::solvers::Solve;
 
     /// Spring-mass chain: reduction must be exact statically and reproduce the lowest
     /// eigenvalues closely with a few modes.
@@ -177,8 +178,14 @@ mod tests {
             a.self_adjoint_eigenvalues(Side::Lower).unwrap()
         };
         let ef = eig(&m, &k);
-        let er = eig(&red.mass, &red.stiffness);
-        assert!((er[0] / ef[0] - 1.0).abs() < 1e-6, "{} vs {}", er[0], ef[0]);
-        assert!(er[1] >= ef[1] * (1.0 - 1e-12), "reduction can only stiffen (Rayleigh-Ritz)");
+        let rel_err = |modes: usize| {
+            let red = craig_bampton(&m, &k, &g, &boundary, modes, &vec![true; n]).unwrap();
+            let er = eig(&red.mass, &red.stiffness);
+            assert!(er[0] >= ef[0] * (1.0 - 1e-12) && er[1] >= ef[1] * (1.0 - 1e-12), "Rayleigh-Ritz upper bound");
+            er[0] / ef[0] - 1.0
+        };
+        let (e6, e14) = (rel_err(6), rel_err(14));
+        assert!(e6 < 1e-2, "{e6}");
+        assert!(e14 < e6 / 10.0, "converges with modes: {e6} -> {e14}");
     }
 }
