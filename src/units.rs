@@ -653,7 +653,15 @@ impl<'a> UnitParser<'a> {
             let Some(c) = self.peek() else { break };
             let divide = match c {
                 '/' => true,
-                '*' | '.' | '·' | '-' => false,
+                '*' | '.' | '·' => false,
+                // hyphen products ("lbf-s/in") only between names, so "s-1" is not s*1
+                '-' if self
+                    .chars
+                    .get(self.pos + 1)
+                    .is_some_and(|&n| is_name_char(n) || n == '(') =>
+                {
+                    false
+                }
                 ')' => break,
                 _ => {
                     return Err(self.syntax(format!(
@@ -853,7 +861,15 @@ impl<'a> UnitParser<'a> {
             let Some(c) = self.peek() else { break };
             let divide = match c {
                 '/' => true,
-                '*' | '.' | '·' | '-' => false,
+                '*' | '.' | '·' => false,
+                // hyphen products ("lbf-s/in") only between names, so "s-1" is not s*1
+                '-' if self
+                    .chars
+                    .get(self.pos + 1)
+                    .is_some_and(|&n| is_name_char(n) || n == '(') =>
+                {
+                    false
+                }
                 _ => return Err(self.syntax(format!("unexpected '{c}' in unit"))),
             };
             self.pos += 1;
@@ -1169,6 +1185,8 @@ mod tests {
         assert!(matches!(err("1 in)", Quantity::Length), Syntax { .. }));
         assert!(matches!(err("1 in in", Quantity::Area), Syntax { .. }));
         assert!(matches!(err("1 in 2", Quantity::Length), Syntax { .. }));
+        assert!(matches!(err("1 s-1", Quantity::Frequency), Syntax { .. }));
+        assert!(matches!(err("1 lbf-", Quantity::Force), Syntax { .. }));
         assert!(matches!(
             err("1e999 in", Quantity::Length),
             NotFinite { .. }

@@ -1126,16 +1126,14 @@ fn format_number(x: f64) -> String {
 /// "0.00635 m" style SI rendering with 6 significant digits.
 fn si_shown(value: f64, q: Quantity) -> String {
     let unit = q.si_unit();
-    let v = format!("{value:.6e}");
-    // Prefer plain notation for moderate magnitudes.
-    let v = if value == 0.0 || (value.abs() >= 1e-3 && value.abs() < 1e6) {
+    // Plain notation for moderate magnitudes, scientific otherwise.
+    let v = if value == 0.0 {
+        "0".to_string()
+    } else if value.abs() >= 1e-3 && value.abs() < 1e6 {
         let digits = 6 - (value.abs().log10().floor() as i32 + 1);
-        format!("{:.*}", digits.clamp(0, 9) as usize, value)
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
+        trim_decimals(format!("{:.*}", digits.clamp(0, 9) as usize, value))
     } else {
-        v
+        format!("{value:.6e}")
     };
     if unit.is_empty() {
         v
@@ -1157,11 +1155,19 @@ fn in_users_unit(z: f64, like: &QText) -> String {
 }
 
 fn trim_number(v: f64) -> String {
-    let s = format!("{v:.6}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
+    let s = trim_decimals(format!("{v:.6}"));
     if s == "-0" {
         "0".to_string()
     } else {
-        s.to_string()
+        s
+    }
+}
+
+/// Drop trailing zeros after a decimal point ("2.100000" -> "2.1", "100" stays).
+fn trim_decimals(s: String) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
     }
 }

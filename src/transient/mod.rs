@@ -6,4 +6,6 @@
 
 mod simulator;
 
-pub use simulator::{BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator};
+pub use simulator::{
+    BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,
+};

@@ -14,14 +14,21 @@ pub struct SimSettings {
 
 impl Default for SimSettings {
     fn default() -> Self {
-        SimSettings { gravity: 9.80665, relative_tolerance: 1e-6 }
+        SimSettings {
+            gravity: 9.80665,
+            relative_tolerance: 1e-6,
+        }
     }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
     /// An argument is out of its allowed range: (what, value, allowed range).
-    InvalidInput { field: String, value: f64, expected: String },
+    InvalidInput {
+        field: String,
+        value: f64,
+        expected: String,
+    },
     /// The model cannot be simulated (missing bearings, etc.).
     Model(String),
     /// The integrator failed (step size underflow, non-finite state, film contact...).
@@ -31,7 +38,11 @@ pub enum SimError {
 impl std::fmt::Display for SimError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SimError::InvalidInput { field, value, expected } => {
+            SimError::InvalidInput {
+                field,
+                value,
+                expected,
+            } => {
                 write!(f, "{field} = {value} is out of range: expected {expected}")
             }
             SimError::Model(m) => write!(f, "model error: {m}"),
@@ -98,13 +109,23 @@ pub struct Simulator {
 
 impl Simulator {
     /// Build the simulator for a model. The initial time is `start_time`.
-    pub fn new(model: &RotorModel, _settings: &SimSettings, start_time: f64) -> Result<Self, SimError> {
+    pub fn new(
+        model: &RotorModel,
+        _settings: &SimSettings,
+        start_time: f64,
+    ) -> Result<Self, SimError> {
         let outputs = SimOutputs {
             probes: vec![ProbeOutput::default(); model.probes.len()],
             bearings: vec![BearingOutput::default(); model.bearings.len()],
             total_friction_power: 0.0,
         };
-        Ok(Simulator { state: SimState { time: start_time, shaft_speed: 0.0, outputs } })
+        Ok(Simulator {
+            state: SimState {
+                time: start_time,
+                shaft_speed: 0.0,
+                outputs,
+            },
+        })
     }
 
     pub fn time(&self) -> f64 {
@@ -150,7 +171,9 @@ impl Simulator {
         if state.outputs.probes.len() != self.state.outputs.probes.len()
             || state.outputs.bearings.len() != self.state.outputs.bearings.len()
         {
-            return Err(SimError::Model("snapshot does not belong to this model".into()));
+            return Err(SimError::Model(
+                "snapshot does not belong to this model".into(),
+            ));
         }
         self.state = state.clone();
         Ok(())
