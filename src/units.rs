@@ -371,7 +371,7 @@ impl fmt::Display for UnitError {
 impl std::error::Error for UnitError {}
 
 /// A short example of a valid text for a quantity, for error messages.
-fn example(q: Quantity) -> &'static str {
+pub fn example(q: Quantity) -> &'static str {
     match q {
         Quantity::Length => "0.25 in",
         Quantity::Area => "2 in^2",

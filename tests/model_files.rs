@@ -482,9 +482,57 @@ fn schema_errors_name_key_and_table() {
     );
     expect_error(
         &edited("elements = 10", "elements = 2.5"),
+        Range,
+        "shaft[1].elements",
+        &["2.5", "whole number"],
+    );
+    expect_error(
+        &edited("elements = 10", "elements = \"10\""),
         Schema,
-        "shaft[1]",
-        &["2.5"],
+        "shaft[1].elements",
+        &["expected a whole number", "found a string \"10\""],
+    );
+    expect_error(
+        &edited("mass = \"0.326 lb\"", "mass = true"),
+        Schema,
+        "disk[compressor_wheel].mass",
+        &[
+            "expected a mass as a string with its unit",
+            "found a boolean true",
+        ],
+    );
+    expect_error(
+        &edited("name = \"compressor_wheel\"", "name = 7"),
+        Schema,
+        "disk[2].name",
+        &["expected a string, found a number 7"],
+    );
+    expect_error(
+        &edited(
+            "ring_speed_ratio = 0.20",
+            "ring_speed_ratio = 0.20\nseized = \"no\"",
+        ),
+        Schema,
+        "bearing[compressor_bearing].seized",
+        &["true or false"],
+    );
+    expect_error(
+        &edited("ring_speed_ratio = 0.20", "ring_speed_ratio = [0.2]"),
+        Schema,
+        "bearing[compressor_bearing].ring_speed_ratio",
+        &["expected a number, found an array"],
+    );
+    let e = parse_model_str(
+        "{\"model\": {\"name\": \"x\"}, \"shaft\": 3}",
+        ModelFormat::Json,
+        "s.json",
+    )
+    .unwrap_err();
+    assert_eq!((e.kind, e.path.as_str()), (Schema, "shaft"), "{e}");
+    assert!(
+        e.message
+            .contains("expected an array of tables ([[shaft]]), found a number"),
+        "{e}"
     );
     expect_error(
         &edited("type = \"floating_bush\"", "type = \"ball\""),

@@ -238,6 +238,14 @@ impl<'a> Builder<'a> {
             QText::Number(x) => *x,
             QText::Text(t) => units::parse_quantity(t, expected)
                 .map_err(|e| self.err(ModelErrorKind::Unit, path, e.to_string()))?,
+            other => {
+                let expected_text = format!(
+                    "{} as a string with its unit, such as \"{}\"",
+                    expected.description(),
+                    units::example(expected)
+                );
+                return Err(self.type_error(path, &expected_text, other));
+            }
         };
         if !value.is_finite() {
             return Err(self.err(ModelErrorKind::Range, path, "value must be finite"));
@@ -272,7 +280,15 @@ impl<'a> Builder<'a> {
     }
 
     /// A dimensionless number inside an open or closed interval.
-    fn number_in(&self, path: &str, x: f64, lo: f64, hi: f64, open: (bool, bool)) -> Result<f64> {
+    fn number_in(
+        &self,
+        path: &str,
+        x: &QText,
+        lo: f64,
+        hi: f64,
+        open: (bool, bool),
+    ) -> Result<f64> {
+        let x = self.number(path, x)?;
         let ok_lo = if open.0 { x > lo } else { x >= lo };
         let ok_hi = if open.1 { x < hi } else { x <= hi };
         if x.is_finite() && ok_lo && ok_hi {
@@ -286,6 +302,60 @@ impl<'a> Builder<'a> {
                 format!(
                     "{} is outside the allowed range {l}{lo}, {hi}{h}",
                     format_number(x)
+                ),
+            ))
+        }
+    }
+
+    fn type_error(&self, path: &str, expected: &str, found: &QText) -> ModelError {
+        self.err(
+            ModelErrorKind::Schema,
+            path,
+            format!(
+                "expected {expected}, found {} {}",
+                found.kind(),
+                found.shown()
+            ),
+        )
+    }
+
+    /// A dimensionless number (a bare number, or a string holding one).
+    fn number(&self, path: &str, v: &QText) -> Result<f64> {
+        match v {
+            QText::Number(x) => Ok(*x),
+            QText::Text(t) => units::parse_quantity(t, Quantity::Dimensionless)
+                .map_err(|e| self.err(ModelErrorKind::Unit, path, e.to_string())),
+            _ => Err(self.type_error(path, "a number", v)),
+        }
+    }
+
+    fn string(&self, path: &str, v: &QText) -> Result<String> {
+        match v {
+            QText::Text(t) => Ok(t.clone()),
+            _ => Err(self.type_error(path, "a string", v)),
+        }
+    }
+
+    fn boolean(&self, path: &str, v: &QText) -> Result<bool> {
+        match v {
+            QText::Bool(b) => Ok(*b),
+            _ => Err(self.type_error(path, "true or false", v)),
+        }
+    }
+
+    /// A whole number of shaft elements.
+    fn elements(&self, path: &str, v: &QText) -> Result<usize> {
+        let QText::Number(x) = v else {
+            return Err(self.type_error(path, "a whole number", v));
+        };
+        if x.fract() == 0.0 && *x >= 1.0 && *x <= MAX_ELEMENTS_PER_SECTION as f64 {
+            Ok(*x as usize)
+        } else {
+            Err(self.err(
+                ModelErrorKind::Range,
+                path,
+                format!(
+                    "{x} elements: must be a whole number from 1 to {MAX_ELEMENTS_PER_SECTION}"
                 ),
             ))
         }
@@ -324,8 +394,11 @@ impl<'a> Builder<'a> {
         let materials = self.materials(top.get("material"))?;
         let shaft = self.shaft(&list(top, "shaft", self)?, &materials)?;
         let mut model = RotorModel {
-            name: header.name,
-            description: header.description,
+            name: self.string("model.name", &header.name)?,
+            description: match &header.description {
+                Some(d) => self.string("model.description", d)?,
+                None => String::new(),
+            },
             shaft,
             disks: vec![],
             bearings: vec![],
@@ -341,7 +414,8 @@ impl<'a> Builder<'a> {
         for (i, v) in list(top, "disk", self)?.iter().enumerate() {
             let path = entry_path("disk", i, v);
             let raw: RawDisk = self.table(v, &path)?;
-            names.check(self, "disk", &raw.name, &path)?;
+            let name = self.string(&format!("{path}.name"), &raw.name)?;
+            names.check(self, "disk", &name, &path)?;
             let z = self.station(&model, &stations, &format!("{path}.z"), &raw.z)?;
             let mass = self.quantity(
                 &format!("{path}.mass"),
@@ -366,7 +440,7 @@ impl<'a> Builder<'a> {
             let gyroscopic_factor = match raw.gyroscopic_factor {
                 Some(g) => self.number_in(
                     &format!("{path}.gyroscopic_factor"),
-                    g,
+                    &g,
                     0.0,
                     1.0,
                     (false, false),
@@ -374,7 +448,7 @@ impl<'a> Builder<'a> {
                 None => 1.0,
             };
             model.disks.push(Disk {
-                name: raw.name,
+                name,
                 z,
                 mass,
                 polar_inertia,
@@ -386,7 +460,8 @@ impl<'a> Builder<'a> {
         for (i, v) in list(top, "region", self)?.iter().enumerate() {
             let path = entry_path("region", i, v);
             let raw: RawRegion = self.table(v, &path)?;
-            names.check(self, "region", &raw.name, &path)?;
+            let name = self.string(&format!("{path}.name"), &raw.name)?;
+            names.check(self, "region", &name, &path)?;
             let tol = (1e-6 * total).max(1e-9);
             let from = self.quantity(
                 &format!("{path}.from"),
@@ -421,7 +496,7 @@ impl<'a> Builder<'a> {
                 ));
             }
             model.regions.push(Region {
-                name: raw.name,
+                name,
                 from: from.max(0.0),
                 to: to.min(total),
             });
@@ -430,9 +505,10 @@ impl<'a> Builder<'a> {
         for (i, v) in list(top, "probe", self)?.iter().enumerate() {
             let path = entry_path("probe", i, v);
             let raw: RawProbe = self.table(v, &path)?;
-            names.check(self, "probe", &raw.name, &path)?;
+            let name = self.string(&format!("{path}.name"), &raw.name)?;
+            names.check(self, "probe", &name, &path)?;
             let z = self.station(&model, &stations, &format!("{path}.z"), &raw.z)?;
-            model.probes.push(Probe { name: raw.name, z });
+            model.probes.push(Probe { name, z });
         }
 
         for (i, v) in list(top, "bearing", self)?.iter().enumerate() {
@@ -509,7 +585,7 @@ impl<'a> Builder<'a> {
                 Quantity::Density,
                 Range::Positive,
             )?;
-            let g = match (&raw.shear_modulus, raw.poisson_ratio) {
+            let g = match (&raw.shear_modulus, &raw.poisson_ratio) {
                 (Some(g), None) => {
                     let gp = format!("{path}.shear_modulus");
                     let g = self.quantity(&gp, g, Quantity::Pressure, Range::Positive)?;
@@ -587,10 +663,12 @@ impl<'a> Builder<'a> {
         for (i, v) in entries.iter().enumerate() {
             let path = format!("shaft[{}]", i + 1);
             let raw: RawShaft = self.table(v, &path)?;
-            let label = raw
-                .label
-                .clone()
-                .unwrap_or_else(|| format!("section_{}", i + 1));
+            let label = match &raw.label {
+                Some(l) => self.string(&format!("{path}.label"), l)?,
+                None => format!("section_{}", i + 1),
+            };
+            let elements = self.elements(&format!("{path}.elements"), &raw.elements)?;
+            let material_name = self.string(&format!("{path}.material"), &raw.material)?;
             if !labels.insert(label.clone()) {
                 return Err(self.err(
                     ModelErrorKind::Duplicate,
@@ -653,17 +731,7 @@ impl<'a> Builder<'a> {
                     ),
                 ));
             }
-            if raw.elements == 0 || raw.elements > MAX_ELEMENTS_PER_SECTION {
-                return Err(self.err(
-                    ModelErrorKind::Range,
-                    &format!("{path}.elements"),
-                    format!(
-                        "{} elements: must be an integer from 1 to {MAX_ELEMENTS_PER_SECTION}",
-                        raw.elements
-                    ),
-                ));
-            }
-            total_elements += raw.elements;
+            total_elements += elements;
             if total_elements > MAX_ELEMENTS_TOTAL {
                 return Err(self.err(
                     ModelErrorKind::Range,
@@ -671,14 +739,14 @@ impl<'a> Builder<'a> {
                     format!("the rotor would have more than {MAX_ELEMENTS_TOTAL} elements"),
                 ));
             }
-            let material = materials.get(&raw.material).cloned().ok_or_else(|| {
+            let material = materials.get(&material_name).cloned().ok_or_else(|| {
                 let known: Vec<&str> = materials.keys().map(String::as_str).collect();
                 self.err(
                     ModelErrorKind::Reference,
                     &format!("{path}.material"),
                     format!(
                         "unknown material \"{}\" (defined materials: {})",
-                        raw.material,
+                        material_name,
                         if known.is_empty() {
                             "none".to_string()
                         } else {
@@ -694,7 +762,7 @@ impl<'a> Builder<'a> {
                 inner_diameter: inner,
                 stiffness_diameter: stiffness.min(outer),
                 material,
-                elements: raw.elements,
+                elements,
             });
         }
         Ok(sections)
@@ -778,6 +846,7 @@ impl<'a> Builder<'a> {
         match kind.as_str() {
             "floating_bush" => {
                 let raw: RawFloatingBush = self.table(&rest, path)?;
+                let name = self.string(&p("name"), &raw.name)?;
                 let z = self.station(model, stations, &p("z"), &raw.z)?;
                 let len =
                     |k: &str, t: &QText| self.quantity(&p(k), t, Quantity::Length, Range::Positive);
@@ -825,7 +894,11 @@ impl<'a> Builder<'a> {
                 };
                 let inner_viscosity = visc("inner_viscosity", &raw.inner_viscosity)?;
                 let outer_viscosity = visc("outer_viscosity", &raw.outer_viscosity)?;
-                let ring_speed = match (raw.ring_speed.as_deref(), raw.ring_speed_ratio) {
+                let mode = match &raw.ring_speed {
+                    Some(t) => Some(self.string(&p("ring_speed"), t)?),
+                    None => None,
+                };
+                let ring_speed = match (mode.as_deref(), &raw.ring_speed_ratio) {
                     (Some("ratio") | None, Some(r)) => RingSpeed::Ratio(self.number_in(
                         &p("ring_speed_ratio"),
                         r,
@@ -864,8 +937,12 @@ impl<'a> Builder<'a> {
                         ))
                     }
                 };
+                let seized = match &raw.seized {
+                    Some(v) => self.boolean(&p("seized"), v)?,
+                    None => false,
+                };
                 Ok(Bearing {
-                    name: raw.name,
+                    name,
                     z,
                     kind: BearingKind::FloatingBush(FloatingBush {
                         journal_diameter,
@@ -879,12 +956,13 @@ impl<'a> Builder<'a> {
                         inner_viscosity,
                         outer_viscosity,
                         ring_speed,
-                        seized: raw.seized.unwrap_or(false),
+                        seized,
                     }),
                 })
             }
             "plain_journal" => {
                 let raw: RawPlainJournal = self.table(&rest, path)?;
+                let name = self.string(&p("name"), &raw.name)?;
                 let z = self.station(model, stations, &p("z"), &raw.z)?;
                 let diameter = self.quantity(
                     &p("diameter"),
@@ -907,7 +985,7 @@ impl<'a> Builder<'a> {
                     Range::Positive,
                 )?;
                 Ok(Bearing {
-                    name: raw.name,
+                    name,
                     z,
                     kind: BearingKind::PlainJournal(PlainJournal {
                         diameter,
@@ -919,6 +997,7 @@ impl<'a> Builder<'a> {
             }
             "linear" => {
                 let raw: RawLinear = self.table(&rest, path)?;
+                let name = self.string(&p("name"), &raw.name)?;
                 let z = self.station(model, stations, &p("z"), &raw.z)?;
                 let constant = raw.coefficients().any();
                 let table = match (&raw.table, constant) {
@@ -929,6 +1008,16 @@ impl<'a> Builder<'a> {
                     )),
                     (None, _) => vec![self.coefficients(path, 0.0, &raw.coefficients())?],
                     (Some(rows), false) => {
+                        let Some(rows) = rows.as_array() else {
+                            return Err(self.err(
+                                ModelErrorKind::Schema,
+                                &p("table"),
+                                format!(
+                                    "expected an array of rows like [{{speed = \"1000 rpm\", kxx = \"1e7 N/m\"}}], found {}",
+                                    value_kind(rows)
+                                ),
+                            ));
+                        };
                         if rows.is_empty() {
                             return Err(self.err(
                                 ModelErrorKind::Schema,
@@ -965,7 +1054,7 @@ impl<'a> Builder<'a> {
                     }
                 };
                 Ok(Bearing {
-                    name: raw.name,
+                    name,
                     z,
                     kind: BearingKind::Linear(LinearBearing { table }),
                 })

@@ -6,12 +6,17 @@ use serde::Deserialize;
 use serde_json::Value;
 use std::fmt;
 
-/// A quantity as written: normally a string with a unit ("0.25 in"); a bare number is kept so the
-/// parser can say that a unit is required (or accept it for a dimensionless value).
+/// A field value as written. Quantities are normally strings with a unit ("0.25 in"); a bare
+/// number is kept so the parser can say that a unit is required (or accept it for a dimensionless
+/// value). Every value kind deserializes, so that type errors are reported by the parser with the
+/// field's path rather than by serde without it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum QText {
     Text(String),
     Number(f64),
+    Bool(bool),
+    /// Any other value kind (array, table, null), by description ("an array").
+    Other(&'static str),
 }
 
 impl QText {
@@ -20,6 +25,18 @@ impl QText {
         match self {
             QText::Text(t) => format!("\"{t}\""),
             QText::Number(x) => format!("{x}"),
+            QText::Bool(b) => format!("{b}"),
+            QText::Other(kind) => kind.to_string(),
+        }
+    }
+
+    /// What kind of value this is, for type errors.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            QText::Text(_) => "a string",
+            QText::Number(_) => "a number",
+            QText::Bool(_) => "a boolean",
+            QText::Other(kind) => kind,
         }
     }
 }
@@ -44,6 +61,26 @@ impl<'de> Deserialize<'de> for QText {
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<QText, E> {
                 Ok(QText::Number(v as f64))
             }
+            fn visit_bool<E: de::Error>(self, v: bool) -> Result<QText, E> {
+                Ok(QText::Bool(v))
+            }
+            fn visit_unit<E: de::Error>(self) -> Result<QText, E> {
+                Ok(QText::Other("nothing (null)"))
+            }
+            fn visit_none<E: de::Error>(self) -> Result<QText, E> {
+                Ok(QText::Other("nothing (null)"))
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<QText, A::Error> {
+                while seq.next_element::<de::IgnoredAny>()?.is_some() {}
+                Ok(QText::Other("an array"))
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<QText, A::Error> {
+                while map
+                    .next_entry::<de::IgnoredAny, de::IgnoredAny>()?
+                    .is_some()
+                {}
+                Ok(QText::Other("a table"))
+            }
         }
         deserializer.deserialize_any(QVisitor)
     }
@@ -52,9 +89,8 @@ impl<'de> Deserialize<'de> for QText {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawHeader {
-    pub name: String,
-    #[serde(default)]
-    pub description: String,
+    pub name: QText,
+    pub description: Option<QText>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -62,37 +98,37 @@ pub struct RawHeader {
 pub struct RawMaterial {
     pub youngs_modulus: QText,
     pub shear_modulus: Option<QText>,
-    pub poisson_ratio: Option<f64>,
+    pub poisson_ratio: Option<QText>,
     pub density: QText,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawShaft {
-    pub label: Option<String>,
+    pub label: Option<QText>,
     pub length: QText,
     pub outer_diameter: QText,
     pub inner_diameter: Option<QText>,
     pub stiffness_diameter: Option<QText>,
-    pub material: String,
-    pub elements: usize,
+    pub material: QText,
+    pub elements: QText,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawDisk {
-    pub name: String,
+    pub name: QText,
     pub z: QText,
     pub mass: QText,
     pub polar_inertia: Option<QText>,
     pub transverse_inertia: Option<QText>,
-    pub gyroscopic_factor: Option<f64>,
+    pub gyroscopic_factor: Option<QText>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawRegion {
-    pub name: String,
+    pub name: QText,
     pub from: QText,
     pub to: QText,
 }
@@ -100,14 +136,14 @@ pub struct RawRegion {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawProbe {
-    pub name: String,
+    pub name: QText,
     pub z: QText,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawFloatingBush {
-    pub name: String,
+    pub name: QText,
     pub z: QText,
     pub journal_diameter: QText,
     pub inner_length: QText,
@@ -121,15 +157,15 @@ pub struct RawFloatingBush {
     pub ring_polar_inertia: QText,
     pub inner_viscosity: QText,
     pub outer_viscosity: QText,
-    pub ring_speed: Option<String>,
-    pub ring_speed_ratio: Option<f64>,
-    pub seized: Option<bool>,
+    pub ring_speed: Option<QText>,
+    pub ring_speed_ratio: Option<QText>,
+    pub seized: Option<QText>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawPlainJournal {
-    pub name: String,
+    pub name: QText,
     pub z: QText,
     pub diameter: QText,
     pub length: QText,
@@ -200,7 +236,7 @@ macro_rules! coefficient_struct {
 coefficient_struct!(
     /// Linear bearing: constant coefficients or a `table` of rows (kept as raw values so each row
     /// is deserialized with its own path).
-    RawLinear { name: String, z: QText, table: Option<Vec<Value>> }
+    RawLinear { name: QText, z: QText, table: Option<Value> }
 );
 coefficient_struct!(
     /// One row of a linear bearing table.
