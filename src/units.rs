@@ -190,7 +190,7 @@ impl Quantity {
                 want.angle = dim.angle;
                 dim.angle <= 1 && dim.angle >= 0 && dim == want
             }
-            // Torque and energy share a dimension; N*m/rad is still a torque-like unit.
+            // Everything else must match exactly, angle included: "deg" is not a ratio.
             _ => dim == want,
         }
     }
@@ -708,7 +708,7 @@ impl<'a> UnitParser<'a> {
             if base.offset.is_some() {
                 return Err(UnitError::OffsetUnitInCompound {
                     text: self.text.trim().to_string(),
-                    unit: self.text.trim().to_string(),
+                    unit: offset_unit_name(self.text),
                 });
             }
             return Ok(Unit {
@@ -1066,6 +1066,10 @@ mod tests {
         );
         assert_close!(q("9.81 m/s^2", Quantity::Acceleration), 9.81);
         assert_close!(q("9.81 m*s^-2", Quantity::Acceleration), 9.81);
+        assert_close!(q("9.81 m*s^(-2)", Quantity::Acceleration), 9.81);
+        assert_close!(q("1 J/(kg*K)*kg*K", Quantity::Energy), 1.0);
+        assert_close!(q("1 kJ", Quantity::Energy), 1e3);
+        assert_close!(q("1 hp", Quantity::Power), 745.6998715822702);
         assert_close!(q("2 ms", Quantity::Time), 2e-3);
     }
 

@@ -606,6 +606,11 @@ fn schema_errors_name_key_and_table() {
     )
     .unwrap_err();
     assert_eq!((e.kind, e.path.as_str()), (Schema, "shaft"), "{e}");
+    // JSON with a repeated key: the last value wins (documented in docs/model-file.md)
+    let json = std::fs::read_to_string(example_path("reference-turbo.json")).unwrap();
+    let twice = json.replacen("\"elements\": 10", "\"elements\": 10, \"elements\": 5", 1);
+    let m = parse_model_str(&twice, ModelFormat::Json, "dup.json").unwrap();
+    assert_eq!(m.shaft[0].elements, 5);
     let e = parse_model_str(
         "{\"model\": {\"name\": \"x\"},",
         ModelFormat::Json,
