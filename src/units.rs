@@ -647,7 +647,12 @@ impl<'a> UnitParser<'a> {
         if depth > MAX_DEPTH {
             return Err(self.syntax("unit expression nested too deeply"));
         }
-        let mut acc = self.term(depth)?;
+        let first = self.term(depth)?;
+        self.chain(first, depth)
+    }
+
+    /// Apply `* term` / `/ term` operations to `acc` until the end or a closing parenthesis.
+    fn chain(&mut self, mut acc: Unit, depth: usize) -> Result<Unit, UnitError> {
         loop {
             self.skip_ws();
             let Some(c) = self.peek() else { break };
@@ -662,7 +667,7 @@ impl<'a> UnitParser<'a> {
                 {
                     false
                 }
-                ')' => break,
+                ')' if depth > 0 => break,
                 _ => {
                     return Err(self.syntax(format!(
                         "unexpected '{c}' in unit; join units with '*' or '/'"
@@ -825,24 +830,15 @@ fn parse_unit(text: &str, unit_text: &str) -> Result<Unit, UnitError> {
         chars: unit_text.chars().collect(),
         pos: 0,
     };
-    // Allow a leading '/' for "10 /s".
+    // A leading '/' ("10 /s") divides the number by what follows.
     p.skip_ws();
     let unit = if p.peek() == Some('/') {
-        p.pos += 1;
-        let rhs = p.term(0)?;
         let one = Unit {
             factor: 1.0,
             dim: Dim::NONE,
             offset: None,
         };
-        let mut acc = combine(one, rhs, true, &p)?;
-        // Continue the product/quotient chain after the first divisor.
-        p.skip_ws();
-        if p.peek().is_some() {
-            let rest = p.expr_continue(acc)?;
-            acc = rest;
-        }
-        acc
+        p.chain(one, 0)?
     } else {
         p.expr(0)?
     };
@@ -851,33 +847,6 @@ fn parse_unit(text: &str, unit_text: &str) -> Result<Unit, UnitError> {
         return Err(p.syntax(format!("unexpected '{c}' in unit")));
     }
     Ok(unit)
-}
-
-impl<'a> UnitParser<'a> {
-    /// Continue an operator chain with an already-parsed left operand.
-    fn expr_continue(&mut self, mut acc: Unit) -> Result<Unit, UnitError> {
-        loop {
-            self.skip_ws();
-            let Some(c) = self.peek() else { break };
-            let divide = match c {
-                '/' => true,
-                '*' | '.' | '·' => false,
-                // hyphen products ("lbf-s/in") only between names, so "s-1" is not s*1
-                '-' if self
-                    .chars
-                    .get(self.pos + 1)
-                    .is_some_and(|&n| is_name_char(n) || n == '(') =>
-                {
-                    false
-                }
-                _ => return Err(self.syntax(format!("unexpected '{c}' in unit"))),
-            };
-            self.pos += 1;
-            let rhs = self.term(0)?;
-            acc = combine(acc, rhs, divide, self)?;
-        }
-        Ok(acc)
-    }
 }
 
 /// Convert a number in a unit with the given dimension into the SI value of `expected`.
