@@ -1083,3 +1083,19 @@ fn random_strings_never_panic_the_unit_parser() {
         }
     }
 }
+
+#[test]
+fn deeply_nested_input_is_rejected_not_overflowing_the_stack() {
+    let n = 100_000;
+    let arrays = format!("a = {}{}", "[".repeat(n), "]".repeat(n));
+    let tables = format!("a = {}1{}", "{b=".repeat(n), "}".repeat(n));
+    for text in [arrays, tables] {
+        let e = parse_model_str(&text, ModelFormat::Toml, "deep.toml").unwrap_err();
+        assert_eq!(e.kind, ModelErrorKind::Syntax, "{e}");
+    }
+    let json = format!("{}{}", "[".repeat(n), "]".repeat(n));
+    let e = parse_model_str(&json, ModelFormat::Json, "deep.json").unwrap_err();
+    assert_eq!(e.kind, ModelErrorKind::Syntax, "{e}");
+    let e = parse_model_str("[1, 2]", ModelFormat::Json, "array.json").unwrap_err();
+    assert_eq!(e.kind, ModelErrorKind::Schema, "{e}");
+}
