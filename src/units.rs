@@ -337,11 +337,14 @@ impl fmt::Display for UnitError {
                 "'{text}' has no unit: {expected} requires a unit, e.g. \"{}\"",
                 example(*expected)
             ),
-            UnitError::UnknownUnit { text, unit } => write!(
-                f,
-                "'{text}': unknown unit '{unit}' (accepted units: {})",
-                unit_names().join(", ")
-            ),
+            UnitError::UnknownUnit { text, unit } => {
+                write!(f, "'{text}': unknown unit '{unit}'")?;
+                let near = similar_units(unit);
+                if !near.is_empty() {
+                    write!(f, " (did you mean {}?)", near.join(" or "))?;
+                }
+                write!(f, "; accepted units: {}", unit_names().join(", "))
+            }
             UnitError::Syntax { text, message } => write!(f, "'{text}': {message}"),
             UnitError::DimensionMismatch {
                 text,
@@ -542,6 +545,27 @@ const UNITS: &[UnitDef] = &[
 
 fn lookup(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|d| d.names.contains(&name))
+}
+
+/// Table names that differ from `name` only by letter case or a plural ending ("inches", "lbs",
+/// "Hz" for "hz"), quoted, for "did you mean" hints.
+fn similar_units(name: &str) -> Vec<String> {
+    let lower = name.to_lowercase();
+    let stems = [
+        lower.clone(),
+        lower.strip_suffix("es").unwrap_or(&lower).to_string(),
+        lower.strip_suffix('s').unwrap_or(&lower).to_string(),
+    ];
+    let mut out: Vec<String> = Vec::new();
+    for n in unit_names() {
+        if n != name && stems.iter().any(|s| *s == n.to_lowercase()) {
+            let quoted = format!("'{n}'");
+            if !out.contains(&quoted) {
+                out.push(quoted);
+            }
+        }
+    }
+    out
 }
 
 /// All accepted unit names, in table order.
@@ -1149,6 +1173,19 @@ mod tests {
             matches!(err("1 furlong", Quantity::Length), UnknownUnit { ref unit, .. } if unit == "furlong")
         );
         assert!(matches!(err("1 Mm", Quantity::Length), UnknownUnit { .. }));
+        let hint = |t: &str| err(t, Quantity::Length).to_string();
+        assert!(
+            hint("1 inches").contains("(did you mean 'inch'?)"),
+            "{}",
+            hint("1 inches")
+        );
+        assert!(hint("1 mils").contains("(did you mean 'mil'?)"));
+        assert!(hint("1 MM").contains("(did you mean 'mm'?)"));
+        let m = parse_quantity("1 mpa", Quantity::Pressure)
+            .unwrap_err()
+            .to_string();
+        assert!(m.contains("did you mean 'MPa' or 'mPa'?"), "{m}");
+        assert!(!hint("1 furlong").contains("did you mean"));
         assert!(matches!(err("1 in^", Quantity::Area), Syntax { .. }));
         assert!(matches!(err("1 in^x", Quantity::Area), Syntax { .. }));
         assert!(matches!(err("1 in^99", Quantity::Area), Syntax { .. }));
