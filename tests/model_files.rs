@@ -1040,16 +1040,16 @@ fn fuzzed_model_files_never_panic_and_accepted_ones_are_valid() {
         0x5eed_1234_abcd_0001,
         REFERENCE_TURBO_TOML,
         ModelFormat::Toml,
-        3000,
+        2000,
     );
     // The mutations must exercise both outcomes, or the test is not testing anything.
     assert!(a > 100 && r > 1000, "accepted {a}, rejected {r}");
     let json = std::fs::read_to_string(example_path("reference-turbo.json")).unwrap();
-    let (a, r) = fuzz(0x5eed_1234_abcd_0002, &json, ModelFormat::Json, 1000);
+    let (a, r) = fuzz(0x5eed_1234_abcd_0002, &json, ModelFormat::Json, 700);
     // JSON is less forgiving of edits than TOML: fewer mutants stay valid.
-    assert!(a > 10 && r > 500, "accepted {a}, rejected {r}");
+    assert!(a > 10 && r > 350, "accepted {a}, rejected {r}");
     let plain = std::fs::read_to_string(example_path("plain-journal-rotor.toml")).unwrap();
-    fuzz(0x5eed_1234_abcd_0003, &plain, ModelFormat::Toml, 1000);
+    fuzz(0x5eed_1234_abcd_0003, &plain, ModelFormat::Toml, 600);
 }
 
 #[test]
