@@ -1037,6 +1037,113 @@ mod tests {
         assert_close!(q("30 Msi", Quantity::Pressure), 30e6 * PSI);
     }
 
+    /// Every name in the unit table against its definition, written out independently.
+    #[test]
+    fn every_table_unit_matches_its_definition() {
+        use Quantity::*;
+        let lbf = 0.45359237 * 9.80665;
+        let inch = 0.0254;
+        let expected: &[(&str, Quantity, f64)] = &[
+            ("m", Length, 1.0),
+            ("km", Length, 1000.0),
+            ("cm", Length, 0.01),
+            ("mm", Length, 0.001),
+            ("um", Length, 1e-6),
+            ("µm", Length, 1e-6),
+            ("μm", Length, 1e-6),
+            ("micron", Length, 1e-6),
+            ("nm", Length, 1e-9),
+            ("in", Length, inch),
+            ("inch", Length, inch),
+            ("ft", Length, 12.0 * inch),
+            ("mil", Length, inch / 1000.0),
+            ("thou", Length, inch / 1000.0),
+            ("kg", Mass, 1.0),
+            ("g", Mass, 1e-3),
+            ("mg", Mass, 1e-6),
+            ("lb", Mass, 0.45359237),
+            ("lbm", Mass, 0.45359237),
+            ("oz", Mass, 0.45359237 / 16.0),
+            ("slug", Mass, lbf / (12.0 * inch)),
+            ("s", Time, 1.0),
+            ("sec", Time, 1.0),
+            ("ms", Time, 1e-3),
+            ("us", Time, 1e-6),
+            ("µs", Time, 1e-6),
+            ("μs", Time, 1e-6),
+            ("min", Time, 60.0),
+            ("h", Time, 3600.0),
+            ("hr", Time, 3600.0),
+            ("N", Force, 1.0),
+            ("mN", Force, 1e-3),
+            ("kN", Force, 1e3),
+            ("MN", Force, 1e6),
+            ("lbf", Force, 4.4482216152605),
+            ("ozf", Force, 4.4482216152605 / 16.0),
+            ("kgf", Force, 9.80665),
+            ("Pa", Pressure, 1.0),
+            ("kPa", Pressure, 1e3),
+            ("MPa", Pressure, 1e6),
+            ("GPa", Pressure, 1e9),
+            ("mPa", Pressure, 1e-3),
+            ("bar", Pressure, 1e5),
+            ("psi", Pressure, lbf / (inch * inch)),
+            ("ksi", Pressure, 1e3 * lbf / (inch * inch)),
+            ("Msi", Pressure, 1e6 * lbf / (inch * inch)),
+            ("J", Energy, 1.0),
+            ("kJ", Energy, 1e3),
+            ("W", Power, 1.0),
+            ("kW", Power, 1e3),
+            ("hp", Power, 550.0 * lbf * 12.0 * inch),
+            ("P", Viscosity, 0.1),
+            ("poise", Viscosity, 0.1),
+            ("cP", Viscosity, 1e-3),
+            ("cp", Viscosity, 1e-3),
+            ("centipoise", Viscosity, 1e-3),
+            ("reyn", Viscosity, lbf / (inch * inch)),
+            ("ureyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("µreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("μreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("microreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("micro-reyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("rad", Angle, 1.0),
+            ("deg", Angle, PI / 180.0),
+            ("°", Angle, PI / 180.0),
+            ("rev", Angle, 2.0 * PI),
+            ("cycle", Angle, 2.0 * PI),
+            ("cyc", Angle, 2.0 * PI),
+            ("turn", Angle, 2.0 * PI),
+            ("rpm", AngularSpeed, 2.0 * PI / 60.0),
+            ("RPM", AngularSpeed, 2.0 * PI / 60.0),
+            ("cpm", AngularSpeed, 2.0 * PI / 60.0),
+            ("CPM", AngularSpeed, 2.0 * PI / 60.0),
+            ("rps", AngularSpeed, 2.0 * PI),
+            ("Hz", AngularSpeed, 2.0 * PI),
+            ("kHz", AngularSpeed, 2000.0 * PI),
+            ("K", Temperature, 1.0),
+            ("degR", Temperature, 5.0 / 9.0),
+            ("°R", Temperature, 5.0 / 9.0),
+            ("degC", Temperature, 274.15),
+            ("°C", Temperature, 274.15),
+            ("degF", Temperature, (1.0 + 459.67) * 5.0 / 9.0),
+            ("°F", Temperature, (1.0 + 459.67) * 5.0 / 9.0),
+        ];
+        let names = unit_names();
+        assert_eq!(
+            names.len(),
+            expected.len(),
+            "every table name is listed here"
+        );
+        for (name, quantity, si) in expected {
+            assert!(names.contains(name), "{name} not in the table");
+            let got = q(&format!("1 {name}"), *quantity);
+            assert!(
+                (got - si).abs() <= 1e-14 * si.abs(),
+                "1 {name} = {got:e}, expected {si:e}"
+            );
+        }
+    }
+
     #[test]
     fn si_units_and_prefixes() {
         assert_close!(q("1 mm", Quantity::Length), 1e-3);
