@@ -33,7 +33,7 @@ pub enum Quantity {
     Mass,
     Time,
     Density,
-    /// Pressure, stress and elastic moduli [Pa].
+    /// Pressure, stress and elastic moduli \[Pa\].
     Pressure,
     Force,
     Torque,
@@ -41,23 +41,23 @@ pub enum Quantity {
     Power,
     Velocity,
     Acceleration,
-    /// Translational stiffness [N/m].
+    /// Translational stiffness \[N/m\].
     Stiffness,
-    /// Translational damping [N s/m].
+    /// Translational damping \[N s/m\].
     Damping,
-    /// Dynamic viscosity [Pa s].
+    /// Dynamic viscosity \[Pa s\].
     Viscosity,
-    /// Moment of inertia [kg m^2].
+    /// Moment of inertia \[kg m^2\].
     Inertia,
-    /// Unbalance, mass times eccentricity [kg m].
+    /// Unbalance, mass times eccentricity \[kg m\].
     Unbalance,
-    /// Rotational speed [rad/s].
+    /// Rotational speed \[rad/s\].
     AngularSpeed,
-    /// Plane angle [rad].
+    /// Plane angle \[rad\].
     Angle,
-    /// Absolute temperature [K].
+    /// Absolute temperature \[K\].
     Temperature,
-    /// Frequency in cycles per second [Hz].
+    /// Frequency in cycles per second \[Hz\].
     Frequency,
     Dimensionless,
 }
