@@ -33,7 +33,7 @@ pub enum Quantity {
     Mass,
     Time,
     Density,
-    /// Pressure, stress and elastic moduli [Pa].
+    /// Pressure, stress and elastic moduli \[Pa\].
     Pressure,
     Force,
     Torque,
@@ -41,23 +41,23 @@ pub enum Quantity {
     Power,
     Velocity,
     Acceleration,
-    /// Translational stiffness [N/m].
+    /// Translational stiffness \[N/m\].
     Stiffness,
-    /// Translational damping [N s/m].
+    /// Translational damping \[N s/m\].
     Damping,
-    /// Dynamic viscosity [Pa s].
+    /// Dynamic viscosity \[Pa s\].
     Viscosity,
-    /// Moment of inertia [kg m^2].
+    /// Moment of inertia \[kg m^2\].
     Inertia,
-    /// Unbalance, mass times eccentricity [kg m].
+    /// Unbalance, mass times eccentricity \[kg m\].
     Unbalance,
-    /// Rotational speed [rad/s].
+    /// Rotational speed \[rad/s\].
     AngularSpeed,
-    /// Plane angle [rad].
+    /// Plane angle \[rad\].
     Angle,
-    /// Absolute temperature [K].
+    /// Absolute temperature \[K\].
     Temperature,
-    /// Frequency in cycles per second [Hz].
+    /// Frequency in cycles per second \[Hz\].
     Frequency,
     Dimensionless,
 }
@@ -190,7 +190,7 @@ impl Quantity {
                 want.angle = dim.angle;
                 dim.angle <= 1 && dim.angle >= 0 && dim == want
             }
-            // Torque and energy share a dimension; N*m/rad is still a torque-like unit.
+            // Everything else must match exactly, angle included: "deg" is not a ratio.
             _ => dim == want,
         }
     }
@@ -337,11 +337,14 @@ impl fmt::Display for UnitError {
                 "'{text}' has no unit: {expected} requires a unit, e.g. \"{}\"",
                 example(*expected)
             ),
-            UnitError::UnknownUnit { text, unit } => write!(
-                f,
-                "'{text}': unknown unit '{unit}' (accepted units: {})",
-                unit_names().join(", ")
-            ),
+            UnitError::UnknownUnit { text, unit } => {
+                write!(f, "'{text}': unknown unit '{unit}'")?;
+                let near = similar_units(unit);
+                if !near.is_empty() {
+                    write!(f, " (did you mean {}?)", near.join(" or "))?;
+                }
+                write!(f, "; accepted units: {}", unit_names().join(", "))
+            }
             UnitError::Syntax { text, message } => write!(f, "'{text}': {message}"),
             UnitError::DimensionMismatch {
                 text,
@@ -371,7 +374,7 @@ impl fmt::Display for UnitError {
 impl std::error::Error for UnitError {}
 
 /// A short example of a valid text for a quantity, for error messages.
-fn example(q: Quantity) -> &'static str {
+pub fn example(q: Quantity) -> &'static str {
     match q {
         Quantity::Length => "0.25 in",
         Quantity::Area => "2 in^2",
@@ -544,6 +547,27 @@ fn lookup(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|d| d.names.contains(&name))
 }
 
+/// Table names that differ from `name` only by letter case or a plural ending ("inches", "lbs",
+/// "Hz" for "hz"), quoted, for "did you mean" hints.
+fn similar_units(name: &str) -> Vec<String> {
+    let lower = name.to_lowercase();
+    let stems = [
+        lower.clone(),
+        lower.strip_suffix("es").unwrap_or(&lower).to_string(),
+        lower.strip_suffix('s').unwrap_or(&lower).to_string(),
+    ];
+    let mut out: Vec<String> = Vec::new();
+    for n in unit_names() {
+        if n != name && stems.iter().any(|s| *s == n.to_lowercase()) {
+            let quoted = format!("'{n}'");
+            if !out.contains(&quoted) {
+                out.push(quoted);
+            }
+        }
+    }
+    out
+}
+
 /// All accepted unit names, in table order.
 pub fn unit_names() -> Vec<&'static str> {
     UNITS.iter().flat_map(|d| d.names.iter().copied()).collect()
@@ -647,14 +671,27 @@ impl<'a> UnitParser<'a> {
         if depth > MAX_DEPTH {
             return Err(self.syntax("unit expression nested too deeply"));
         }
-        let mut acc = self.term(depth)?;
+        let first = self.term(depth)?;
+        self.chain(first, depth)
+    }
+
+    /// Apply `* term` / `/ term` operations to `acc` until the end or a closing parenthesis.
+    fn chain(&mut self, mut acc: Unit, depth: usize) -> Result<Unit, UnitError> {
         loop {
             self.skip_ws();
             let Some(c) = self.peek() else { break };
             let divide = match c {
                 '/' => true,
-                '*' | '.' | '·' | '-' => false,
-                ')' => break,
+                '*' | '.' | '·' => false,
+                // hyphen products ("lbf-s/in") only between names, so "s-1" is not s*1
+                '-' if self
+                    .chars
+                    .get(self.pos + 1)
+                    .is_some_and(|&n| is_name_char(n) || n == '(') =>
+                {
+                    false
+                }
+                ')' if depth > 0 => break,
                 _ => {
                     return Err(self.syntax(format!(
                         "unexpected '{c}' in unit; join units with '*' or '/'"
@@ -700,7 +737,7 @@ impl<'a> UnitParser<'a> {
             if base.offset.is_some() {
                 return Err(UnitError::OffsetUnitInCompound {
                     text: self.text.trim().to_string(),
-                    unit: self.text.trim().to_string(),
+                    unit: offset_unit_name(self.text),
                 });
             }
             return Ok(Unit {
@@ -817,24 +854,15 @@ fn parse_unit(text: &str, unit_text: &str) -> Result<Unit, UnitError> {
         chars: unit_text.chars().collect(),
         pos: 0,
     };
-    // Allow a leading '/' for "10 /s".
+    // A leading '/' ("10 /s") divides the number by what follows.
     p.skip_ws();
     let unit = if p.peek() == Some('/') {
-        p.pos += 1;
-        let rhs = p.term(0)?;
         let one = Unit {
             factor: 1.0,
             dim: Dim::NONE,
             offset: None,
         };
-        let mut acc = combine(one, rhs, true, &p)?;
-        // Continue the product/quotient chain after the first divisor.
-        p.skip_ws();
-        if p.peek().is_some() {
-            let rest = p.expr_continue(acc)?;
-            acc = rest;
-        }
-        acc
+        p.chain(one, 0)?
     } else {
         p.expr(0)?
     };
@@ -843,25 +871,6 @@ fn parse_unit(text: &str, unit_text: &str) -> Result<Unit, UnitError> {
         return Err(p.syntax(format!("unexpected '{c}' in unit")));
     }
     Ok(unit)
-}
-
-impl<'a> UnitParser<'a> {
-    /// Continue an operator chain with an already-parsed left operand.
-    fn expr_continue(&mut self, mut acc: Unit) -> Result<Unit, UnitError> {
-        loop {
-            self.skip_ws();
-            let Some(c) = self.peek() else { break };
-            let divide = match c {
-                '/' => true,
-                '*' | '.' | '·' | '-' => false,
-                _ => return Err(self.syntax(format!("unexpected '{c}' in unit"))),
-            };
-            self.pos += 1;
-            let rhs = self.term(0)?;
-            acc = combine(acc, rhs, divide, self)?;
-        }
-        Ok(acc)
-    }
 }
 
 /// Convert a number in a unit with the given dimension into the SI value of `expected`.
@@ -1028,6 +1037,113 @@ mod tests {
         assert_close!(q("30 Msi", Quantity::Pressure), 30e6 * PSI);
     }
 
+    /// Every name in the unit table against its definition, written out independently.
+    #[test]
+    fn every_table_unit_matches_its_definition() {
+        use Quantity::*;
+        let lbf = 0.45359237 * 9.80665;
+        let inch = 0.0254;
+        let expected: &[(&str, Quantity, f64)] = &[
+            ("m", Length, 1.0),
+            ("km", Length, 1000.0),
+            ("cm", Length, 0.01),
+            ("mm", Length, 0.001),
+            ("um", Length, 1e-6),
+            ("µm", Length, 1e-6),
+            ("μm", Length, 1e-6),
+            ("micron", Length, 1e-6),
+            ("nm", Length, 1e-9),
+            ("in", Length, inch),
+            ("inch", Length, inch),
+            ("ft", Length, 12.0 * inch),
+            ("mil", Length, inch / 1000.0),
+            ("thou", Length, inch / 1000.0),
+            ("kg", Mass, 1.0),
+            ("g", Mass, 1e-3),
+            ("mg", Mass, 1e-6),
+            ("lb", Mass, 0.45359237),
+            ("lbm", Mass, 0.45359237),
+            ("oz", Mass, 0.45359237 / 16.0),
+            ("slug", Mass, lbf / (12.0 * inch)),
+            ("s", Time, 1.0),
+            ("sec", Time, 1.0),
+            ("ms", Time, 1e-3),
+            ("us", Time, 1e-6),
+            ("µs", Time, 1e-6),
+            ("μs", Time, 1e-6),
+            ("min", Time, 60.0),
+            ("h", Time, 3600.0),
+            ("hr", Time, 3600.0),
+            ("N", Force, 1.0),
+            ("mN", Force, 1e-3),
+            ("kN", Force, 1e3),
+            ("MN", Force, 1e6),
+            ("lbf", Force, 4.4482216152605),
+            ("ozf", Force, 4.4482216152605 / 16.0),
+            ("kgf", Force, 9.80665),
+            ("Pa", Pressure, 1.0),
+            ("kPa", Pressure, 1e3),
+            ("MPa", Pressure, 1e6),
+            ("GPa", Pressure, 1e9),
+            ("mPa", Pressure, 1e-3),
+            ("bar", Pressure, 1e5),
+            ("psi", Pressure, lbf / (inch * inch)),
+            ("ksi", Pressure, 1e3 * lbf / (inch * inch)),
+            ("Msi", Pressure, 1e6 * lbf / (inch * inch)),
+            ("J", Energy, 1.0),
+            ("kJ", Energy, 1e3),
+            ("W", Power, 1.0),
+            ("kW", Power, 1e3),
+            ("hp", Power, 550.0 * lbf * 12.0 * inch),
+            ("P", Viscosity, 0.1),
+            ("poise", Viscosity, 0.1),
+            ("cP", Viscosity, 1e-3),
+            ("cp", Viscosity, 1e-3),
+            ("centipoise", Viscosity, 1e-3),
+            ("reyn", Viscosity, lbf / (inch * inch)),
+            ("ureyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("µreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("μreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("microreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("micro-reyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("rad", Angle, 1.0),
+            ("deg", Angle, PI / 180.0),
+            ("°", Angle, PI / 180.0),
+            ("rev", Angle, 2.0 * PI),
+            ("cycle", Angle, 2.0 * PI),
+            ("cyc", Angle, 2.0 * PI),
+            ("turn", Angle, 2.0 * PI),
+            ("rpm", AngularSpeed, 2.0 * PI / 60.0),
+            ("RPM", AngularSpeed, 2.0 * PI / 60.0),
+            ("cpm", AngularSpeed, 2.0 * PI / 60.0),
+            ("CPM", AngularSpeed, 2.0 * PI / 60.0),
+            ("rps", AngularSpeed, 2.0 * PI),
+            ("Hz", AngularSpeed, 2.0 * PI),
+            ("kHz", AngularSpeed, 2000.0 * PI),
+            ("K", Temperature, 1.0),
+            ("degR", Temperature, 5.0 / 9.0),
+            ("°R", Temperature, 5.0 / 9.0),
+            ("degC", Temperature, 274.15),
+            ("°C", Temperature, 274.15),
+            ("degF", Temperature, (1.0 + 459.67) * 5.0 / 9.0),
+            ("°F", Temperature, (1.0 + 459.67) * 5.0 / 9.0),
+        ];
+        let names = unit_names();
+        assert_eq!(
+            names.len(),
+            expected.len(),
+            "every table name is listed here"
+        );
+        for (name, quantity, si) in expected {
+            assert!(names.contains(name), "{name} not in the table");
+            let got = q(&format!("1 {name}"), *quantity);
+            assert!(
+                (got - si).abs() <= 1e-14 * si.abs(),
+                "1 {name} = {got:e}, expected {si:e}"
+            );
+        }
+    }
+
     #[test]
     fn si_units_and_prefixes() {
         assert_close!(q("1 mm", Quantity::Length), 1e-3);
@@ -1050,6 +1166,10 @@ mod tests {
         );
         assert_close!(q("9.81 m/s^2", Quantity::Acceleration), 9.81);
         assert_close!(q("9.81 m*s^-2", Quantity::Acceleration), 9.81);
+        assert_close!(q("9.81 m*s^(-2)", Quantity::Acceleration), 9.81);
+        assert_close!(q("1 J/(kg*K)*kg*K", Quantity::Energy), 1.0);
+        assert_close!(q("1 kJ", Quantity::Energy), 1e3);
+        assert_close!(q("1 hp", Quantity::Power), 745.6998715822702);
         assert_close!(q("2 ms", Quantity::Time), 2e-3);
     }
 
@@ -1160,6 +1280,19 @@ mod tests {
             matches!(err("1 furlong", Quantity::Length), UnknownUnit { ref unit, .. } if unit == "furlong")
         );
         assert!(matches!(err("1 Mm", Quantity::Length), UnknownUnit { .. }));
+        let hint = |t: &str| err(t, Quantity::Length).to_string();
+        assert!(
+            hint("1 inches").contains("(did you mean 'inch'?)"),
+            "{}",
+            hint("1 inches")
+        );
+        assert!(hint("1 mils").contains("(did you mean 'mil'?)"));
+        assert!(hint("1 MM").contains("(did you mean 'mm'?)"));
+        let m = parse_quantity("1 mpa", Quantity::Pressure)
+            .unwrap_err()
+            .to_string();
+        assert!(m.contains("did you mean 'MPa' or 'mPa'?"), "{m}");
+        assert!(!hint("1 furlong").contains("did you mean"));
         assert!(matches!(err("1 in^", Quantity::Area), Syntax { .. }));
         assert!(matches!(err("1 in^x", Quantity::Area), Syntax { .. }));
         assert!(matches!(err("1 in^99", Quantity::Area), Syntax { .. }));
@@ -1169,6 +1302,8 @@ mod tests {
         assert!(matches!(err("1 in)", Quantity::Length), Syntax { .. }));
         assert!(matches!(err("1 in in", Quantity::Area), Syntax { .. }));
         assert!(matches!(err("1 in 2", Quantity::Length), Syntax { .. }));
+        assert!(matches!(err("1 s-1", Quantity::Frequency), Syntax { .. }));
+        assert!(matches!(err("1 lbf-", Quantity::Force), Syntax { .. }));
         assert!(matches!(
             err("1e999 in", Quantity::Length),
             NotFinite { .. }
