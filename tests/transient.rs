@@ -78,6 +78,13 @@ fn gravity_sag_matches_full_order_static_solution() {
             k[(i, i)] += K_BEARING;
         }
     }
+    // Alford cross-coupling turns part of the sag sideways: include it in the reference.
+    for a in &model.alford {
+        let s = rotor.station_at(a.z).unwrap();
+        let (ix, iy) = (rotor.dof(s, Dof::X), rotor.dof(s, Dof::Y));
+        k[(ix, iy)] += a.k;
+        k[(iy, ix)] -= a.k;
+    }
     let mut one_y = Mat::<f64>::zeros(n, 1);
     for s in 0..rotor.n_stations() {
         one_y[(rotor.dof(s, Dof::Y), 0)] = 1.0;
@@ -86,9 +93,9 @@ fn gravity_sag_matches_full_order_static_solution() {
     let q = k.partial_piv_lu().solve(&f);
     for (p, out) in model.probes.iter().zip(&sim.outputs().probes) {
         let s = rotor.station_at(p.z).unwrap();
-        let y_ref = q[(rotor.dof(s, Dof::Y), 0)];
-        assert!((out.y / y_ref - 1.0).abs() < 2e-3, "probe {}: {} vs {}", p.name, out.y, y_ref);
-        assert!(out.x.abs() < 1e-3 * y_ref.abs(), "no horizontal sag at {}", p.name);
+        let (x_ref, y_ref) = (q[(rotor.dof(s, Dof::X), 0)], q[(rotor.dof(s, Dof::Y), 0)]);
+        assert!((out.y / y_ref - 1.0).abs() < 2e-3, "probe {}: y {} vs {}", p.name, out.y, y_ref);
+        assert!((out.x - x_ref).abs() < 2e-3 * y_ref.abs(), "probe {}: x {} vs {}", p.name, out.x, x_ref);
     }
 }
 
