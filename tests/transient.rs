@@ -127,3 +127,82 @@ fn unbalance_orbit_matches_full_order_frequency_response() {
         assert!((amp_sim / amp_ref - 1.0).abs() < 5e-3, "probe {}: {amp_sim} vs {amp_ref}", p.name);
     }
 }
+
+/// Peak-to-peak x of the compressor nut over the second half of a run, plus final outputs.
+fn reference_run(settings: &SimSettings, t_end: f64) -> (f64, turborotor::transient::SimOutputs) {
+    let model = reference_model();
+    let mut sim = Simulator::new(&model, settings, 0.0).unwrap();
+    sim.set_shaft_speed(100_000.0 * std::f64::consts::PI / 30.0).unwrap();
+    let (mut hi, mut lo) = (f64::MIN, f64::MAX);
+    let n = 400;
+    for k in 1..=n {
+        sim.advance_to(t_end * k as f64 / n as f64).unwrap();
+        if k > n / 2 {
+            let x = sim.outputs().probes[0].x;
+            hi = hi.max(x);
+            lo = lo.min(x);
+        }
+    }
+    (hi - lo, sim.outputs().clone())
+}
+
+#[test]
+fn floating_bush_transient_converges_in_tolerance_and_modes() {
+    let t_end = 0.008;
+    let (pp_default, out_default) = reference_run(&SimSettings::default(), t_end);
+    let (pp_tight, out_tight) =
+        reference_run(&SimSettings { modes: Some(24), relative_tolerance: 1e-8, ..SimSettings::default() }, t_end);
+    assert!(pp_default > 1e-6 && pp_default < 1e-3, "plausible orbit size {pp_default}");
+    assert!((pp_default / pp_tight - 1.0).abs() < 0.01, "p-p {pp_default} vs {pp_tight}");
+    let (p0, p1) = (out_default.total_friction_power, out_tight.total_friction_power);
+    assert!(p0 > 0.0 && (p0 / p1 - 1.0).abs() < 0.01, "friction {p0} vs {p1}");
+    for (a, b) in out_default.bearings.iter().zip(&out_tight.bearings) {
+        assert!((a.outer_eccentricity - b.outer_eccentricity).abs() < 0.01, "{a:?} vs {b:?}");
+        assert!(a.inner_eccentricity < 1.0 && a.outer_eccentricity < 1.0, "no contact: {a:?}");
+    }
+}
+
+#[test]
+fn snapshot_restore_continues_bit_for_bit_and_bad_inputs_are_rejected() {
+    let model = reference_model();
+    let settings = SimSettings::default();
+    let mut a = Simulator::new(&model, &settings, 0.0).unwrap();
+    a.set_shaft_speed(9000.0).unwrap();
+    a.advance_to(1e-3).unwrap();
+    let snap = a.state().clone();
+    a.advance_to(2e-3).unwrap();
+    let mut b = Simulator::new(&model, &settings, 0.0).unwrap();
+    b.restore(&snap).unwrap();
+    b.advance_to(2e-3).unwrap();
+    assert_eq!(a.state(), b.state());
+
+    for bad in [f64::NAN, f64::INFINITY, -1.0, 1e6] {
+        let e = a.set_shaft_speed(bad).unwrap_err().to_string();
+        assert!(e.contains("shaft_speed") && e.contains("rad/s"), "{e}");
+    }
+    let t = a.time();
+    for bad in [t - 1e-3, f64::NAN, t + 3.2e7] {
+        let e = a.advance_to(bad).unwrap_err().to_string();
+        assert!(e.contains("t_end"), "{e}");
+    }
+    assert_eq!(a.time(), t, "a rejected call changes nothing");
+    let e = Simulator::new(&model, &SimSettings { relative_tolerance: 0.0, ..settings.clone() }, 0.0).err().unwrap();
+    assert!(e.to_string().contains("relative_tolerance"), "{e}");
+}
+
+#[test]
+fn seized_bush_runs_as_plain_bearing_with_ring_at_shaft_speed() {
+    let mut model = reference_model();
+    if let BearingKind::FloatingBush(fb) = &mut model.bearings[1].kind {
+        fb.seized = true;
+    }
+    let mut sim = Simulator::new(&model, &SimSettings::default(), 0.0).unwrap();
+    let w = 60_000.0 * std::f64::consts::PI / 30.0;
+    sim.set_shaft_speed(w).unwrap();
+    sim.advance_to(3e-3).unwrap();
+    let tb = sim.outputs().bearings[1];
+    assert_eq!(tb.ring_speed_ratio, 1.0);
+    assert_eq!(tb.inner_eccentricity, 0.0);
+    assert!(tb.outer_eccentricity > 0.0 && tb.outer_eccentricity < 1.0, "{tb:?}");
+    assert!((sim.outputs().bearings[0].ring_speed_ratio - 0.2).abs() < 1e-12);
+}
