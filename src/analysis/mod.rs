@@ -1,1 +1,55 @@
-//! Analyses: critical speeds with strain energy, critical speed map, damped eigenvalues, Campbell diagram.
+//! Linear analyses: critical speeds with strain energy, critical speed map, damped eigenvalues,
+//! Campbell diagram.
+
+mod campbell;
+mod critical;
+mod eigen;
+mod energy;
+mod linear;
+
+pub use campbell::{
+    campbell, campbell_with, crossings, Campbell, CampbellMode, CampbellOptions, CampbellPoint,
+    Crossing,
+};
+pub use critical::{
+    critical_speed_map, critical_speeds, CriticalSpeed, CriticalSpeedMapPoint, CriticalSpeeds,
+    PlanarStation,
+};
+pub use eigen::{
+    damped_modes, damped_modes_reduced, generalized_symmetric, state_matrix,
+    undamped_natural_frequencies, DampedMode, DampedModes, EigenOptions, ModalBasis, StationShape,
+    WhirlDirection,
+};
+pub use energy::{energy_split, EnergySplit};
+pub use linear::{
+    interpolate_linear_bearing, isotropic_bearing_system, linear_system_at_speed,
+    BearingCoefficients, DofLabel, EnergyGroup, EnergyTerm, LinearSystem, LinearSystemBuilder,
+};
+
+/// Error of the analysis layer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisError {
+    pub message: String,
+}
+
+impl AnalysisError {
+    pub fn new(message: String) -> Self {
+        AnalysisError { message }
+    }
+}
+
+impl std::fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+impl From<crate::fe::FeError> for AnalysisError {
+    fn from(e: crate::fe::FeError) -> Self {
+        AnalysisError {
+            message: e.to_string(),
+        }
+    }
+}
