@@ -509,3 +509,251 @@ fn film_rejects_bad_parameters_with_a_message() {
         .contains("max_eccentricity_ratio"));
     assert!(FilmOptions::default().validate().is_ok());
 }
+
+// ---------------------------------------------------------------------------------------------
+// S1: short plain bearing static relations and coefficients
+
+use turborotor::bearing::coefficients as coef;
+
+#[rustfmt::skip]
+const S1: [[f64; 10]; 9] = [
+    [0.1, 3.1101, 82.708, 2.531, 9.758, -10.381, 1.328, 19.790, -2.532, 20.487],
+    [0.2, 1.4489, 75.431, 2.485, 4.520, -5.763, 1.498, 9.587, -2.492, 10.980],
+    [0.3, 0.8551, 68.178, 2.413, 2.625, -4.482, 1.795, 6.061, -2.427, 8.153],
+    [0.4, 0.5355, 60.940, 2.319, 1.571, -4.048, 2.249, 4.216, -2.343, 7.022],
+    [0.5, 0.3332, 53.680, 2.210, 0.858, -3.977, 2.923, 3.054, -2.245, 6.615],
+    [0.6, 0.1964, 46.321, 2.092, 0.307, -4.138, 3.951, 2.239, -2.138, 6.651],
+    [0.7, 0.1036, 38.704, 1.970, -0.173, -4.535, 5.659, 1.624, -2.027, 7.099],
+    [0.8, 0.0436, 30.500, 1.848, -0.674, -5.326, 9.042, 1.128, -1.915, 8.177],
+    [0.9, 0.0104, 20.826, 1.729, -1.421, -7.264, 19.096, 0.687, -1.806, 10.998],
+];
+
+/// Compare with a value printed to `decimals` decimals: within half a unit of the last digit.
+fn assert_printed(label: &str, got: f64, printed: f64, decimals: i32) {
+    let half = 0.5 * 10f64.powi(-decimals) * (1.0 + 1e-9);
+    assert!(
+        (got - printed).abs() <= half,
+        "{label}: got {got:.6}, printed {printed}"
+    );
+}
+
+#[test]
+fn s1_table_closed_forms_to_printed_precision() {
+    for row in &S1 {
+        let eps = row[0];
+        let ss = coef::ocvirk_number(eps).unwrap();
+        assert_printed("S_s", ss, row[1], 4);
+        assert_printed(
+            "attitude",
+            coef::attitude_angle(eps).unwrap().to_degrees(),
+            row[2],
+            3,
+        );
+        let bar = coef::short_bearing_coefficients(eps).unwrap();
+        let got = [
+            bar.k[0][0],
+            bar.k[0][1],
+            bar.k[1][0],
+            bar.k[1][1],
+            bar.b[0][0],
+            bar.b[0][1],
+            bar.b[1][1],
+        ];
+        for (i, g) in got.iter().enumerate() {
+            assert_printed(&format!("eps {eps} coefficient {i}"), *g, row[3 + i], 3);
+        }
+        assert_eq!(bar.b[0][1], bar.b[1][0]);
+        // The quartic inverts the Ocvirk number.
+        assert_rel(
+            "eps from S_s",
+            coef::eccentricity_from_ocvirk(ss).unwrap(),
+            eps,
+            1e-12,
+        );
+        // Raimondi-Boyd number at L/D = 1/2 (validation.md S4 Ocvirk column: S = 4 S_s / pi).
+        assert_rel(
+            "S",
+            coef::sommerfeld_number(eps, 0.5).unwrap(),
+            4.0 * ss / PI,
+            1e-14,
+        );
+    }
+    // Lund load frame example at eps = 0.5.
+    let bar = coef::short_bearing_coefficients(0.5).unwrap();
+    let k = coef::to_load_frame(&bar.k);
+    let b = coef::to_load_frame(&bar.b);
+    let want_k = [[2.9233, 3.9766], [-0.8577, 2.2099]];
+    let want_b = [[6.6148, 2.245], [2.245, 3.0539]];
+    for i in 0..2 {
+        for j in 0..2 {
+            assert_printed("K'", k[i][j], want_k[i][j], 4);
+            let dec = if want_b[i][j] == 2.245 { 3 } else { 4 };
+            assert_printed("B'", b[i][j], want_b[i][j], dec);
+        }
+    }
+}
+
+fn s1_nonlinear_check(film: &Film, load: f64, omega_j: f64, omega_b: f64) {
+    let op = coef::static_operating_point(film, load, omega_j, omega_b).unwrap();
+    let kin = FilmKinematics {
+        x: op.x,
+        y: op.y,
+        vx: 0.0,
+        vy: 0.0,
+        omega_inner: omega_j,
+        omega_outer: omega_b,
+    };
+    let opts = FilmOptions::default();
+    let out = film.response(&kin, &opts);
+    // The nonlinear film carries the load at the closed-form position.
+    assert!(out.fx.abs() <= 1e-9 * load, "Fx = {}", out.fx);
+    assert_rel("Fy = W", out.fy, load, 1e-9);
+    // Analytic linearisation equals the closed form; FD of the nonlinear forces to 1e-6.
+    let lin = coef::linearise(film, &kin, &opts);
+    let fd = fd_jacobian(film, &kin, &opts);
+    let kn = op.coefficients.k[0][0]
+        .abs()
+        .max(op.coefficients.k[1][1].abs());
+    let cn = op.coefficients.c[0][0]
+        .abs()
+        .max(op.coefficients.c[1][1].abs());
+    for i in 0..2 {
+        for j in 0..2 {
+            let (k, c) = (op.coefficients.k[i][j], op.coefficients.c[i][j]);
+            assert!(
+                (lin.k[i][j] - k).abs() <= 1e-9 * kn,
+                "K{i}{j} {} vs {k}",
+                lin.k[i][j]
+            );
+            assert!(
+                (lin.c[i][j] - c).abs() <= 1e-9 * cn,
+                "C{i}{j} {} vs {c}",
+                lin.c[i][j]
+            );
+            assert!(
+                (-fd[i][j] - k).abs() <= 1e-6 * kn,
+                "FD K{i}{j} {} vs {k}",
+                -fd[i][j]
+            );
+            assert!(
+                (-fd[i][j + 2] - c).abs() <= 1e-6 * cn,
+                "FD C{i}{j} {} vs {c}",
+                -fd[i][j + 2]
+            );
+        }
+    }
+}
+
+#[test]
+fn s1_friswell_551_worked_case() {
+    let film = Film::new(0.05, 0.03, 0.1e-3, 0.1).unwrap();
+    let omega = 1500.0 * PI / 30.0;
+    let op = coef::static_operating_point(&film, 525.0, omega, 0.0).unwrap();
+    assert_printed("eps", op.eccentricity_ratio, 0.26630, 5);
+    assert_printed("attitude", op.attitude.to_degrees(), 70.620, 3);
+    let ross = [[12.807959e6, 16.393593e6], [-25.060393e6, 8.815302e6]];
+    let damping = [[232.90e3, -81.92e3], [-81.92e3, 294.91e3]];
+    for i in 0..2 {
+        for j in 0..2 {
+            assert_rel("K vs ROSS", op.coefficients.k[i][j], ross[i][j], 1e-6);
+            assert!(
+                (op.coefficients.c[i][j] - damping[i][j]).abs() <= 0.005e3 + 1e-9,
+                "C{i}{j}"
+            );
+        }
+    }
+    s1_nonlinear_check(&film, 525.0, omega, 0.0);
+}
+
+#[test]
+fn s1_nonlinear_forces_reproduce_closed_forms_over_the_table() {
+    let film = s2_film();
+    for row in &S1 {
+        // Choose the load that gives this eps at 10 krpm-ish, fixed and rotating sleeve.
+        for &(wj, wb) in &[(1000.0, 0.0), (800.0, 300.0)] {
+            let ss = coef::ocvirk_number(row[0]).unwrap();
+            let load = 2.0 * film.radius * (wj + wb) * film.viscosity * film.length.powi(3)
+                / (8.0 * ss * film.clearance * film.clearance);
+            s1_nonlinear_check(&film, load, wj, wb);
+            let op = coef::static_operating_point(&film, load, wj, wb).unwrap();
+            assert_rel("eps", op.eccentricity_ratio, row[0], 1e-12);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// S5: Lund threshold of a rigid rotor on plain short bearings
+
+#[test]
+fn s5_lund_threshold_table() {
+    let eps = [0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75];
+    let speed = [
+        2.75815, 2.74128, 2.68141, 2.60579, 2.54457, 2.54173, 2.70098, 3.62782, 9.74413,
+    ];
+    let gamma = [
+        0.50075, 0.50294, 0.51056, 0.51942, 0.52381, 0.51464, 0.47396, 0.34457, 0.12668,
+    ];
+    for i in 0..eps.len() {
+        let bar = coef::short_bearing_coefficients(eps[i]).unwrap();
+        let th = coef::lund_threshold(&bar);
+        // The table is printed to 5 decimals.
+        assert_printed("threshold speed", th.threshold_speed.unwrap(), speed[i], 5);
+        assert_printed("whirl ratio", th.whirl_ratio.unwrap(), gamma[i], 5);
+        // Independent check: at the threshold, s = i gamma Omega is a root of
+        // det(Kbar - (gamma Omega_hat)^2 I + i gamma Bbar) = 0 (rigid rotor, mass W/g per bearing).
+        let g = th.whirl_ratio.unwrap();
+        let w2 = (g * th.threshold_speed.unwrap()).powi(2);
+        let (k, b) = (bar.k, bar.b);
+        let a = [[k[0][0] - w2, k[0][1]], [k[1][0], k[1][1] - w2]];
+        let im = [[g * b[0][0], g * b[0][1]], [g * b[1][0], g * b[1][1]]];
+        let re_det =
+            a[0][0] * a[1][1] - im[0][0] * im[1][1] - (a[0][1] * a[1][0] - im[0][1] * im[1][0]);
+        let im_det =
+            a[0][0] * im[1][1] + im[0][0] * a[1][1] - (a[0][1] * im[1][0] + im[0][1] * a[1][0]);
+        let scale = (k[0][0].abs() + w2 + g * b[0][0]) * (k[1][1].abs() + w2 + g * b[1][1]);
+        assert!(
+            re_det.abs() <= 1e-10 * scale && im_det.abs() <= 1e-10 * scale,
+            "det {re_det} {im_det}"
+        );
+    }
+}
+
+#[test]
+fn s5_stable_above_0756_and_half_frequency_whirl_limit() {
+    let lim = coef::stability_limit_eccentricity().unwrap();
+    assert_printed("stability limit", lim, 0.7560, 4);
+    let above = coef::lund_threshold(&coef::short_bearing_coefficients(lim + 1e-3).unwrap());
+    assert!(above.gamma_squared < 0.0 && above.threshold_speed.is_none());
+    let below = coef::lund_threshold(&coef::short_bearing_coefficients(lim - 1e-3).unwrap());
+    assert!(below.threshold_speed.is_some());
+    // Half-frequency whirl as eps -> 0 (error O(eps)).
+    for &eps in &[1e-3, 1e-4] {
+        let th = coef::lund_threshold(&coef::short_bearing_coefficients(eps).unwrap());
+        assert!(
+            (th.whirl_ratio.unwrap() - 0.5).abs() < 20.0 * eps,
+            "{eps}: {:?}",
+            th.whirl_ratio
+        );
+    }
+}
+
+/// validation.md S7: the dimensional (C1) at eps -> 0 equals the centred film.
+#[test]
+fn s7_closed_forms_tend_to_the_centred_film() {
+    let film = s2_film();
+    let (wj, wb) = (9000.0, 1000.0);
+    let centred = coef::centred_coefficients(&film, wj, wb);
+    let ss = coef::ocvirk_number(1e-6).unwrap();
+    let load = 2.0 * film.radius * (wj + wb) * film.viscosity * film.length.powi(3)
+        / (8.0 * ss * film.clearance.powi(2));
+    let op = coef::static_operating_point(&film, load, wj, wb).unwrap();
+    let k = op.coefficients.k;
+    let c = op.coefficients.c;
+    let kxy = centred.k[0][1];
+    let c0 = centred.c[0][0];
+    assert_rel("K_uv", k[0][1], kxy, 1e-6);
+    assert_rel("K_vu", k[1][0], -kxy, 1e-6);
+    assert_rel("B_uu", c[0][0], c0, 1e-6);
+    assert_rel("B_vv", c[1][1], c0, 1e-6);
+    assert!(k[0][0].abs() < 1e-5 * kxy && k[1][1].abs() < 1e-5 * kxy && c[0][1].abs() < 1e-5 * c0);
+}

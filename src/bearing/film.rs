@@ -32,6 +32,7 @@
 //! and the pressure torque is on, it equals -(F . v_rel + T_inner Omega_in + T_outer Omega_out)
 //! exactly (the penalty spring is conservative and excluded); a test asserts this.
 
+use super::error::{check, FilmError};
 use super::integrals::{booker_j, booker_j_with_eps_derivative};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -39,51 +40,6 @@ use std::f64::consts::{FRAC_PI_2, PI};
 const CENTRED_EPS: f64 = 1e-12;
 /// Below this eccentricity ratio the Jacobian is evaluated at this ratio (see `force_jacobian`).
 const JACOBIAN_MIN_EPS: f64 = 1e-8;
-
-/// Invalid film or option parameter.
-#[derive(Debug, Clone, PartialEq)]
-pub enum FilmError {
-    InvalidParameter {
-        field: &'static str,
-        value: f64,
-        expected: &'static str,
-    },
-}
-
-impl std::fmt::Display for FilmError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            FilmError::InvalidParameter {
-                field,
-                value,
-                expected,
-            } => {
-                write!(
-                    f,
-                    "film parameter {field} = {value} is out of range: expected {expected}"
-                )
-            }
-        }
-    }
-}
-impl std::error::Error for FilmError {}
-
-fn check(
-    field: &'static str,
-    value: f64,
-    ok: bool,
-    expected: &'static str,
-) -> Result<(), FilmError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(FilmError::InvalidParameter {
-            field,
-            value,
-            expected,
-        })
-    }
-}
 
 /// Geometry and lubricant of one film. SI units; the clearance is RADIAL.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,67 @@
+//! The bearing layer's error type.
+
+/// Errors of the bearing layer (films, coefficients, bush elements, equilibria, viscosity).
+#[derive(Debug, Clone, PartialEq)]
+pub enum BearingError {
+    /// A parameter is out of its allowed range.
+    InvalidParameter {
+        field: &'static str,
+        value: f64,
+        expected: &'static str,
+    },
+    /// An iterative solve did not converge.
+    NoConvergence {
+        what: &'static str,
+        iterations: usize,
+        residual: f64,
+    },
+}
+
+/// The film's error (the suggested public name; same type as the layer error).
+pub type FilmError = BearingError;
+
+impl std::fmt::Display for BearingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BearingError::InvalidParameter {
+                field,
+                value,
+                expected,
+            } => {
+                write!(
+                    f,
+                    "bearing parameter {field} = {value} is out of range: expected {expected}"
+                )
+            }
+            BearingError::NoConvergence {
+                what,
+                iterations,
+                residual,
+            } => {
+                write!(
+                    f,
+                    "{what} did not converge in {iterations} iterations (residual {residual:e})"
+                )
+            }
+        }
+    }
+}
+impl std::error::Error for BearingError {}
+
+/// Ok when `ok` holds and `value` is finite, else an `InvalidParameter` naming the field.
+pub(crate) fn check(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<(), BearingError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(BearingError::InvalidParameter {
+            field,
+            value,
+            expected,
+        })
+    }
+}
