@@ -757,3 +757,287 @@ fn s7_closed_forms_tend_to_the_centred_film() {
     assert_rel("B_vv", c[1][1], c0, 1e-6);
     assert!(k[0][0].abs() < 1e-5 * kxy && k[1][1].abs() < 1e-5 * kxy && c[0][1].abs() < 1e-5 * c0);
 }
+
+// ---------------------------------------------------------------------------------------------
+// S6: ring speed ratio, floating-bush element and its static equilibrium
+
+use turborotor::bearing::{BodyState, FloatingBushBearing};
+use turborotor::model::{FloatingBush, RingSpeed};
+
+/// validation.md S6 geometry. The table gives only mu_o/mu_i; the loaded columns were generated
+/// with (mu_i, mu_o) = (0.01, 0.01), (0.006, 0.012), (0.005, 0.015) Pa s. These absolute values
+/// were identified by fitting mu_i to one RSR per ratio; all other loaded values of each row
+/// (RSR at the other loads, eps_i, eps_o, Couette-only column) are then independent checks.
+fn s6_bush(mu_ratio: f64) -> FloatingBush {
+    let mu_i = if mu_ratio == 1.0 {
+        0.01
+    } else if mu_ratio == 2.0 {
+        0.006
+    } else if mu_ratio == 3.0 {
+        0.005
+    } else {
+        0.01
+    };
+    FloatingBush {
+        journal_diameter: 8e-3,
+        inner_length: 5e-3,
+        inner_clearance: 10e-6,
+        ring_outer_diameter: 13e-3,
+        outer_length: 5e-3,
+        outer_clearance: 25e-6,
+        ring_mass: 5e-3,
+        ring_polar_inertia: 1e-7,
+        inner_viscosity: mu_i,
+        outer_viscosity: mu_i * mu_ratio,
+        ring_speed: RingSpeed::TorqueBalance,
+        seized: false,
+    }
+}
+
+#[test]
+fn s6_concentric_rsr_formula_equals_zero_load_torque_balance() {
+    let opts = FilmOptions::default();
+    for &(ratio, want) in &[(1.0, 0.368133), (2.0, 0.225590), (3.0, 0.162622)] {
+        let b = FloatingBushBearing::from_model(&s6_bush(ratio)).unwrap();
+        let rsr = b.concentric_ring_speed_ratio();
+        assert_printed("RSR formula", rsr, want, 6);
+        let wj = 150_000.0 * PI / 30.0;
+        let centred = BodyState::default();
+        let wr = b
+            .balanced_ring_speed(&centred, &centred, wj, &opts)
+            .unwrap();
+        assert_rel("zero-load torque balance", wr / wj, rsr, 1e-12);
+    }
+}
+
+#[test]
+fn s6_loaded_torque_balance() {
+    let wj = 150_000.0 * PI / 30.0;
+    // (mu_o/mu_i, W, RSR, Some((eps_i, eps_o)) printed to 3 decimals)
+    #[rustfmt::skip]
+    let rows: [(f64, f64, f64, Option<(f64, f64)>); 9] = [
+        (1.0, 5.0, 0.36726, Some((0.006, 0.084))), (1.0, 20.0, 0.35750, None), (1.0, 50.0, 0.33360, Some((0.060, 0.496))),
+        (2.0, 5.0, 0.22441, None), (2.0, 20.0, 0.21310, None), (2.0, 50.0, 0.19132, Some((0.110, 0.568))),
+        (3.0, 5.0, 0.16150, None), (3.0, 20.0, 0.15145, None), (3.0, 50.0, 0.13378, Some((0.137, 0.593))),
+    ];
+    let opts = FilmOptions::default();
+    for &(ratio, load, rsr, eps) in &rows {
+        let b = FloatingBushBearing::from_model(&s6_bush(ratio)).unwrap();
+        let eq = b.static_equilibrium(load, 0.0, wj, &opts).unwrap();
+        assert!(
+            (eq.ring_speed_ratio - rsr).abs() <= 1e-5,
+            "mu ratio {ratio}, W {load}: RSR {} vs {rsr}",
+            eq.ring_speed_ratio
+        );
+        if let Some((ei, eo)) = eps {
+            assert_printed("eps_i", eq.inner.unwrap().eccentricity_ratio, ei, 3);
+            assert_printed("eps_o", eq.outer.eccentricity_ratio, eo, 3);
+        }
+        // The nonlinear element is in equilibrium there: journal force = W up, ring force = 0,
+        // ring torque = 0, housing receives W down.
+        let j = BodyState {
+            x: eq.journal[0],
+            y: eq.journal[1],
+            vx: 0.0,
+            vy: 0.0,
+        };
+        let r = BodyState {
+            x: eq.ring[0],
+            y: eq.ring[1],
+            vx: 0.0,
+            vy: 0.0,
+        };
+        let out = b.response(&j, &r, wj, eq.ring_speed, &opts);
+        assert!(
+            out.journal_force[0].abs() < 1e-9 * load
+                && (out.journal_force[1] - load).abs() < 1e-9 * load
+        );
+        assert!(out.ring_force[0].abs() < 1e-9 * load && out.ring_force[1].abs() < 1e-9 * load);
+        assert!((out.housing_force[1] + load).abs() < 1e-9 * load);
+        let tscale = out.inner.couette_torque.abs();
+        assert!(
+            out.ring_torque.abs() < 1e-9 * tscale,
+            "ring torque {}",
+            out.ring_torque
+        );
+        // Friction power = -T_j Omega_j equals the total dissipation at a steady state.
+        assert_rel("power", out.power_loss, -out.journal_torque * wj, 1e-9);
+    }
+    // Couette-only torque column (W = 50 N).
+    let couette_only = FilmOptions {
+        pressure_torque: false,
+        ..FilmOptions::default()
+    };
+    for &(ratio, rsr) in &[(1.0, 0.33669), (2.0, 0.19474), (3.0, 0.13680)] {
+        let b = FloatingBushBearing::from_model(&s6_bush(ratio)).unwrap();
+        let eq = b.static_equilibrium(50.0, 0.0, wj, &couette_only).unwrap();
+        assert!(
+            (eq.ring_speed_ratio - rsr).abs() <= 1e-5,
+            "Couette-only {ratio}: {}",
+            eq.ring_speed_ratio
+        );
+    }
+}
+
+#[test]
+fn s6_nowald_geometry() {
+    let fb = FloatingBush {
+        journal_diameter: 25e-3,
+        inner_length: 20e-3,
+        inner_clearance: 50e-6,
+        ring_outer_diameter: 40e-3,
+        outer_length: 20e-3,
+        outer_clearance: 70e-6,
+        ring_mass: 0.05,
+        ring_polar_inertia: 1e-5,
+        inner_viscosity: 0.01,
+        outer_viscosity: 0.02,
+        ring_speed: RingSpeed::Ratio(0.2),
+        seized: false,
+    };
+    let b = FloatingBushBearing::from_model(&fb).unwrap();
+    assert_printed("Nowald RSR", b.concentric_ring_speed_ratio(), 0.1460, 4);
+    assert_eq!(b.prescribed_ring_speed(1000.0), Some(200.0));
+}
+
+#[test]
+fn floating_bush_element_kinematics_and_jacobian() {
+    let b = FloatingBushBearing::from_model(&s6_bush(2.0)).unwrap();
+    let opts = FilmOptions::default();
+    let j = BodyState {
+        x: 3e-6,
+        y: -9e-6,
+        vx: 0.02,
+        vy: -0.01,
+    };
+    let r = BodyState {
+        x: -2e-6,
+        y: -8e-6,
+        vx: 0.005,
+        vy: 0.01,
+    };
+    let (wj, wr) = (15000.0, 3500.0);
+    let out = b.response(&j, &r, wj, wr, &opts);
+    // Newton's third law through the ring; the films are evaluated on the right relative states.
+    let fi = b.inner.response(
+        &FilmKinematics {
+            x: j.x - r.x,
+            y: j.y - r.y,
+            vx: j.vx - r.vx,
+            vy: j.vy - r.vy,
+            omega_inner: wj,
+            omega_outer: wr,
+        },
+        &opts,
+    );
+    let fo = b.outer.response(
+        &FilmKinematics {
+            x: r.x,
+            y: r.y,
+            vx: r.vx,
+            vy: r.vy,
+            omega_inner: wr,
+            omega_outer: 0.0,
+        },
+        &opts,
+    );
+    assert_eq!(out.journal_force, [fi.fx, fi.fy]);
+    assert_eq!(out.ring_force, [fo.fx - fi.fx, fo.fy - fi.fy]);
+    assert_eq!(out.housing_force, [-fo.fx, -fo.fy]);
+    // (B2): ring torque = inner film torque on its outer member + outer film torque on its inner member.
+    assert_eq!(out.ring_torque, fi.torque_outer + fo.torque_inner);
+    let b2 = b.inner.couette_coefficient() * (wj - wr)
+        / (1.0 - fi.eccentricity_ratio.powi(2)).sqrt()
+        - 0.5 * (fi.eccentricity_ratio * b.inner.clearance) * fi.tangential_force
+        - b.outer.couette_coefficient() * wr / (1.0 - fo.eccentricity_ratio.powi(2)).sqrt()
+        - 0.5 * (fo.eccentricity_ratio * b.outer.clearance) * fo.tangential_force;
+    assert_rel("B2", out.ring_torque, b2, 1e-12);
+    // Assembled Jacobian vs central differences of the element.
+    let jac = b.force_jacobian(&j, &r, wj, wr, &opts);
+    let mut state = [j.x, j.y, j.vx, j.vy, r.x, r.y, r.vx, r.vy];
+    for col in 0..8 {
+        let h = if col % 4 < 2 { 1e-11 } else { 1e-7 };
+        let eval = |s: &[f64; 8]| {
+            let o = b.response(
+                &BodyState {
+                    x: s[0],
+                    y: s[1],
+                    vx: s[2],
+                    vy: s[3],
+                },
+                &BodyState {
+                    x: s[4],
+                    y: s[5],
+                    vx: s[6],
+                    vy: s[7],
+                },
+                wj,
+                wr,
+                &opts,
+            );
+            [
+                o.journal_force[0],
+                o.journal_force[1],
+                o.ring_force[0],
+                o.ring_force[1],
+            ]
+        };
+        state[col] += h;
+        let p = eval(&state);
+        state[col] -= 2.0 * h;
+        let m = eval(&state);
+        state[col] += h;
+        for row in 0..4 {
+            let fd = (p[row] - m[row]) / (2.0 * h);
+            let scale = jac[row]
+                .iter()
+                .enumerate()
+                .filter(|(c, _)| c % 4 / 2 == col % 4 / 2)
+                .map(|(_, v)| v.abs())
+                .fold(0.0, f64::max);
+            assert!(
+                (jac[row][col] - fd).abs() <= 1e-6 * scale,
+                "J[{row}][{col}] {} vs {fd}",
+                jac[row][col]
+            );
+        }
+    }
+}
+
+#[test]
+fn seized_bush_is_a_plain_bearing_with_the_outer_film() {
+    let mut fb = s6_bush(1.0);
+    fb.seized = true;
+    let b = FloatingBushBearing::from_model(&fb).unwrap();
+    assert_eq!(b.seized_extra_mass(), fb.ring_mass);
+    assert!(!b.has_ring_dofs());
+    let plain = turborotor::bearing::PlainBearing::from_model(&turborotor::model::PlainJournal {
+        diameter: fb.ring_outer_diameter,
+        length: fb.outer_length,
+        clearance: fb.outer_clearance,
+        viscosity: fb.outer_viscosity,
+    })
+    .unwrap();
+    let opts = FilmOptions::default();
+    let j = BodyState {
+        x: 4e-6,
+        y: -12e-6,
+        vx: 0.01,
+        vy: 0.0,
+    };
+    let junk = BodyState {
+        x: 1.0,
+        y: 1.0,
+        vx: 1.0,
+        vy: 1.0,
+    };
+    let out = b.response(&j, &junk, 12000.0, 777.0, &opts);
+    let p = plain.response(j.x, j.y, j.vx, j.vy, 12000.0, &opts);
+    assert_eq!(out.journal_force, [p.fx, p.fy]);
+    assert_eq!(out.journal_torque, p.torque_inner);
+    assert_eq!(out.ring_force, [0.0, 0.0]);
+    let eq = b.static_equilibrium(20.0, 0.5, 12000.0, &opts).unwrap();
+    let peq = plain.static_equilibrium(20.5, 12000.0).unwrap();
+    assert_eq!(eq.journal, [peq.x, peq.y]);
+    assert_eq!(eq.ring_speed_ratio, 1.0);
+}

@@ -363,11 +363,11 @@ impl Film {
         // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C).
         let mut fr_e = (fr_eps + fr_b * wbar) * deps_de;
         let mut ft_e = (ft_eps + ft_b * wbar) * deps_de;
-        let mut fr_phi = (fr_a * p.vt + fr_b * p.vr) / c;
+        let fr_phi = (fr_a * p.vt + fr_b * p.vr) / c;
         let mut ft_phi = (ft_a * p.vt + ft_b * p.vr) / c;
-        let mut fr_vx = (fr_a * p.cos + fr_b * p.sin) / c;
+        let fr_vx = (fr_a * p.cos + fr_b * p.sin) / c;
         let mut ft_vx = (ft_a * p.cos + ft_b * p.sin) / c;
-        let mut fr_vy = (fr_a * p.sin - fr_b * p.cos) / c;
+        let fr_vy = (fr_a * p.sin - fr_b * p.cos) / c;
         let mut ft_vy = (ft_a * p.sin - ft_b * p.cos) / c;
 
         if p.e > c {

@@ -3,7 +3,13 @@
 pub mod coefficients;
 mod error;
 pub mod film;
+pub mod floating_bush;
 mod integrals;
+pub mod plain;
 
 pub use error::{BearingError, FilmError};
 pub use film::{Film, FilmKinematics, FilmOptions, FilmResponse};
+pub use floating_bush::{
+    BodyState, BushEquilibrium, BushResponse, FloatingBushBearing, RingSpeedMode,
+};
+pub use plain::PlainBearing;
