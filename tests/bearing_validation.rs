@@ -1041,3 +1041,126 @@ fn seized_bush_is_a_plain_bearing_with_the_outer_film() {
     assert_eq!(eq.journal, [peq.x, peq.y]);
     assert_eq!(eq.ring_speed_ratio, 1.0);
 }
+
+// ---------------------------------------------------------------------------------------------
+// S7: two films in series
+
+use nalgebra::{Complex, Matrix4, Vector4};
+
+fn s7_films() -> (coef::Coefficients, coef::Coefficients) {
+    // Each film linearised about its own static relative position (S6 bush at 50 N).
+    let b = FloatingBushBearing::from_model(&s6_bush(2.0)).unwrap();
+    let wj = 150_000.0 * PI / 30.0;
+    let eq = b
+        .static_equilibrium(50.0, 0.0, wj, &FilmOptions::default())
+        .unwrap();
+    (eq.inner.unwrap().coefficients, eq.outer.coefficients)
+}
+
+#[test]
+fn s7_series_impedance_equals_explicit_ring_dof_model() {
+    let (ci, co) = s7_films();
+    let m_r = 5e-3;
+    for &s in &[
+        Complex::new(0.0, 2000.0),
+        Complex::new(-300.0, 9000.0),
+        Complex::new(0.0, -5000.0),
+        Complex::new(50.0, 0.0),
+    ] {
+        let z = coef::series_impedance(&ci, &co, m_r, s).unwrap();
+        let zi = coef::impedance(&ci, s);
+        let zo = coef::impedance(&co, s);
+        // Explicit model on (journal x, y; ring x, y): [[Z_i, -Z_i], [-Z_i, Z_i + Z_o + m s^2 I]].
+        let mut d = Matrix4::<Complex<f64>>::zeros();
+        for i in 0..2 {
+            for j in 0..2 {
+                d[(i, j)] = zi[i][j];
+                d[(i, j + 2)] = -zi[i][j];
+                d[(i + 2, j)] = -zi[i][j];
+                d[(i + 2, j + 2)] = zi[i][j] + zo[i][j];
+            }
+            d[(i + 2, i + 2)] += s * s * m_r;
+        }
+        let lu = d.lu();
+        for k in 0..2 {
+            // Unit force on the journal, none on the ring: journal displacement x_j, then Z_eff x_j = f.
+            let mut f = Vector4::<Complex<f64>>::zeros();
+            f[k] = Complex::new(1.0, 0.0);
+            let x = lu.solve(&f).unwrap();
+            for i in 0..2 {
+                let back = z[i][0] * x[0] + z[i][1] * x[1];
+                let want = if i == k { 1.0 } else { 0.0 };
+                assert!(
+                    (back - Complex::new(want, 0.0)).norm() < 1e-10,
+                    "s {s}: {back}"
+                );
+            }
+        }
+        // m_r = 0 reduces to Z_i (Z_i + Z_o)^-1 Z_o.
+        let z0 = coef::series_impedance(&ci, &co, 0.0, s).unwrap();
+        let sum = [
+            [zi[0][0] + zo[0][0], zi[0][1] + zo[0][1]],
+            [zi[1][0] + zo[1][0], zi[1][1] + zo[1][1]],
+        ];
+        let det = sum[0][0] * sum[1][1] - sum[0][1] * sum[1][0];
+        let inv = [
+            [sum[1][1] / det, -sum[0][1] / det],
+            [-sum[1][0] / det, sum[0][0] / det],
+        ];
+        let scale = z0[0][0].norm() + z0[1][1].norm() + z0[0][1].norm();
+        for i in 0..2 {
+            for j in 0..2 {
+                let mut want = Complex::new(0.0, 0.0);
+                for a in 0..2 {
+                    for b in 0..2 {
+                        want += zi[i][a] * inv[a][b] * zo[b][j];
+                    }
+                }
+                assert!((z0[i][j] - want).norm() <= 1e-10 * scale);
+            }
+        }
+    }
+}
+
+#[test]
+fn s7_centred_films_in_series_combine_like_springs() {
+    // Centred films: Z_k = c0_k (s I + wbar_k J), J = [[0, 1], [-1, 0]]; these commute, so with
+    // m_r = 0 the series impedance is z_i z_o / (z_i + z_o) in the algebra a I + b J (J^2 = -I).
+    let b = FloatingBushBearing::from_model(&s6_bush(1.0)).unwrap();
+    let (wj, wr) = (15000.0, 5000.0);
+    let ci = coef::centred_coefficients(&b.inner, wj, wr);
+    let co = coef::centred_coefficients(&b.outer, wr, 0.0);
+    type P = (Complex<f64>, Complex<f64>); // a I + b J
+    let mul = |x: P, y: P| -> P { (x.0 * y.0 - x.1 * y.1, x.0 * y.1 + x.1 * y.0) };
+    let inv = |x: P| -> P {
+        let n = x.0 * x.0 + x.1 * x.1;
+        (x.0 / n, -x.1 / n)
+    };
+    for &s in &[Complex::new(0.0, 3000.0), Complex::new(-100.0, 12000.0)] {
+        let zi: P = (s * ci.c[0][0], Complex::new(ci.k[0][1], 0.0));
+        let zo: P = (s * co.c[0][0], Complex::new(co.k[0][1], 0.0));
+        let want = mul(mul(zi, zo), inv((zi.0 + zo.0, zi.1 + zo.1)));
+        let z = coef::series_impedance(&ci, &co, 0.0, s).unwrap();
+        let scale = want.0.norm() + want.1.norm();
+        assert!(
+            (z[0][0] - want.0).norm() <= 1e-10 * scale
+                && (z[1][1] - want.0).norm() <= 1e-10 * scale
+        );
+        assert!(
+            (z[0][1] - want.1).norm() <= 1e-10 * scale
+                && (z[1][0] + want.1).norm() <= 1e-10 * scale
+        );
+    }
+    // The analytic Jacobian of each centred film gives the same coefficients.
+    let lin = coef::linearise(
+        &b.inner,
+        &FilmKinematics {
+            omega_inner: wj,
+            omega_outer: wr,
+            ..Default::default()
+        },
+        &FilmOptions::default(),
+    );
+    assert_rel("centred K_xy", lin.k[0][1], ci.k[0][1], 1e-6);
+    assert_rel("centred C_xx", lin.c[0][0], ci.c[0][0], 1e-9);
+}

@@ -7,6 +7,7 @@
 
 use super::error::{check, BearingError};
 use super::film::{Film, FilmKinematics, FilmOptions};
+use nalgebra::Complex;
 use std::f64::consts::PI;
 
 /// 2x2 matrix, row-major [[xx, xy], [yx, yy]].
@@ -257,4 +258,68 @@ pub fn stability_limit_eccentricity() -> Result<f64, BearingError> {
         }
     }
     Ok(0.5 * (lo + hi))
+}
+
+/// Complex 2x2 matrix, row-major.
+pub type CMat2 = [[Complex<f64>; 2]; 2];
+
+/// Dynamic stiffness Z = K + s C of a film at Laplace variable s.
+pub fn impedance(coeffs: &Coefficients, s: Complex<f64>) -> CMat2 {
+    let mut z = [[Complex::new(0.0, 0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            z[i][j] = Complex::new(coeffs.k[i][j], 0.0) + s * coeffs.c[i][j];
+        }
+    }
+    z
+}
+
+fn cmul(a: &CMat2, b: &CMat2) -> CMat2 {
+    let mut r = [[Complex::new(0.0, 0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j];
+        }
+    }
+    r
+}
+
+fn cinv(a: &CMat2) -> Option<CMat2> {
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    if det.norm() == 0.0 || !det.norm().is_finite() {
+        return None;
+    }
+    Some([
+        [a[1][1] / det, -a[0][1] / det],
+        [-a[1][0] / det, a[0][0] / det],
+    ])
+}
+
+/// Two films in series through a ring of mass m_r (physics.md C.3, (C2)): the force on the journal
+/// is -Z_eff x_j with Z_eff = Z_i - Z_i (Z_i + Z_o + m_r s^2 I)^-1 Z_i. None if the ring block is
+/// singular at this s. For eigen-analysis keep the ring DOFs explicitly instead (Z_eff depends on s).
+pub fn series_impedance(
+    inner: &Coefficients,
+    outer: &Coefficients,
+    ring_mass: f64,
+    s: Complex<f64>,
+) -> Option<CMat2> {
+    let zi = impedance(inner, s);
+    let zo = impedance(outer, s);
+    let ms2 = s * s * ring_mass;
+    let mut ring = [[Complex::new(0.0, 0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            ring[i][j] = zi[i][j] + zo[i][j];
+        }
+        ring[i][i] += ms2;
+    }
+    let corr = cmul(&zi, &cmul(&cinv(&ring)?, &zi));
+    let mut z = zi;
+    for i in 0..2 {
+        for j in 0..2 {
+            z[i][j] -= corr[i][j];
+        }
+    }
+    Some(z)
 }
