@@ -1164,3 +1164,46 @@ fn s7_centred_films_in_series_combine_like_springs() {
     assert_rel("centred K_xy", lin.k[0][1], ci.k[0][1], 1e-6);
     assert_rel("centred C_xx", lin.c[0][0], ci.c[0][0], 1e-9);
 }
+
+// ---------------------------------------------------------------------------------------------
+// S10 Walther fit and the S6 thermal column
+
+use turborotor::bearing::viscosity::{WaltherOil, DEFAULT_DENSITY_EXPANSION};
+
+#[test]
+fn s10_walther_fit_reproduces_inputs_and_constants() {
+    let oil = WaltherOil::fit(40.0, 60.0, 100.0, 10.0, 870.0, DEFAULT_DENSITY_EXPANSION).unwrap();
+    assert_printed("A", oil.a, 8.0737, 4);
+    assert_printed("B", oil.b, 3.1343, 4);
+    assert_rel("nu(40)", oil.kinematic_viscosity_cst(40.0), 60.0, 1e-9);
+    assert_rel("nu(100)", oil.kinematic_viscosity_cst(100.0), 10.0, 1e-9);
+    // Monotonic fall, density law, mu = rho nu.
+    assert!(oil.kinematic_viscosity_cst(120.0) < 10.0 && oil.kinematic_viscosity_cst(20.0) > 60.0);
+    assert_rel("rho(15)", oil.density(15.0), 870.0, 1e-15);
+    assert_rel("rho(115)", oil.density(115.0), 870.0 * (1.0 - 0.065), 1e-15);
+    assert_rel(
+        "mu(100)",
+        oil.dynamic_viscosity(100.0),
+        oil.density(100.0) * 10.0e-6,
+        1e-9,
+    );
+}
+
+#[test]
+fn s6_thermal_column_via_walther() {
+    let oil = WaltherOil::fit(40.0, 60.0, 100.0, 10.0, 870.0, DEFAULT_DENSITY_EXPANSION).unwrap();
+    for &((ti, to), ratio, rsr) in &[
+        ((120.0, 100.0), 1.50, 0.280),
+        ((140.0, 105.0), 1.89, 0.236),
+        ((160.0, 110.0), 2.27, 0.204),
+    ] {
+        let mu_i = oil.dynamic_viscosity(ti);
+        let mu_o = oil.dynamic_viscosity(to);
+        assert_printed("mu_o/mu_i", mu_o / mu_i, ratio, 2);
+        let mut fb = s6_bush(1.0);
+        fb.inner_viscosity = mu_i;
+        fb.outer_viscosity = mu_o;
+        let b = FloatingBushBearing::from_model(&fb).unwrap();
+        assert_printed("thermal RSR", b.concentric_ring_speed_ratio(), rsr, 3);
+    }
+}

@@ -6,6 +6,7 @@ pub mod film;
 pub mod floating_bush;
 mod integrals;
 pub mod plain;
+pub mod viscosity;
 
 pub use error::{BearingError, FilmError};
 pub use film::{Film, FilmKinematics, FilmOptions, FilmResponse};
