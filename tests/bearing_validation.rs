@@ -1207,3 +1207,183 @@ fn s6_thermal_column_via_walther() {
         assert_printed("thermal RSR", b.concentric_ring_speed_ratio(), rsr, 3);
     }
 }
+
+/// Full film Jacobian (forces and torques w.r.t. state and both spins) vs central differences.
+#[test]
+fn full_film_jacobian_matches_central_differences() {
+    let film = s2_film();
+    let c = film.clearance;
+    let mut states = invariant_states();
+    states.retain(|k| !(k.vx == 0.0 && k.vy == 0.0 && k.omega_inner + k.omega_outer == 0.0));
+    for &(x, y, vx, vy, wi, wo) in &[
+        (0.997, 0.01, 0.01, -0.02, 10000.0, 1000.0),
+        (-0.2, 1.01, 0.02, 0.01, 10000.0, 1000.0),
+    ] {
+        states.push(FilmKinematics {
+            x: x * c,
+            y: y * c,
+            vx,
+            vy,
+            omega_inner: wi,
+            omega_outer: wo,
+        });
+    }
+    for opts in [
+        FilmOptions::default(),
+        FilmOptions {
+            pressure_torque: false,
+            contact_friction: 0.3,
+            ..FilmOptions::default()
+        },
+    ] {
+        for k in &states {
+            let an = film.full_jacobian(k, &opts);
+            let vs = k.vx.hypot(k.vy) + c * (k.omega_inner.abs() + k.omega_outer.abs());
+            let ws = k.omega_inner.abs() + k.omega_outer.abs() + 100.0;
+            let steps = [
+                1e-5 * c,
+                1e-5 * c,
+                1e-5 * vs,
+                1e-5 * vs,
+                1e-6 * ws,
+                1e-6 * ws,
+            ];
+            let mut fd = [[0.0; 6]; 4];
+            for col in 0..6 {
+                let eval = |d: f64| {
+                    let mut q = *k;
+                    match col {
+                        0 => q.x += d,
+                        1 => q.y += d,
+                        2 => q.vx += d,
+                        3 => q.vy += d,
+                        4 => q.omega_inner += d,
+                        _ => q.omega_outer += d,
+                    }
+                    let r = film.response(&q, &opts);
+                    [r.fx, r.fy, r.torque_inner, r.torque_outer]
+                };
+                let (p, m) = (eval(steps[col]), eval(-steps[col]));
+                for row in 0..4 {
+                    fd[row][col] = (p[row] - m[row]) / (2.0 * steps[col]);
+                }
+            }
+            for row in 0..4 {
+                for col in 0..6 {
+                    // Scale: the largest |entry * step size| of the row, per unit of that step.
+                    let big = (0..6)
+                        .map(|cc| (fd[row][cc] * steps[cc]).abs())
+                        .fold(0.0, f64::max)
+                        / steps[col];
+                    assert!(
+                        (an[row][col] - fd[row][col]).abs() <= 1e-6 * big + 1e-12,
+                        "J[{row}][{col}] analytic {} vs FD {} at {k:?}",
+                        an[row][col],
+                        fd[row][col]
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn floating_bush_full_jacobian_matches_central_differences() {
+    let b = FloatingBushBearing::from_model(&s6_bush(2.0)).unwrap();
+    let opts = FilmOptions::default();
+    let (wj, wr0) = (15000.0, 3500.0);
+    let mut state = [3e-6, -9e-6, 0.02, -0.01, -2e-6, -8e-6, 0.005, 0.01, wr0];
+    let jac = b.full_jacobian(
+        &BodyState {
+            x: state[0],
+            y: state[1],
+            vx: state[2],
+            vy: state[3],
+        },
+        &BodyState {
+            x: state[4],
+            y: state[5],
+            vx: state[6],
+            vy: state[7],
+        },
+        wj,
+        wr0,
+        &opts,
+    );
+    let eval = |s: &[f64; 9]| {
+        let o = b.response(
+            &BodyState {
+                x: s[0],
+                y: s[1],
+                vx: s[2],
+                vy: s[3],
+            },
+            &BodyState {
+                x: s[4],
+                y: s[5],
+                vx: s[6],
+                vy: s[7],
+            },
+            wj,
+            s[8],
+            &opts,
+        );
+        [
+            o.journal_force[0],
+            o.journal_force[1],
+            o.ring_force[0],
+            o.ring_force[1],
+            o.ring_torque,
+            o.journal_torque,
+        ]
+    };
+    let steps = [1e-11, 1e-11, 1e-7, 1e-7, 1e-11, 1e-11, 1e-7, 1e-7, 1e-2];
+    let mut fd = [[0.0; 9]; 6];
+    for col in 0..9 {
+        state[col] += steps[col];
+        let p = eval(&state);
+        state[col] -= 2.0 * steps[col];
+        let m = eval(&state);
+        state[col] += steps[col];
+        for row in 0..6 {
+            fd[row][col] = (p[row] - m[row]) / (2.0 * steps[col]);
+        }
+    }
+    for row in 0..6 {
+        let big = |col: usize| {
+            (0..9)
+                .map(|cc| (fd[row][cc] * steps[cc]).abs())
+                .fold(0.0, f64::max)
+                / steps[col]
+        };
+        for col in 0..9 {
+            assert!(
+                (jac[row][col] - fd[row][col]).abs() <= 1e-6 * big(col),
+                "J[{row}][{col}] {} vs {}",
+                jac[row][col],
+                fd[row][col]
+            );
+        }
+    }
+    // Force block agrees with force_jacobian.
+    let fj = b.force_jacobian(
+        &BodyState {
+            x: state[0],
+            y: state[1],
+            vx: state[2],
+            vy: state[3],
+        },
+        &BodyState {
+            x: state[4],
+            y: state[5],
+            vx: state[6],
+            vy: state[7],
+        },
+        wj,
+        wr0,
+        &opts,
+    );
+    for row in 0..4 {
+        assert_eq!(&fj[row][..], &jac[row][..8]);
+    }
+}

@@ -316,17 +316,30 @@ impl Film {
 
     /// Analytic Jacobian of (Fx, Fy) on the inner member with respect to the relative state
     /// (x, y, vx, vy): rows (Fx, Fy), columns (x, y, vx, vy). Linear coefficients follow as
-    /// K = -dF/dq, C = -dF/dq'.
-    ///
-    /// Derived by the chain rule through e, phi, eps_dot, eps omega_e and the J integrals; the
-    /// moving boundary of the pi-film contributes nothing at first order because the pressure
-    /// vanishes there. It includes the eccentricity clamp (d eps_eff / d e = 0 above the limit)
-    /// and the rub contact force. Below eps = 1e-8 (where the 1/e of the polar chain rule would
-    /// cost accuracy) it is evaluated at eps = 1e-8 along the same direction; the error is
-    /// O(1e-8) relative. The force is not differentiable where eps_dot = eps omega_e = 0 (the
-    /// film flips halves); there the derivative of the limit from eps_dot > 0 is returned.
+    /// K = -dF/dq, C = -dF/dq'. See `full_jacobian` for the derivation and its limits.
+    #[inline]
     pub fn force_jacobian(&self, k: &FilmKinematics, opts: &FilmOptions) -> [[f64; 4]; 2] {
+        let j = self.full_jacobian(k, opts);
+        [
+            [j[0][0], j[0][1], j[0][2], j[0][3]],
+            [j[1][0], j[1][1], j[1][2], j[1][3]],
+        ]
+    }
+
+    /// Analytic Jacobian of (Fx, Fy, torque_inner, torque_outer) with respect to
+    /// (x, y, vx, vy, omega_inner, omega_outer): `J[row][col]`.
+    ///
+    /// Derived by the chain rule through e, phi, eps_dot, eps omega_e and the J integrals (their
+    /// eps-derivative at fixed theta1 is exact, by dual numbers through (A6)); the moving boundary
+    /// of the pi-film contributes nothing at first order because the pressure vanishes there. It
+    /// includes the eccentricity clamp (d eps_eff / d e = 0 above the limit) and the rub contact.
+    /// Below eps = 1e-8 (where the 1/e of the polar chain rule would cost accuracy) it is
+    /// evaluated at eps = 1e-8 along the same direction; the error is O(1e-8) relative. The force
+    /// is not differentiable where eps_dot = eps omega_e = 0 (the film flips halves); there the
+    /// derivative of the limit from eps_dot > 0 is returned.
+    pub fn full_jacobian(&self, k: &FilmKinematics, opts: &FilmOptions) -> [[f64; 6]; 4] {
         let c = self.clearance;
+        let r = self.radius;
         let mut kk = *k;
         let e = k.x.hypot(k.y);
         if e < JACOBIAN_MIN_EPS * c {
@@ -351,66 +364,108 @@ impl Film {
         let theta1 = FRAC_PI_2 - b.atan2(a);
         let ([j20, j11, j02], [dj20, dj11, dj02]) = booker_j_with_eps_derivative(p.eps_eff, theta1);
 
-        // Film: F_r(eps_eff, a, b), F_t(eps_eff, a, b).
-        let mut fr = -scale * (a * j02 - b * j11);
-        let mut ft = -scale * (a * j11 - b * j20);
+        // Film: F_r(eps_eff, a, b), F_t(eps_eff, a, b). Polar partials are stored as
+        // [e, phi, vx, vy, omega_inner, omega_outer].
+        let fr_film = -scale * (a * j02 - b * j11);
+        let ft_film = -scale * (a * j11 - b * j20);
         let fr_eps = -scale * (a * dj02 - b * dj11);
         let ft_eps = -scale * (a * dj11 - b * dj20);
         let (fr_a, fr_b) = (-scale * j02, scale * j11);
         let (ft_a, ft_b) = (-scale * j11, scale * j20);
         let deps_de = if p.clamped { 0.0 } else { 1.0 / c };
-        // Partials of a and b: e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
-        // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C).
-        let mut fr_e = (fr_eps + fr_b * wbar) * deps_de;
-        let mut ft_e = (ft_eps + ft_b * wbar) * deps_de;
-        let fr_phi = (fr_a * p.vt + fr_b * p.vr) / c;
-        let mut ft_phi = (ft_a * p.vt + ft_b * p.vr) / c;
-        let fr_vx = (fr_a * p.cos + fr_b * p.sin) / c;
-        let mut ft_vx = (ft_a * p.cos + ft_b * p.sin) / c;
-        let fr_vy = (fr_a * p.sin - fr_b * p.cos) / c;
-        let mut ft_vy = (ft_a * p.sin - ft_b * p.cos) / c;
+        // Partials of (a, b): e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
+        // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C); each spin -> (0, eps_eff/2).
+        let partials = |f_eps: f64, f_a: f64, f_b: f64| -> [f64; 6] {
+            [
+                (f_eps + f_b * wbar) * deps_de,
+                (f_a * p.vt + f_b * p.vr) / c,
+                (f_a * p.cos + f_b * p.sin) / c,
+                (f_a * p.sin - f_b * p.cos) / c,
+                0.5 * f_b * p.eps_eff,
+                0.5 * f_b * p.eps_eff,
+            ]
+        };
+        let mut fr_d = partials(fr_eps, fr_a, fr_b);
+        let ft_film_d = partials(ft_eps, ft_a, ft_b);
+        let mut ft_d = ft_film_d;
+        let mut fr = fr_film;
+        let mut ft = ft_film;
 
+        // Contact friction and its partials.
+        let mut fric = 0.0;
+        let mut fric_d = [0.0; 6];
         if p.e > c {
             let delta = p.e - c;
             let kc = opts.contact_stiffness;
             let mu = opts.contact_friction;
             let vreg = opts.friction_regularisation_speed;
-            let slip = p.vt + kk.omega_inner * self.radius - kk.omega_outer * (self.radius + p.e);
+            let slip = p.vt + kk.omega_inner * r - kk.omega_outer * (r + p.e);
             let h = slip.hypot(vreg);
             let g = slip / h;
             let dg = vreg * vreg / (h * h * h);
-            fr -= kc * delta;
-            ft -= mu * kc * delta * g;
-            fr_e -= kc;
-            // slip partials: e -> -omega_outer, phi -> -vr, vx -> -sin, vy -> cos.
+            fric = -mu * kc * delta * g;
+            // slip partials: e -> -omega_outer, phi -> -vr, vx -> -sin, vy -> cos,
+            // omega_inner -> R, omega_outer -> -(R + e).
             let q = -mu * kc * delta * dg;
-            ft_e += -mu * kc * g + q * (-kk.omega_outer);
-            ft_phi += q * (-p.vr);
-            ft_vx += q * (-p.sin);
-            ft_vy += q * p.cos;
+            fric_d = [
+                -mu * kc * g - q * kk.omega_outer,
+                -q * p.vr,
+                -q * p.sin,
+                q * p.cos,
+                q * r,
+                -q * (r + p.e),
+            ];
+            fr -= kc * delta;
+            fr_d[0] -= kc;
+            ft += fric;
+            for i in 0..6 {
+                ft_d[i] += fric_d[i];
+            }
         }
 
+        // Torques (B1) and contact friction moments, polar partials.
+        let sq = ((1.0 - p.eps_eff) * (1.0 + p.eps_eff)).sqrt();
+        let coeff = self.couette_coefficient() / sq;
+        let couette = coeff * (kk.omega_inner - kk.omega_outer);
+        let mut tc_d = [0.0; 6];
+        tc_d[0] = couette * p.eps_eff / (sq * sq) * deps_de;
+        tc_d[4] = coeff;
+        tc_d[5] = -coeff;
+        let pt = if opts.pressure_torque { 0.5 } else { 0.0 };
+        let mut ti_d = [0.0; 6];
+        let mut to_d = [0.0; 6];
+        for i in 0..6 {
+            let press = pt * p.e * ft_film_d[i];
+            ti_d[i] = -tc_d[i] - press + r * fric_d[i];
+            to_d[i] = tc_d[i] - press - (r + p.e) * fric_d[i];
+        }
+        ti_d[0] -= pt * ft_film;
+        to_d[0] -= pt * ft_film + fric;
+
+        // To Cartesian: d/dx = cos d/de - sin/e d/dphi, d/dy = sin d/de + cos/e d/dphi.
         let (cs, sn) = (p.cos, p.sin);
+        let inv_e = 1.0 / p.e;
         let fx = fr * cs - ft * sn;
         let fy = fr * sn + ft * cs;
-        let fx_e = fr_e * cs - ft_e * sn;
-        let fy_e = fr_e * sn + ft_e * cs;
-        let fx_phi = fr_phi * cs - ft_phi * sn - fy;
-        let fy_phi = fr_phi * sn + ft_phi * cs + fx;
-        let inv_e = 1.0 / p.e;
-        [
+        let mut fx_d = [0.0; 6];
+        let mut fy_d = [0.0; 6];
+        for i in 0..6 {
+            fx_d[i] = fr_d[i] * cs - ft_d[i] * sn;
+            fy_d[i] = fr_d[i] * sn + ft_d[i] * cs;
+        }
+        // The rotation itself depends on phi.
+        fx_d[1] -= fy;
+        fy_d[1] += fx;
+        let cart = |d: &[f64; 6]| -> [f64; 6] {
             [
-                fx_e * cs - fx_phi * sn * inv_e,
-                fx_e * sn + fx_phi * cs * inv_e,
-                fr_vx * cs - ft_vx * sn,
-                fr_vy * cs - ft_vy * sn,
-            ],
-            [
-                fy_e * cs - fy_phi * sn * inv_e,
-                fy_e * sn + fy_phi * cs * inv_e,
-                fr_vx * sn + ft_vx * cs,
-                fr_vy * sn + ft_vy * cs,
-            ],
-        ]
+                d[0] * cs - d[1] * sn * inv_e,
+                d[0] * sn + d[1] * cs * inv_e,
+                d[2],
+                d[3],
+                d[4],
+                d[5],
+            ]
+        };
+        [cart(&fx_d), cart(&fy_d), cart(&ti_d), cart(&to_d)]
     }
 }

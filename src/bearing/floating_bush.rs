@@ -282,6 +282,60 @@ impl FloatingBushBearing {
         out
     }
 
+    /// Full Jacobian for an implicit integrator with the ring spin as a DOF:
+    /// rows [F_journal_x, F_journal_y, F_ring_x, F_ring_y, T_ring, T_journal], columns
+    /// [x_j, y_j, vx_j, vy_j, x_r, y_r, vx_r, vy_r, Omega_r] (shaft speed is an input).
+    /// When seized, only the journal rows/columns (and T_journal) are non-zero.
+    pub fn full_jacobian(
+        &self,
+        journal: &BodyState,
+        ring: &BodyState,
+        shaft_speed: f64,
+        ring_speed: f64,
+        opts: &FilmOptions,
+    ) -> [[f64; 9]; 6] {
+        let mut out = [[0.0; 9]; 6];
+        if self.seized {
+            let jo = self
+                .outer
+                .full_jacobian(&Self::outer_kinematics(journal, shaft_speed), opts);
+            for c in 0..4 {
+                out[0][c] = jo[0][c];
+                out[1][c] = jo[1][c];
+                out[5][c] = jo[2][c];
+            }
+            return out;
+        }
+        // Inner film rows: [Fx, Fy, T_on_journal, T_on_ring]; columns: relative state, Omega_j, Omega_r.
+        let ji = self.inner.full_jacobian(
+            &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
+            opts,
+        );
+        // Outer film rows: [Fx, Fy, T_on_ring, T_on_housing]; columns: ring state, Omega_r, 0.
+        let jo = self
+            .outer
+            .full_jacobian(&Self::outer_kinematics(ring, ring_speed), opts);
+        for c in 0..4 {
+            for r in 0..2 {
+                out[r][c] = ji[r][c];
+                out[r][c + 4] = -ji[r][c];
+                out[r + 2][c] = -ji[r][c];
+                out[r + 2][c + 4] = ji[r][c] + jo[r][c];
+            }
+            out[4][c] = ji[3][c];
+            out[4][c + 4] = -ji[3][c] + jo[2][c];
+            out[5][c] = ji[2][c];
+            out[5][c + 4] = -ji[2][c];
+        }
+        for r in 0..2 {
+            out[r][8] = ji[r][5];
+            out[r + 2][8] = jo[r][4] - ji[r][5];
+        }
+        out[4][8] = ji[3][5] + jo[2][4];
+        out[5][8] = ji[2][5];
+        out
+    }
+
     /// Steady ring speed at fixed positions: the root of the net ring torque (B2) for
     /// 0 < Omega_r < Omega_j (bisection, the torque falls monotonically through the bracket).
     pub fn balanced_ring_speed(
