@@ -1387,3 +1387,64 @@ fn floating_bush_full_jacobian_matches_central_differences() {
         assert_eq!(&fj[row][..], &jac[row][..8]);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Rigid rotor on plain short bearings: eigenvalues (independent of Lund's formulas)
+
+/// Eigenvalues (per unit of dimensionless time Omega t) of a rigid symmetric rotor on two plain
+/// bearings: Omega_hat^2 x'' + Bbar x' + Kbar x = 0 with Omega_hat = Omega sqrt(C/g).
+fn rigid_rotor_eigenvalues(eps: f64, omega_hat: f64) -> Vec<Complex<f64>> {
+    let bar = coef::short_bearing_coefficients(eps).unwrap();
+    let m = omega_hat * omega_hat;
+    let mut a = Matrix4::<f64>::zeros();
+    a[(0, 2)] = 1.0;
+    a[(1, 3)] = 1.0;
+    for i in 0..2 {
+        for j in 0..2 {
+            a[(2 + i, j)] = -bar.k[i][j] / m;
+            a[(2 + i, 2 + j)] = -bar.b[i][j] / m;
+        }
+    }
+    a.complex_eigenvalues().iter().copied().collect()
+}
+
+#[test]
+fn rigid_rotor_onset_of_whirl_from_eigenvalues() {
+    for &eps in &[0.05, 0.3, 0.6, 0.7] {
+        let th = coef::lund_threshold(&coef::short_bearing_coefficients(eps).unwrap());
+        let w_th = th.threshold_speed.unwrap();
+        let max_re = |w: f64| {
+            rigid_rotor_eigenvalues(eps, w)
+                .iter()
+                .map(|l| l.re)
+                .fold(f64::MIN, f64::max)
+        };
+        assert!(
+            max_re(0.99 * w_th) < 0.0,
+            "eps {eps}: unstable below threshold"
+        );
+        assert!(
+            max_re(1.01 * w_th) > 0.0,
+            "eps {eps}: stable above threshold"
+        );
+        // At the threshold the critical eigenvalue is on the imaginary axis at the whirl ratio.
+        let ev = rigid_rotor_eigenvalues(eps, w_th);
+        let crit = ev
+            .iter()
+            .filter(|l| l.im > 0.0)
+            .max_by(|a, b| a.re.partial_cmp(&b.re).unwrap())
+            .unwrap();
+        assert!(crit.re.abs() < 1e-9 * crit.im, "eps {eps}: {crit}");
+        assert_rel("whirl ratio", crit.im, th.whirl_ratio.unwrap(), 1e-8);
+    }
+    // Lightly loaded limit: the unstable whirl is at half the running speed.
+    let eps = 1e-3;
+    let th = coef::lund_threshold(&coef::short_bearing_coefficients(eps).unwrap());
+    let ev = rigid_rotor_eigenvalues(eps, th.threshold_speed.unwrap());
+    let crit = ev
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .max_by(|a, b| a.re.partial_cmp(&b.re).unwrap())
+        .unwrap();
+    assert!((crit.im - 0.5).abs() < 0.01, "whirl ratio {}", crit.im);
+}
