@@ -167,13 +167,13 @@ struct Polar {
 
 #[inline(always)]
 fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
-    let e = k.x.hypot(k.y);
+    let e = (k.x * k.x + k.y * k.y).sqrt();
     let eps = e / clearance;
     let (cos, sin) = if eps >= CENTRED_EPS {
         (k.x / e, k.y / e)
     } else {
         // Centred: the force is continuous, take e_r along the velocity.
-        let v = k.vx.hypot(k.vy);
+        let v = (k.vx * k.vx + k.vy * k.vy).sqrt();
         if v > 0.0 {
             (k.vx / v, k.vy / v)
         } else {
@@ -341,12 +341,12 @@ impl Film {
         let c = self.clearance;
         let r = self.radius;
         let mut kk = *k;
-        let e = k.x.hypot(k.y);
+        let e = (k.x * k.x + k.y * k.y).sqrt();
         if e < JACOBIAN_MIN_EPS * c {
             let (cx, sx) = if e > 0.0 {
                 (k.x / e, k.y / e)
             } else {
-                let v = k.vx.hypot(k.vy);
+                let v = (k.vx * k.vx + k.vy * k.vy).sqrt();
                 if v > 0.0 {
                     (k.vx / v, k.vy / v)
                 } else {
