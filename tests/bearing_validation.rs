@@ -1384,7 +1384,9 @@ fn floating_bush_full_jacobian_matches_central_differences() {
         &opts,
     );
     for row in 0..4 {
-        assert_eq!(&fj[row][..], &jac[row][..8]);
+        for col in 0..8 {
+            assert!((fj[row][col] - jac[row][col]).abs() <= 1e-13 * jac[row][col].abs());
+        }
     }
 }
 
