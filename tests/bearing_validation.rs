@@ -1450,3 +1450,88 @@ fn rigid_rotor_onset_of_whirl_from_eigenvalues() {
         .unwrap();
     assert!((crit.im - 0.5).abs() < 0.01, "whirl ratio {}", crit.im);
 }
+
+// ---------------------------------------------------------------------------------------------
+// S3 (optional model): long bearing, Guembel film
+
+use turborotor::bearing::long::{long_film_force, long_rotation_forces, long_squeeze_force};
+
+#[test]
+fn s3_long_bearing_closed_forms_and_quadrature() {
+    let (fr, ft) = long_rotation_forces(0.5, 1.0);
+    assert_printed("f_r", fr, -3.555556, 6);
+    assert_printed("f_t", ft, 9.673597, 6);
+    let film = Film::new(0.02, 0.08, 40e-6, 0.02).unwrap();
+    let (c, r) = (film.clearance, film.radius);
+    let unit = film.viscosity * r * film.length * (r / c).powi(2);
+    for &eps in &[0.1, 0.5, 0.8] {
+        for &ang in &[0.3, -2.0] {
+            let pos = |vx: f64, vy: f64, wi: f64, wo: f64| FilmKinematics {
+                x: eps * c * f64::cos(ang),
+                y: eps * c * f64::sin(ang),
+                vx,
+                vy,
+                omega_inner: wi,
+                omega_outer: wo,
+            };
+            // Rotation, both signs of omega_e, rotating sleeve.
+            for &(wi, wo) in &[(3000.0, 0.0), (-2500.0, 700.0)] {
+                let f = long_film_force(&film, &pos(0.0, 0.0, wi, wo), 0.999);
+                let (fr, ft) = long_rotation_forces(eps, 0.5 * (wi + wo));
+                assert_rel("long F_r", f.radial_force, fr * unit, 1e-9);
+                assert_rel("long F_t", f.tangential_force, ft * unit, 1e-9);
+            }
+            // Pure squeeze outwards (whole film positive) and inwards (no force with this datum).
+            let v = 0.01;
+            let (vx, vy) = (v * f64::cos(ang), v * f64::sin(ang));
+            let out = long_film_force(&film, &pos(vx, vy, 0.0, 0.0), 0.999);
+            assert_rel(
+                "long squeeze",
+                out.radial_force,
+                long_squeeze_force(eps, v / c) * unit,
+                1e-9,
+            );
+            assert!(out.tangential_force.abs() < 1e-9 * out.radial_force.abs());
+            let inward = long_film_force(&film, &pos(-vx, -vy, 0.0, 0.0), 0.999);
+            assert!(inward.fx.abs() + inward.fy.abs() < 1e-9 * out.radial_force.abs());
+        }
+    }
+    // Mixed squeeze and rotation: finite and continuous in the squeeze rate.
+    let k = FilmKinematics {
+        x: 0.4 * c,
+        y: 0.0,
+        vx: 0.005,
+        vy: 0.002,
+        omega_inner: 2000.0,
+        omega_outer: 0.0,
+    };
+    let f1 = long_film_force(&film, &k, 0.999);
+    let f2 = long_film_force(
+        &film,
+        &FilmKinematics {
+            vx: 0.005 + 1e-9,
+            ..k
+        },
+        0.999,
+    );
+    assert!(f1.fx.is_finite() && (f1.fx - f2.fx).abs() < 1e-6 * f1.fx.abs().max(f1.fy.abs()));
+    // Brute-force midpoint integration of the truncated (A7) pressure as an independent check.
+    let eps: f64 = 0.4;
+    let (a, b) = (0.005 / c, eps * 1000.0 - 0.002 / c);
+    let n = 200_000;
+    let (mut fr, mut ft) = (0.0, 0.0);
+    for i in 0..n {
+        let t = (i as f64 + 0.5) * 2.0 * PI / n as f64;
+        let d = 1.0 + eps * t.cos();
+        let p = 6.0
+            * (2.0 * b * t.sin() * (2.0 + eps * t.cos()) / ((2.0 + eps * eps) * d * d)
+                + (a / eps) * (1.0 / (d * d) - 1.0 / ((1.0 + eps) * (1.0 + eps))));
+        fr += p.max(0.0) * t.cos() * 2.0 * PI / n as f64;
+        ft += p.max(0.0) * t.sin() * 2.0 * PI / n as f64;
+    }
+    let s = fr.hypot(ft);
+    assert!(
+        (f1.radial_force / unit - fr).abs() < 1e-7 * s
+            && (f1.tangential_force / unit - ft).abs() < 1e-7 * s
+    );
+}

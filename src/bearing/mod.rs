@@ -5,6 +5,7 @@ mod error;
 pub mod film;
 pub mod floating_bush;
 mod integrals;
+pub mod long;
 pub mod plain;
 pub mod viscosity;
 
