@@ -1535,3 +1535,76 @@ fn s3_long_bearing_closed_forms_and_quadrature() {
             && (f1.tangential_force / unit - ft).abs() < 1e-7 * s
     );
 }
+
+// ---------------------------------------------------------------------------------------------
+// Optional lumped thermal model (physics.md E): consistency and limits
+
+use turborotor::bearing::thermal::{FilmHeat, ThermalBush};
+
+fn thermal_model(kappa: f64) -> ThermalBush {
+    ThermalBush {
+        oil: WaltherOil::fit(40.0, 60.0, 100.0, 10.0, 870.0, DEFAULT_DENSITY_EXPANSION).unwrap(),
+        specific_heat: 2000.0,
+        inner: FilmHeat {
+            heat_fraction: kappa,
+            feed_pressure: 3e5,
+        },
+        outer: FilmHeat {
+            heat_fraction: kappa,
+            feed_pressure: 3e5,
+        },
+    }
+}
+
+#[test]
+fn thermal_bush_fixed_point_energy_balance_and_limits() {
+    let bush = FloatingBushBearing::from_model(&s6_bush(1.0)).unwrap();
+    let opts = FilmOptions::default();
+    let wj = 150_000.0 * PI / 30.0;
+    let supply = 90.0;
+    let th = thermal_model(0.5);
+    let sol = th.solve(&bush, 10.0, 0.0, wj, supply, &opts).unwrap();
+    // The converged temperatures satisfy each film's energy balance.
+    let eq = &sol.equilibrium;
+    let mut b = bush;
+    b.inner.viscosity = sol.inner_viscosity;
+    b.outer.viscosity = sol.outer_viscosity;
+    let ri = th.film_residual(
+        &b.inner,
+        &th.inner,
+        eq.inner.unwrap().eccentricity_ratio,
+        wj,
+        eq.ring_speed,
+        supply,
+        sol.inner_temperature,
+    );
+    let ro = th.film_residual(
+        &b.outer,
+        &th.outer,
+        eq.outer.eccentricity_ratio,
+        eq.ring_speed,
+        0.0,
+        supply,
+        sol.outer_temperature,
+    );
+    assert!(ri.abs() < 1e-8 && ro.abs() < 1e-8, "residuals {ri} {ro}");
+    // The expected qualitative result: hotter inner film, so mu_o/mu_i > 1 and a lower RSR than
+    // the isothermal bush at the supply temperature.
+    assert!(sol.inner_temperature > sol.outer_temperature && sol.outer_temperature > supply);
+    let mut iso = bush;
+    iso.inner.viscosity = th.oil.dynamic_viscosity(supply);
+    iso.outer.viscosity = iso.inner.viscosity;
+    let iso_eq = iso.static_equilibrium(10.0, 0.0, wj, &opts).unwrap();
+    assert!(eq.ring_speed_ratio < iso_eq.ring_speed_ratio);
+    // kappa = 0: isothermal at the supply temperature.
+    let cold = thermal_model(0.0)
+        .solve(&bush, 10.0, 0.0, wj, supply, &opts)
+        .unwrap();
+    assert_eq!(cold.inner_temperature, supply);
+    assert_rel(
+        "isothermal RSR",
+        cold.equilibrium.ring_speed_ratio,
+        iso_eq.ring_speed_ratio,
+        1e-12,
+    );
+}

@@ -11,7 +11,8 @@
 //! * [`coefficients`]: closed-form short-bearing coefficients, static relations, Lund's threshold,
 //!   linearisation from the analytic Jacobian, series-film impedance.
 //! * [`viscosity`]: Walther / ASTM D341 viscosity and the density law.
-//! * [`long`]: optional long-bearing (Sommerfeld) Guembel film.
+//! * [`long`]: optional long-bearing (Sommerfeld) Guembel film; [`thermal`]: optional lumped
+//!   film temperatures of a floating bush.
 
 pub mod coefficients;
 mod error;
@@ -21,6 +22,7 @@ mod integrals;
 pub mod linear;
 pub mod long;
 pub mod plain;
+pub mod thermal;
 pub mod viscosity;
 
 pub use error::{BearingError, FilmError};
