@@ -1,1 +1,20 @@
 //! FMI 2.0 Co-Simulation adapter: C exports, variable table, state machine. No physics here.
+//!
+//! - `variables`: the declarative variable table (drives get/set, the XML and the docs);
+//! - `model_description`: modelDescription.xml and the GUID;
+//! - `documentation`: documentation/index.html and docs/fmu.md;
+//! - `instance`: instance state, state machine, parameter mapping onto the `RotorModel`;
+//! - `fmu_state`: saved and serialized FMU states;
+//! - `exports`: the 34 `fmi2*` C functions;
+//! - `bindings`: C types generated from include/fmi2_turborotor.h.
+
+pub mod bindings;
+pub mod documentation;
+pub mod error;
+pub mod exports;
+pub mod fmu_state;
+pub mod instance;
+pub mod logging;
+pub mod model_description;
+pub mod resource_uri;
+pub mod variables;

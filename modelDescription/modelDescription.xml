@@ -1,0 +1,364 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated from src/fmi/variables.rs by `cargo run --bin package-fmu -- --write-model-description`. Do not edit. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="TurboRotor"
+  guid="4e7967e6-d202-8624-1aa5-760e827cd4b5"
+  description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film eccentricities and thicknesses, transmitted forces and friction power out"
+  author="TurboRotor contributors"
+  version="0.1.0"
+  copyright="Copyright (c) 2026 TurboRotor contributors"
+  license="MIT OR Apache-2.0"
+  generationTool="turborotor 0.1.0"
+  generationDateAndTime="2026-12-13T00:00:00Z"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="TurboRotor"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mil" factor="39370.07874015748"/>
+      <DisplayUnit name="um" factor="1000000.0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="lbf" factor="0.2248089430997105"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1.0" offset="-273.15"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+      <DisplayUnit name="oz*in" factor="1388.7386594322995"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+    <SimpleType name="Displacement">
+      <Real quantity="Length" unit="m" displayUnit="mil"/>
+    </SimpleType>
+    <SimpleType name="FilmThickness">
+      <Real quantity="Length" unit="m" displayUnit="um"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N" displayUnit="lbf"/>
+    </SimpleType>
+    <SimpleType name="Power">
+      <Real quantity="Power" unit="W" displayUnit="kW"/>
+    </SimpleType>
+    <SimpleType name="Ratio">
+      <Real quantity="Dimensionless" unit="1"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: a call returned fmi2Error (always reported)"/>
+    <Category name="logStatusWarning" description="Warnings: a call returned fmi2Warning"/>
+    <Category name="logEvents" description="Life-cycle events: instantiation, initialization, parameters applied"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.01" tolerance="1e-6" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous"
+        description="Simulation time">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="shaft.speed" valueReference="1" causality="input" variability="continuous"
+        description="Prescribed shaft spin speed (held constant over each communication step)">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0.0" max="50000.0" start="10471.975511965977"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="model_file" valueReference="1" causality="parameter" variability="fixed" initial="exact"
+        description="Rotor model file (TOML or JSON); empty = resources/reference-turbo.toml; a relative path is relative to the FMU&apos;s resources directory">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="gravity" valueReference="2" causality="parameter" variability="fixed" initial="exact"
+        description="Gravitational acceleration acting along -y">
+      <Real declaredType="Acceleration" unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="solver.relative_tolerance" valueReference="3" causality="parameter" variability="fixed" initial="exact"
+        description="Relative tolerance of the error-controlled time integrator">
+      <Real declaredType="Ratio" unit="1" min="1e-12" max="0.01" start="1e-6"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="compressor_bearing.seized" valueReference="1" causality="parameter" variability="fixed" initial="exact"
+        description="Compressor bearing ring seized to the shaft (acts as a plain journal bearing)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="turbine_bearing.seized" valueReference="2" causality="parameter" variability="fixed" initial="exact"
+        description="Turbine bearing ring seized to the shaft (acts as a plain journal bearing)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="compressor_bearing.ring_speed_ratio" valueReference="4" causality="parameter" variability="fixed" initial="exact"
+        description="Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1)">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="turbine_bearing.ring_speed_ratio" valueReference="5" causality="parameter" variability="fixed" initial="exact"
+        description="Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1)">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="alford_scale" valueReference="6" causality="parameter" variability="fixed" initial="exact"
+        description="Factor applied to every Alford aerodynamic cross-coupling stiffness of the model">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="unbalance_scale" valueReference="7" causality="parameter" variability="fixed" initial="exact"
+        description="Factor applied to every unbalance magnitude of the model">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="probe[1].x" valueReference="100" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal displacement at probe 1 (reference model: compressor_nut)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="probe[1].y" valueReference="101" causality="output" variability="continuous" initial="calculated"
+        description="Vertical displacement at probe 1 (reference model: compressor_nut)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="probe[2].x" valueReference="102" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal displacement at probe 2 (reference model: compressor_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="probe[2].y" valueReference="103" causality="output" variability="continuous" initial="calculated"
+        description="Vertical displacement at probe 2 (reference model: compressor_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="probe[3].x" valueReference="104" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal displacement at probe 3 (reference model: compressor_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="probe[3].y" valueReference="105" causality="output" variability="continuous" initial="calculated"
+        description="Vertical displacement at probe 3 (reference model: compressor_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="probe[4].x" valueReference="106" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal displacement at probe 4 (reference model: turbine_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="probe[4].y" valueReference="107" causality="output" variability="continuous" initial="calculated"
+        description="Vertical displacement at probe 4 (reference model: turbine_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="probe[5].x" valueReference="108" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal displacement at probe 5 (reference model: turbine_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="probe[5].y" valueReference="109" causality="output" variability="continuous" initial="calculated"
+        description="Vertical displacement at probe 5 (reference model: turbine_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="compressor_bearing.ring_speed" valueReference="200" causality="output" variability="continuous" initial="calculated"
+        description="Ring spin speed of the compressor bearing">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="compressor_bearing.ring_speed_ratio_actual" valueReference="201" causality="output" variability="continuous" initial="calculated"
+        description="Ring speed / shaft speed of the compressor bearing (0 at rest)">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="compressor_bearing.inner_eccentricity" valueReference="202" causality="output" variability="continuous" initial="calculated"
+        description="Inner film eccentricity ratio of the compressor bearing">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="compressor_bearing.outer_eccentricity" valueReference="203" causality="output" variability="continuous" initial="calculated"
+        description="Outer film eccentricity ratio of the compressor bearing">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="compressor_bearing.inner_min_film" valueReference="204" causality="output" variability="continuous" initial="calculated"
+        description="Minimum inner film thickness of the compressor bearing">
+      <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="compressor_bearing.outer_min_film" valueReference="205" causality="output" variability="continuous" initial="calculated"
+        description="Minimum outer film thickness of the compressor bearing">
+      <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="compressor_bearing.force_x" valueReference="206" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal force transmitted by the compressor bearing to the housing">
+      <Real declaredType="Force" unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="compressor_bearing.force_y" valueReference="207" causality="output" variability="continuous" initial="calculated"
+        description="Vertical force transmitted by the compressor bearing to the housing">
+      <Real declaredType="Force" unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="compressor_bearing.friction_power" valueReference="208" causality="output" variability="continuous" initial="calculated"
+        description="Friction power dissipated in both films of the compressor bearing">
+      <Real declaredType="Power" unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="turbine_bearing.ring_speed" valueReference="300" causality="output" variability="continuous" initial="calculated"
+        description="Ring spin speed of the turbine bearing">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="turbine_bearing.ring_speed_ratio_actual" valueReference="301" causality="output" variability="continuous" initial="calculated"
+        description="Ring speed / shaft speed of the turbine bearing (0 at rest)">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="turbine_bearing.inner_eccentricity" valueReference="302" causality="output" variability="continuous" initial="calculated"
+        description="Inner film eccentricity ratio of the turbine bearing">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="turbine_bearing.outer_eccentricity" valueReference="303" causality="output" variability="continuous" initial="calculated"
+        description="Outer film eccentricity ratio of the turbine bearing">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="turbine_bearing.inner_min_film" valueReference="304" causality="output" variability="continuous" initial="calculated"
+        description="Minimum inner film thickness of the turbine bearing">
+      <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="turbine_bearing.outer_min_film" valueReference="305" causality="output" variability="continuous" initial="calculated"
+        description="Minimum outer film thickness of the turbine bearing">
+      <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="turbine_bearing.force_x" valueReference="306" causality="output" variability="continuous" initial="calculated"
+        description="Horizontal force transmitted by the turbine bearing to the housing">
+      <Real declaredType="Force" unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="turbine_bearing.force_y" valueReference="307" causality="output" variability="continuous" initial="calculated"
+        description="Vertical force transmitted by the turbine bearing to the housing">
+      <Real declaredType="Force" unit="N" displayUnit="lbf"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="turbine_bearing.friction_power" valueReference="308" causality="output" variability="continuous" initial="calculated"
+        description="Friction power dissipated in both films of the turbine bearing">
+      <Real declaredType="Power" unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="total_friction_power" valueReference="400" causality="output" variability="continuous" initial="calculated"
+        description="Friction power of both bearings">
+      <Real declaredType="Power" unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

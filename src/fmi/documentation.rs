@@ -1,0 +1,183 @@
+//! The FMU's documentation, generated from the variable table: `documentation/index.html` inside
+//! the FMU and `docs/fmu.md` in the repository.
+
+use super::model_description::{number, DEFAULT_EXPERIMENT, MODEL_IDENTIFIER};
+use super::variables::{BaseType, Causality, Start, Variable, VARIABLES};
+
+/// Path of the committed Markdown copy, relative to the repository root.
+pub const MARKDOWN_PATH: &str = "docs/fmu.md";
+
+fn causality(v: &Variable) -> &'static str {
+    match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Independent => "independent",
+    }
+}
+
+fn unit(v: &Variable) -> String {
+    match (v.base_type, v.quantity) {
+        (BaseType::Real, Some(q)) => match q.display_unit() {
+            Some(d) => format!("{} (display {d})", q.unit()),
+            None => q.unit().to_string(),
+        },
+        (BaseType::Boolean, _) => "Boolean".into(),
+        (BaseType::String, _) => "String".into(),
+        _ => String::new(),
+    }
+}
+
+fn start(v: &Variable) -> String {
+    match v.start {
+        Start::None => String::new(),
+        Start::Real(x) => number(x),
+        Start::Boolean(b) => b.to_string(),
+        Start::String(s) => format!("\"{s}\""),
+    }
+}
+
+fn range(v: &Variable) -> String {
+    match (v.min, v.max) {
+        (Some(lo), Some(hi)) if v.open_interval => format!("({}, {})", number(lo), number(hi)),
+        (Some(lo), Some(hi)) => format!("[{}, {}]", number(lo), number(hi)),
+        _ => String::new(),
+    }
+}
+
+const OVERVIEW: &str =
+    "TurboRotor simulates the lateral rotor dynamics of an automotive turbocharger \
+on two floating-bush (full-floating ring) bearings: a Timoshenko finite-element rotor with \
+gyroscopics, nonlinear inner and outer oil films, unbalance and Alford aerodynamic cross-coupling. \
+The FMU is an FMI 2.0 Co-Simulation FMU: the master prescribes the shaft speed; the FMU integrates \
+the rotor-bearing system over each communication step with its own error-controlled integrator \
+and reports the motion of five probe stations and the state of both bearings.";
+
+const MODEL_NOTES: &str = "The default rotor is the reference turbocharger in \
+resources/reference-turbo.toml. Another model (TOML or JSON, every quantity with its unit) can be \
+given with the string parameter model_file (absolute, or relative to the resources directory); \
+it must have exactly two floating-bush bearings (bearing 1 in axial order = compressor_bearing, \
+bearing 2 = turbine_bearing) and at least five probes (the first five are probe[1..5]). \
+ring_speed_ratio prescribes the ring speed of each bearing; alford_scale and unbalance_scale \
+multiply the model's Alford stiffnesses and unbalances. All parameters are fixed: set them before \
+fmi2ExitInitializationMode. The solver uses the smaller of solver.relative_tolerance and the \
+tolerance given in fmi2SetupExperiment.";
+
+fn fmpy_example() -> String {
+    let (_, stop, _, _) = DEFAULT_EXPERIMENT;
+    format!(
+        "from fmpy import simulate_fmu\n\
+         import numpy as np\n\n\
+         # Default experiment: 0 to {} s at 100,000 rpm.\n\
+         result = simulate_fmu('{MODEL_IDENTIFIER}.fmu', output=['probe[2].x', 'probe[2].y',\n\
+         \x20                     'turbine_bearing.outer_eccentricity', 'total_friction_power'])\n\n\
+         # Parameters and a speed ramp as input (display units are converted by fmpy).\n\
+         speed = np.array([(0.0, 8000.0), (0.005, 11000.0)],\n\
+         \x20                dtype=[('time', np.float64), ('shaft.speed', np.float64)])\n\
+         result = simulate_fmu('{MODEL_IDENTIFIER}.fmu', stop_time=0.005, output_interval=1e-4,\n\
+         \x20                     start_values={{'unbalance_scale': 2.0,\n\
+         \x20                                   'compressor_bearing.ring_speed_ratio': 0.25}},\n\
+         \x20                     input=speed)\n\
+         print(result['time'][-1], result['probe[2].x'][-1])\n",
+        number(stop)
+    )
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// documentation/index.html of the FMU.
+pub fn index_html() -> String {
+    let mut rows = String::new();
+    for v in VARIABLES {
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(v.name),
+            v.value_reference,
+            causality(v),
+            html_escape(&unit(v)),
+            html_escape(&start(v)),
+            html_escape(&range(v)),
+            html_escape(v.description)
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>TurboRotor FMU</title>\n\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left}}</style></head>\n<body>\n\
+         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n\
+         <h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th>\
+         <th>Start</th><th>Range</th><th>Description</th></tr>\n{rows}</table>\n\
+         <h2>Using it from Python (fmpy)</h2>\n<pre>{}</pre>\n</body>\n</html>\n",
+        html_escape(OVERVIEW),
+        html_escape(MODEL_NOTES),
+        html_escape(&fmpy_example()),
+        version = env!("CARGO_PKG_VERSION"),
+    )
+}
+
+/// docs/fmu.md of the repository.
+pub fn markdown() -> String {
+    let mut md = String::new();
+    md.push_str("<!-- Generated from src/fmi/variables.rs by `cargo run --bin package-fmu -- --write-model-description`. Do not edit. -->\n");
+    md.push_str("# The TurboRotor FMU\n\n");
+    md.push_str(OVERVIEW);
+    md.push_str("\n\n");
+    md.push_str(MODEL_NOTES);
+    md.push_str("\n\n## Building\n\n```sh\ncargo run --release --bin package-fmu   # writes target/fmu/TurboRotor.fmu\n```\n\n");
+    md.push_str(
+        "`package-fmu` runs `cargo build --release --lib` itself and packages the cdylib as \
+                 `binaries/linux64/TurboRotor.so`, with `modelDescription.xml`, \
+                 `resources/reference-turbo.toml` and `documentation/index.html`.\n\n",
+    );
+    md.push_str("## Variables\n\n| Name | VR | Causality | Unit | Start | Range | Description |\n|---|---|---|---|---|---|---|\n");
+    for v in VARIABLES {
+        md.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
+            v.name,
+            v.value_reference,
+            causality(v),
+            unit(v),
+            start(v),
+            range(v),
+            v.description
+        ));
+    }
+    md.push_str("\nValue references are unique per base type (Real, Boolean, String).\n\n");
+    md.push_str("## Using it from Python (fmpy)\n\n```python\n");
+    md.push_str(&fmpy_example());
+    md.push_str("```\n");
+    md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_markdown_is_up_to_date() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(MARKDOWN_PATH);
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == markdown(),
+            "{MARKDOWN_PATH} differs from the text generated from src/fmi/variables.rs; regenerate it \
+             with `cargo run --bin package-fmu -- --write-model-description` and commit it"
+        );
+    }
+
+    #[test]
+    fn every_variable_is_documented() {
+        let html = index_html();
+        for v in VARIABLES {
+            assert!(
+                html.contains(&format!("<code>{}</code>", html_escape(v.name))),
+                "{}",
+                v.name
+            );
+        }
+    }
+}

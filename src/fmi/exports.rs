@@ -1,0 +1,876 @@
+//! The 34 functions of the FMI 2.0 common and Co-Simulation C API.
+//!
+//! Every entry point checks its pointers, runs its body under `catch_unwind` (a panic must never
+//! unwind into the importer) and turns errors into `fmi2Error` plus one logged message that names
+//! the function. Unsupported capabilities return `fmi2Error` with a message. The instance is the
+//! only state: `fmi2Component` is a `Box<Instance>`, `fmi2FMUstate` a `Box<SavedState>`.
+
+use super::bindings::*;
+use super::error::FmuError;
+use super::fmu_state::{self, SavedState};
+use super::instance::{Instance, Phase};
+use super::logging::{Category, Logger};
+use super::model_description::{guid, MODEL_IDENTIFIER};
+use super::resource_uri::resource_dir_from_uri;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+const OK: fmi2Status = fmi2Status::fmi2OK;
+const DISCARD: fmi2Status = fmi2Status::fmi2Discard;
+const ERROR: fmi2Status = fmi2Status::fmi2Error;
+
+/// Tag stored first in every instance: a cheap check against foreign or freed pointers.
+const INSTANCE_TAG: u64 = 0x5452_424f_524f_544f;
+
+struct Component {
+    tag: u64,
+    instance: Instance,
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".to_string()
+    }
+}
+
+/// Run `body` on the instance behind `c`: NULL check, panic guard, error logging.
+fn with_instance(
+    c: fmi2Component,
+    function: &'static str,
+    body: impl FnOnce(&mut Instance) -> Result<fmi2Status, FmuError>,
+) -> fmi2Status {
+    if c.is_null() {
+        return ERROR; // no instance, hence no logger to report to
+    }
+    // SAFETY: a non-NULL fmi2Component is, per the FMI contract, a pointer returned by
+    // fmi2Instantiate and not yet freed; the tag check catches the most common misuse.
+    let component = unsafe { &mut *(c as *mut Component) };
+    if component.tag != INSTANCE_TAG {
+        return ERROR;
+    }
+    let instance = &mut component.instance;
+    instance
+        .logger
+        .log(OK, Category::Calls, &format!("{function} called"));
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
+        Ok(Ok(status)) => status,
+        Ok(Err(e)) => {
+            instance.logger.error(&format!("{function}: {e}"));
+            ERROR
+        }
+        Err(payload) => {
+            instance.state.phase = Phase::Error;
+            instance.logger.error(&format!(
+                "{function}: internal error (panic): {}",
+                panic_text(&*payload)
+            ));
+            ERROR
+        }
+    }
+}
+
+/// A slice from a C array; NULL is only allowed for an empty array.
+unsafe fn input_slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    name: &'static str,
+) -> Result<&'a [T], FmuError> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(FmuError::NullArgument(name))
+    } else {
+        Ok(std::slice::from_raw_parts(ptr, n))
+    }
+}
+
+unsafe fn output_slice<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    name: &'static str,
+) -> Result<&'a mut [T], FmuError> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(FmuError::NullArgument(name))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(ptr, n))
+    }
+}
+
+/// A C string argument as UTF-8.
+unsafe fn c_text(ptr: fmi2String, name: &'static str) -> Result<String, FmuError> {
+    if ptr.is_null() {
+        return Err(FmuError::NullArgument(name));
+    }
+    CStr::from_ptr(ptr)
+        .to_str()
+        .map(str::to_owned)
+        .map_err(|_| FmuError::InvalidValue {
+            name: name.into(),
+            value: "(bytes)".into(),
+            expected: "a UTF-8 string".into(),
+        })
+}
+
+// ---- inquiry ------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// `categories` must point to `n_categories` C strings (or be NULL when `n_categories` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetDebugLogging", |inst| {
+        let names = input_slice(categories, n_categories, "categories")?
+            .iter()
+            .map(|p| c_text(*p, "categories[i]"))
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.logger
+            .set_debug_logging(logging_on != 0, &names)
+            .map_err(|m| FmuError::InvalidValue {
+                name: "categories".into(),
+                value: names.join(","),
+                expected: m,
+            })?;
+        Ok(OK)
+    })
+}
+
+// ---- life cycle ---------------------------------------------------------------------------------
+
+/// # Safety
+/// String arguments must be NULL or NUL-terminated; `functions` NULL or a valid struct.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // Copy the callbacks: the caller's struct is only valid during this call.
+    let callbacks: fmi2CallbackFunctions = *functions;
+    if callbacks.logger.is_none() {
+        return std::ptr::null_mut();
+    }
+    let name_text = if instance_name.is_null() {
+        None
+    } else {
+        Some(CStr::from_ptr(instance_name).to_owned())
+    };
+    let shown_name = name_text.clone().unwrap_or_else(|| c"?".to_owned());
+    let early_logger = Logger::new(
+        callbacks.logger,
+        callbacks.componentEnvironment,
+        shown_name,
+        true,
+    );
+    let fail = |message: String| {
+        early_logger.error(&format!("fmi2Instantiate: {message}"));
+        std::ptr::null_mut()
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| -> Result<Box<Component>, String> {
+        let name = match &name_text {
+            Some(n) if !n.to_bytes().is_empty() => n.clone(),
+            _ => return Err("instanceName is NULL or empty".into()),
+        };
+        if fmu_type != fmi2Type::fmi2CoSimulation {
+            return Err(format!(
+                "fmuType = {} is not supported: {MODEL_IDENTIFIER} is a Co-Simulation FMU only (fmi2CoSimulation = 1)",
+                fmu_type.0
+            ));
+        }
+        let expected = guid();
+        let given = c_text(fmu_guid, "fmuGUID").map_err(|e| e.to_string())?;
+        if given != expected {
+            return Err(format!(
+                "fmuGUID '{given}' does not match this binary's GUID '{expected}'"
+            ));
+        }
+        let resource_dir: Result<PathBuf, String> = if fmu_resource_location.is_null() {
+            Err("fmuResourceLocation was NULL".into())
+        } else {
+            let uri =
+                c_text(fmu_resource_location, "fmuResourceLocation").map_err(|e| e.to_string())?;
+            resource_dir_from_uri(&uri).map_err(|e| e.to_string())
+        };
+        let logger = Logger::new(
+            callbacks.logger,
+            callbacks.componentEnvironment,
+            name,
+            logging_on != 0,
+        );
+        let instance = Instance::new(logger, resource_dir).map_err(|e| e.to_string())?;
+        instance
+            .logger
+            .event(&format!("instantiated (GUID {expected})"));
+        Ok(Box::new(Component {
+            tag: INSTANCE_TAG,
+            instance,
+        }))
+    }));
+    match result {
+        Ok(Ok(component)) => Box::into_raw(component) as fmi2Component,
+        Ok(Err(message)) => fail(message),
+        Err(payload) => fail(format!("internal error (panic): {}", panic_text(&*payload))),
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or an instance from fmi2Instantiate that was not freed yet.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let component = c as *mut Component;
+    if (*component).tag != INSTANCE_TAG {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        (*component).tag = 0;
+        drop(Box::from_raw(component));
+    }));
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start_time,
+            (stop_time_defined != 0).then_some(stop_time),
+        )?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode().map(|_| OK)
+    })
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()?;
+        inst.logger.event("initialization done");
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2Terminate", |inst| inst.terminate().map(|_| OK))
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2Reset", |inst| {
+        inst.reset();
+        inst.logger.event("reset to the instantiated state");
+        Ok(OK)
+    })
+}
+
+// ---- variable access ----------------------------------------------------------------------------
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetReal", |inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        let out = output_slice(value, nvr, "value")?;
+        inst.get_real(vrs, out)?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetInteger", |_inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        output_slice(value, nvr, "value")?;
+        if let Some(first) = vrs.first() {
+            return Err(FmuError::Unsupported(format!(
+                "Integer value reference #r{first}#: this FMU has no Integer variables"
+            )));
+        }
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetBoolean", |inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        let out = output_slice(value, nvr, "value")?;
+        let mut values = vec![false; nvr];
+        inst.get_boolean(vrs, &mut values)?;
+        for (o, b) in out.iter_mut().zip(values) {
+            *o = b as fmi2Boolean;
+        }
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetString", |inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        let out = output_slice(value, nvr, "value")?;
+        let texts = inst.get_string(vrs)?;
+        // Valid until the next call on this instance (FMI 2.0 section 2.1.7).
+        inst.string_buffer = texts
+            .into_iter()
+            .map(|t| CString::new(t).unwrap_or_default())
+            .collect();
+        for (o, s) in out.iter_mut().zip(&inst.string_buffer) {
+            *o = s.as_ptr();
+        }
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetReal", |inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        let values = input_slice(value, nvr, "value")?;
+        inst.set_real(vrs, values)?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetInteger", |_inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        input_slice(value, nvr, "value")?;
+        if let Some(first) = vrs.first() {
+            return Err(FmuError::Unsupported(format!(
+                "Integer value reference #r{first}#: this FMU has no Integer variables"
+            )));
+        }
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetBoolean", |inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        let values: Vec<bool> = input_slice(value, nvr, "value")?
+            .iter()
+            .map(|b| *b != 0)
+            .collect();
+        inst.set_boolean(vrs, &values)?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// Arrays must hold `nvr` elements (or be NULL when `nvr` is 0); strings NUL-terminated.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetString", |inst| {
+        let vrs = input_slice(vr, nvr, "vr")?;
+        // Copied: the caller's strings are only valid during the call.
+        let values = input_slice(value, nvr, "value")?
+            .iter()
+            .map(|p| c_text(*p, "value[i]"))
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.set_string(vrs, &values)?;
+        Ok(OK)
+    })
+}
+
+// ---- FMU state ----------------------------------------------------------------------------------
+
+/// A saved-state handle from the importer, checked.
+unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, FmuError> {
+    if state.is_null() {
+        return Err(FmuError::NullArgument("FMUstate"));
+    }
+    let saved = &mut *(state as *mut SavedState);
+    if !saved.is_valid() {
+        return Err(FmuError::State(
+            "the FMUstate handle is not a live state of this FMU".into(),
+        ));
+    }
+    Ok(saved)
+}
+
+/// Store `state` in `*target`: overwrite the state it points to, or allocate a new one.
+unsafe fn store_state(
+    target: *mut fmi2FMUstate,
+    state: super::instance::InstanceState,
+) -> Result<(), FmuError> {
+    if (*target).is_null() {
+        *target = Box::into_raw(Box::new(SavedState::new(state))) as fmi2FMUstate;
+    } else {
+        saved_state(*target)?.state = state;
+    }
+    Ok(())
+}
+
+/// # Safety
+/// `state` must point to NULL or to a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2GetFMUstate", |inst| {
+        if state.is_null() {
+            return Err(FmuError::NullArgument("FMUstate"));
+        }
+        store_state(state, inst.snapshot())?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `state` must be a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2SetFMUstate", |inst| {
+        let snapshot = saved_state(state)?.state.clone();
+        inst.restore(&snapshot)?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `state` must point to NULL or to a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, "fmi2FreeFMUstate", |_inst| {
+        if state.is_null() {
+            return Err(FmuError::NullArgument("FMUstate"));
+        }
+        if (*state).is_null() {
+            return Ok(OK);
+        }
+        let saved = saved_state(*state)?;
+        saved.invalidate();
+        drop(Box::from_raw(saved as *mut SavedState));
+        *state = std::ptr::null_mut();
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `state` must be a live state of this FMU; `size` a valid pointer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2SerializedFMUstateSize", |_inst| {
+        if size.is_null() {
+            return Err(FmuError::NullArgument("size"));
+        }
+        *size = fmu_state::serialize(&saved_state(state)?.state, &guid())?.len();
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `serialized` must hold `size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    serialized: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2SerializeFMUstate", |_inst| {
+        let bytes = fmu_state::serialize(&saved_state(state)?.state, &guid())?;
+        if size < bytes.len() {
+            return Err(FmuError::InvalidValue {
+                name: "size".into(),
+                value: size.to_string(),
+                expected: format!(">= {} (see fmi2SerializedFMUstateSize)", bytes.len()),
+            });
+        }
+        let out = output_slice(serialized as *mut u8, bytes.len(), "serializedState")?;
+        out.copy_from_slice(&bytes);
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `serialized` must hold `size` bytes; `state` point to NULL or a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serialized: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, "fmi2DeSerializeFMUstate", |_inst| {
+        if state.is_null() {
+            return Err(FmuError::NullArgument("FMUstate"));
+        }
+        let bytes = input_slice(serialized as *const u8, size, "serializedState")?;
+        let decoded = fmu_state::deserialize(bytes, &guid())?;
+        store_state(state, decoded)?;
+        Ok(OK)
+    })
+}
+
+// ---- derivatives (not provided) -----------------------------------------------------------------
+
+/// # Safety
+/// Any arguments; nothing is dereferenced except the instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _unknown_refs: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _known_refs: *const fmi2ValueReference,
+    _n_known: usize,
+    _known_seeds: *const fmi2Real,
+    _unknown_sensitivities: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetDirectionalDerivative", |_| {
+        Err(FmuError::Unsupported(
+            "directional derivatives (providesDirectionalDerivative=\"false\")".into(),
+        ))
+    })
+}
+
+/// # Safety
+/// Any arguments; nothing is dereferenced except the instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetRealInputDerivatives", |_| {
+        Err(FmuError::Unsupported(
+            "input derivatives (canInterpolateInputs=\"false\")".into(),
+        ))
+    })
+}
+
+/// # Safety
+/// Any arguments; nothing is dereferenced except the instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetRealOutputDerivatives", |_| {
+        Err(FmuError::Unsupported(
+            "output derivatives (maxOutputDerivativeOrder=\"0\")".into(),
+        ))
+    })
+}
+
+// ---- stepping -----------------------------------------------------------------------------------
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2DoStep", |inst| {
+        inst.do_step(current_communication_point, communication_step_size)?;
+        Ok(OK)
+    })
+}
+
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2CancelStep", |_| {
+        Err(FmuError::Unsupported(
+            "asynchronous steps (canRunAsynchronuously=\"false\"): there is nothing to cancel"
+                .into(),
+        ))
+    })
+}
+
+fn status_kind_name(kind: fmi2StatusKind) -> String {
+    match kind {
+        fmi2StatusKind::fmi2DoStepStatus => "fmi2DoStepStatus".into(),
+        fmi2StatusKind::fmi2PendingStatus => "fmi2PendingStatus".into(),
+        fmi2StatusKind::fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime".into(),
+        fmi2StatusKind::fmi2Terminated => "fmi2Terminated".into(),
+        other => format!("unknown status kind {}", other.0),
+    }
+}
+
+/// Discard = "this status is not available" (FMI 2.0 section 4.2.3); logged as a warning.
+fn not_available(inst: &Instance, function: &str, kind: fmi2StatusKind) -> fmi2Status {
+    inst.logger.log(
+        fmi2Status::fmi2Warning,
+        Category::StatusWarning,
+        &format!(
+            "{function}: {} is not available from this FMU (no asynchronous steps)",
+            status_kind_name(kind)
+        ),
+    );
+    DISCARD
+}
+
+/// # Safety
+/// `value` must be a valid pointer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetStatus", |inst| {
+        inst.check_status_query()?;
+        if value.is_null() {
+            return Err(FmuError::NullArgument("value"));
+        }
+        Ok(not_available(inst, "fmi2GetStatus", kind))
+    })
+}
+
+/// # Safety
+/// `value` must be a valid pointer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetRealStatus", |inst| {
+        inst.check_status_query()?;
+        if value.is_null() {
+            return Err(FmuError::NullArgument("value"));
+        }
+        if kind == fmi2StatusKind::fmi2LastSuccessfulTime {
+            *value = inst.state.last_successful_time;
+            return Ok(OK);
+        }
+        Ok(not_available(inst, "fmi2GetRealStatus", kind))
+    })
+}
+
+/// # Safety
+/// `value` must be a valid pointer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetIntegerStatus", |inst| {
+        inst.check_status_query()?;
+        if value.is_null() {
+            return Err(FmuError::NullArgument("value"));
+        }
+        Ok(not_available(inst, "fmi2GetIntegerStatus", kind))
+    })
+}
+
+/// # Safety
+/// `value` must be a valid pointer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetBooleanStatus", |inst| {
+        inst.check_status_query()?;
+        if value.is_null() {
+            return Err(FmuError::NullArgument("value"));
+        }
+        if kind == fmi2StatusKind::fmi2Terminated {
+            // The FMU never asks the master to stop the simulation.
+            *value = 0;
+            return Ok(OK);
+        }
+        Ok(not_available(inst, "fmi2GetBooleanStatus", kind))
+    })
+}
+
+/// # Safety
+/// `value` must be a valid pointer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetStringStatus", |inst| {
+        inst.check_status_query()?;
+        if value.is_null() {
+            return Err(FmuError::NullArgument("value"));
+        }
+        Ok(not_available(inst, "fmi2GetStringStatus", kind))
+    })
+}
+
+// ---- compile-time check of every export against the header's function types -----------------
+
+macro_rules! assert_signatures {
+    ($($name:ident : $ty:ident),* $(,)?) => {
+        $(const _: $ty = Some($name);)*
+        /// Names of all exported FMI functions (34 = 25 common + 9 Co-Simulation).
+        pub const EXPORTED_FUNCTIONS: &[&str] = &[$(stringify!($name)),*];
+    };
+}
+
+assert_signatures! {
+    fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
+    fmi2GetVersion: fmi2GetVersionTYPE,
+    fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
+    fmi2Instantiate: fmi2InstantiateTYPE,
+    fmi2FreeInstance: fmi2FreeInstanceTYPE,
+    fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+    fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE,
+    fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
+    fmi2Terminate: fmi2TerminateTYPE,
+    fmi2Reset: fmi2ResetTYPE,
+    fmi2GetReal: fmi2GetRealTYPE,
+    fmi2GetInteger: fmi2GetIntegerTYPE,
+    fmi2GetBoolean: fmi2GetBooleanTYPE,
+    fmi2GetString: fmi2GetStringTYPE,
+    fmi2SetReal: fmi2SetRealTYPE,
+    fmi2SetInteger: fmi2SetIntegerTYPE,
+    fmi2SetBoolean: fmi2SetBooleanTYPE,
+    fmi2SetString: fmi2SetStringTYPE,
+    fmi2GetFMUstate: fmi2GetFMUstateTYPE,
+    fmi2SetFMUstate: fmi2SetFMUstateTYPE,
+    fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
+    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
+    fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+    fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
+    fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+    fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
+    fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+    fmi2DoStep: fmi2DoStepTYPE,
+    fmi2CancelStep: fmi2CancelStepTYPE,
+    fmi2GetStatus: fmi2GetStatusTYPE,
+    fmi2GetRealStatus: fmi2GetRealStatusTYPE,
+    fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
+    fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_34_functions_are_exported() {
+        assert_eq!(EXPORTED_FUNCTIONS.len(), 34);
+    }
+}

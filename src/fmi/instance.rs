@@ -1,0 +1,747 @@
+//! One FMU instance: the plain-data `InstanceState` (what fmi2GetFMUstate saves and
+//! fmi2SerializeFMUstate writes), the FMI 2.0 Co-Simulation state machine, the variable access
+//! driven by `variables::VARIABLES`, and the mapping of parameters onto the `RotorModel` before
+//! the `Simulator` is built. No physics here: everything numerical is the simulator's.
+
+use super::error::FmuError;
+use super::logging::Logger;
+use super::variables::{
+    self, BaseType, BearingQuantity, BearingSlot, Binding, Causality, Setting, Start, Variable,
+    PROBE_COUNT,
+};
+use crate::model::{load_model_file, BearingKind, RingSpeed, RotorModel};
+use crate::transient::{BearingOutput, SimOutputs, SimSettings, SimState, Simulator};
+use serde::{Deserialize, Serialize};
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+
+/// File name of the default model inside the FMU's resources directory.
+pub const DEFAULT_MODEL_FILE: &str = "reference-turbo.toml";
+
+/// States of FMI 2.0 section 4.2.4 that this FMU can be in (it never returns fmi2Discard or
+/// fmi2Pending, so stepFailed / stepCanceled do not occur).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    /// After a failed step or an internal error: only Reset, FreeInstance, SetFMUstate and Get.
+    Error,
+}
+
+/// Parameter values (one field per parameter row of the variable table).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    pub model_file: String,
+    pub gravity: f64,
+    pub relative_tolerance: f64,
+    /// [compressor, turbine].
+    pub seized: [bool; 2],
+    pub ring_speed_ratio: [f64; 2],
+    pub alford_scale: f64,
+    pub unbalance_scale: f64,
+}
+
+fn slot_index(slot: BearingSlot) -> usize {
+    match slot {
+        BearingSlot::Compressor => 0,
+        BearingSlot::Turbine => 1,
+    }
+}
+
+fn real_start(setting: Setting) -> f64 {
+    match variables::setting_variable(setting).start {
+        Start::Real(x) => x,
+        other => unreachable!("Real setting {setting:?} has start {other:?}"),
+    }
+}
+
+fn boolean_start(setting: Setting) -> bool {
+    match variables::setting_variable(setting).start {
+        Start::Boolean(b) => b,
+        other => unreachable!("Boolean setting {setting:?} has start {other:?}"),
+    }
+}
+
+impl Default for Parameters {
+    /// The start values of the variable table.
+    fn default() -> Self {
+        let model_file = match variables::setting_variable(Setting::ModelFile).start {
+            Start::String(s) => s.to_string(),
+            _ => String::new(),
+        };
+        Parameters {
+            model_file,
+            gravity: real_start(Setting::Gravity),
+            relative_tolerance: real_start(Setting::RelativeTolerance),
+            seized: [
+                boolean_start(Setting::Seized(BearingSlot::Compressor)),
+                boolean_start(Setting::Seized(BearingSlot::Turbine)),
+            ],
+            ring_speed_ratio: [
+                real_start(Setting::RingSpeedRatio(BearingSlot::Compressor)),
+                real_start(Setting::RingSpeedRatio(BearingSlot::Turbine)),
+            ],
+            alford_scale: real_start(Setting::AlfordScale),
+            unbalance_scale: real_start(Setting::UnbalanceScale),
+        }
+    }
+}
+
+/// What fmi2SetupExperiment said.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Experiment {
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+        }
+    }
+}
+
+/// Everything that defines the instance's behaviour from now on. Plain data: a saved FMU state is
+/// a clone; its serialization is position-independent.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct InstanceState {
+    pub phase: Phase,
+    pub parameters: Parameters,
+    /// Input `shaft.speed` [rad/s].
+    pub shaft_speed: f64,
+    pub experiment: Experiment,
+    /// Current communication time (the master's, adopted at every step).
+    pub time: f64,
+    pub last_successful_time: f64,
+    /// The simulator's state; filled when a snapshot is taken after initialization.
+    pub simulator: Option<SimState>,
+}
+
+impl Default for InstanceState {
+    fn default() -> Self {
+        InstanceState {
+            phase: Phase::Instantiated,
+            parameters: Parameters::default(),
+            shaft_speed: real_start(Setting::ShaftSpeed),
+            experiment: Experiment::default(),
+            time: 0.0,
+            last_successful_time: 0.0,
+            simulator: None,
+        }
+    }
+}
+
+/// Indices of the compressor and turbine bearings in `RotorModel::bearings`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BearingLayout {
+    pub index: [usize; 2],
+}
+
+/// Check that a model fits the FMU's outputs: exactly two floating-bush bearings (compressor =
+/// the one nearer z = 0) and at least `PROBE_COUNT` probes.
+pub fn bearing_layout(model: &RotorModel) -> Result<BearingLayout, FmuError> {
+    let name = &model.name;
+    if model.bearings.len() != 2 {
+        return Err(FmuError::Model(format!(
+            "model '{name}' has {} bearings; the FMU needs exactly 2 floating-bush bearings (compressor and turbine)",
+            model.bearings.len()
+        )));
+    }
+    for b in &model.bearings {
+        if !matches!(b.kind, BearingKind::FloatingBush(_)) {
+            return Err(FmuError::Model(format!(
+                "bearing '{}' of model '{name}' is not a floating-bush bearing; the FMU needs two floating-bush bearings",
+                b.name
+            )));
+        }
+    }
+    if model.probes.len() < PROBE_COUNT {
+        return Err(FmuError::Model(format!(
+            "model '{name}' has {} probes; the FMU reports probe[1..{PROBE_COUNT}] and needs at least {PROBE_COUNT}",
+            model.probes.len()
+        )));
+    }
+    let (a, b) = (&model.bearings[0], &model.bearings[1]);
+    if !(a.z.is_finite() && b.z.is_finite()) || a.z == b.z {
+        return Err(FmuError::Model(format!(
+            "bearings '{}' (z = {} m) and '{}' (z = {} m) of model '{name}' must be at distinct axial positions",
+            a.name, a.z, b.name, b.z
+        )));
+    }
+    Ok(BearingLayout {
+        index: if a.z < b.z { [0, 1] } else { [1, 0] },
+    })
+}
+
+/// The model with the FMU parameters applied.
+pub fn apply_parameters(model: &RotorModel, layout: BearingLayout, p: &Parameters) -> RotorModel {
+    let mut model = model.clone();
+    for slot in 0..2 {
+        if let BearingKind::FloatingBush(fb) = &mut model.bearings[layout.index[slot]].kind {
+            fb.seized = p.seized[slot];
+            fb.ring_speed = RingSpeed::Ratio(p.ring_speed_ratio[slot]);
+        }
+    }
+    for a in &mut model.alford {
+        a.k *= p.alford_scale;
+    }
+    for u in &mut model.unbalances {
+        u.magnitude *= p.unbalance_scale;
+    }
+    model
+}
+
+/// What the live simulator was built from; a different key means "rebuild".
+#[derive(Debug, Clone, PartialEq)]
+struct BuildKey {
+    parameters: Parameters,
+    experiment: Experiment,
+}
+
+struct LiveSimulator {
+    key: BuildKey,
+    layout: BearingLayout,
+    simulator: Simulator,
+}
+
+pub struct Instance {
+    pub logger: Logger,
+    resource_dir: Option<PathBuf>,
+    /// Why `resource_dir` is None (shown when a model must be read from the resources).
+    resource_problem: String,
+    pub state: InstanceState,
+    live: Option<LiveSimulator>,
+    /// Last model file read: (model_file parameter, parsed model).
+    model_cache: Option<(String, RotorModel)>,
+    /// Strings handed out by fmi2GetString stay valid until the next call on this instance.
+    pub string_buffer: Vec<CString>,
+}
+
+fn allowed(phase: Phase, phases: &[Phase], text: &'static str) -> Result<(), FmuError> {
+    if phases.contains(&phase) {
+        Ok(())
+    } else {
+        Err(FmuError::WrongState {
+            phase,
+            allowed: text,
+        })
+    }
+}
+
+/// Time comparison tolerance for communication points.
+fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+impl Instance {
+    /// A new instance; reads and checks the default model so that a missing or unreadable
+    /// resources directory is reported by fmi2Instantiate.
+    pub fn new(logger: Logger, resource_dir: Result<PathBuf, String>) -> Result<Self, FmuError> {
+        let (resource_dir, resource_problem) = match resource_dir {
+            Ok(dir) => (Some(dir), String::new()),
+            Err(problem) => (None, problem),
+        };
+        let mut instance = Instance {
+            logger,
+            resource_dir,
+            resource_problem,
+            state: InstanceState::default(),
+            live: None,
+            model_cache: None,
+            string_buffer: Vec::new(),
+        };
+        let model_file = instance.state.parameters.model_file.clone();
+        let model = instance.model(&model_file)?;
+        bearing_layout(&model)?;
+        Ok(instance)
+    }
+
+    fn model_path(&self, model_file: &str) -> Result<PathBuf, FmuError> {
+        let relative = if model_file.is_empty() {
+            Path::new(DEFAULT_MODEL_FILE)
+        } else if Path::new(model_file).is_absolute() {
+            return Ok(PathBuf::from(model_file));
+        } else {
+            Path::new(model_file)
+        };
+        match &self.resource_dir {
+            Some(dir) => Ok(dir.join(relative)),
+            None => Err(FmuError::Model(format!(
+                "model_file = '{model_file}' is read from the FMU's resources directory, but {}",
+                self.resource_problem
+            ))),
+        }
+    }
+
+    /// The parsed model for a `model_file` value (cached for the last file).
+    fn model(&mut self, model_file: &str) -> Result<RotorModel, FmuError> {
+        if let Some((file, model)) = &self.model_cache {
+            if file == model_file {
+                return Ok(model.clone());
+            }
+        }
+        let path = self.model_path(model_file)?;
+        let model = load_model_file(&path).map_err(|e| FmuError::Model(e.to_string()))?;
+        self.model_cache = Some((model_file.to_string(), model.clone()));
+        Ok(model)
+    }
+
+    fn build_key(&self) -> BuildKey {
+        BuildKey {
+            parameters: self.state.parameters.clone(),
+            experiment: self.state.experiment.clone(),
+        }
+    }
+
+    fn settings(&self) -> SimSettings {
+        let p = &self.state.parameters;
+        let tolerance = match self.state.experiment.tolerance {
+            Some(t) if t > 0.0 && t.is_finite() => t.min(p.relative_tolerance),
+            _ => p.relative_tolerance,
+        };
+        SimSettings {
+            gravity: p.gravity,
+            relative_tolerance: tolerance,
+        }
+    }
+
+    /// Build the simulator from the current parameters unless the live one was built from them.
+    /// A rebuilt simulator starts at the experiment's start time.
+    fn ensure_simulator(&mut self) -> Result<&mut LiveSimulator, FmuError> {
+        let key = self.build_key();
+        if self.live.as_ref().is_none_or(|live| live.key != key) {
+            self.live = None;
+            let model = self.model(&key.parameters.model_file)?;
+            let layout = bearing_layout(&model)?;
+            let model = apply_parameters(&model, layout, &key.parameters);
+            let settings = self.settings();
+            let mut simulator = Simulator::new(&model, &settings, key.experiment.start_time)
+                .map_err(|e| FmuError::Model(e.to_string()))?;
+            simulator
+                .set_shaft_speed(self.state.shaft_speed)
+                .map_err(|e| FmuError::Simulation(e.to_string()))?;
+            self.logger.event(&format!(
+                "simulator built for model '{}' ({} bearings, {} probes) at t = {}",
+                model.name,
+                model.bearings.len(),
+                model.probes.len(),
+                key.experiment.start_time
+            ));
+            self.live = Some(LiveSimulator {
+                key,
+                layout,
+                simulator,
+            });
+        }
+        Ok(self.live.as_mut().expect("just built"))
+    }
+
+    // ---- life cycle ------------------------------------------------------------------------
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmuError> {
+        allowed(self.state.phase, &[Phase::Instantiated], "Instantiated")?;
+        if !start.is_finite() {
+            return Err(FmuError::InvalidValue {
+                name: "startTime".into(),
+                value: start.to_string(),
+                expected: "a finite time".into(),
+            });
+        }
+        if let Some(stop) = stop {
+            if !stop.is_finite() || stop < start {
+                return Err(FmuError::InvalidValue {
+                    name: "stopTime".into(),
+                    value: stop.to_string(),
+                    expected: format!("a finite time >= startTime = {start}"),
+                });
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(FmuError::InvalidValue {
+                    name: "tolerance".into(),
+                    value: tol.to_string(),
+                    expected: "a finite value > 0".into(),
+                });
+            }
+        }
+        self.state.experiment = Experiment {
+            start_time: start,
+            stop_time: stop,
+            tolerance,
+        };
+        self.state.time = start;
+        self.state.last_successful_time = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
+        allowed(self.state.phase, &[Phase::Instantiated], "Instantiated")?;
+        self.state.phase = Phase::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
+        allowed(
+            self.state.phase,
+            &[Phase::InitializationMode],
+            "InitializationMode",
+        )?;
+        self.ensure_simulator()?;
+        self.state.time = self.state.experiment.start_time;
+        self.state.last_successful_time = self.state.time;
+        self.state.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), FmuError> {
+        allowed(self.state.phase, &[Phase::StepComplete], "StepComplete")?;
+        self.state.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// Back to the freshly instantiated state with every start value restored.
+    pub fn reset(&mut self) {
+        self.state = InstanceState::default();
+        self.live = None;
+        self.string_buffer.clear();
+    }
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), FmuError> {
+        allowed(self.state.phase, &[Phase::StepComplete], "StepComplete")?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(FmuError::InvalidValue {
+                name: "communicationStepSize".into(),
+                value: h.to_string(),
+                expected: "a finite step > 0".into(),
+            });
+        }
+        let time = self.state.time;
+        if !current.is_finite() || (current - time).abs() > time_tolerance(time) {
+            return Err(FmuError::InvalidValue {
+                name: "currentCommunicationPoint".into(),
+                value: current.to_string(),
+                expected: format!(
+                    "the FMU's time {time} (within {:e}); use fmi2SetFMUstate to go back in time",
+                    time_tolerance(time)
+                ),
+            });
+        }
+        let t_end = current + h;
+        if let Some(stop) = self.state.experiment.stop_time {
+            if t_end > stop + time_tolerance(stop) {
+                return Err(FmuError::InvalidValue {
+                    name: "currentCommunicationPoint + communicationStepSize".into(),
+                    value: t_end.to_string(),
+                    expected: format!("<= stopTime = {stop} given in fmi2SetupExperiment"),
+                });
+            }
+        }
+        let shaft_speed = self.state.shaft_speed;
+        let live = self.ensure_simulator()?;
+        let target = t_end.max(live.simulator.time());
+        let result = live
+            .simulator
+            .set_shaft_speed(shaft_speed)
+            .and_then(|_| live.simulator.advance_to(target));
+        if let Err(e) = result {
+            self.state.phase = Phase::Error;
+            return Err(FmuError::Simulation(format!(
+                "step from t = {current} to {t_end}: {e}"
+            )));
+        }
+        self.state.time = t_end;
+        self.state.last_successful_time = t_end;
+        Ok(())
+    }
+
+    // ---- FMU state -------------------------------------------------------------------------
+
+    pub fn snapshot(&self) -> InstanceState {
+        let mut snapshot = self.state.clone();
+        snapshot.simulator = match self.state.phase {
+            Phase::StepComplete | Phase::Terminated | Phase::Error => self
+                .live
+                .as_ref()
+                .map(|live| live.simulator.state().clone()),
+            Phase::Instantiated | Phase::InitializationMode => None,
+        };
+        snapshot
+    }
+
+    pub fn restore(&mut self, snapshot: &InstanceState) -> Result<(), FmuError> {
+        let previous = std::mem::replace(&mut self.state, snapshot.clone());
+        self.state.simulator = None;
+        if let Some(sim_state) = &snapshot.simulator {
+            let rebuilt = self.ensure_simulator().and_then(|live| {
+                live.simulator
+                    .restore(sim_state)
+                    .map_err(|e| FmuError::State(e.to_string()))
+            });
+            if let Err(e) = rebuilt {
+                self.state = previous;
+                self.live = None;
+                return Err(e);
+            }
+        } else if matches!(snapshot.phase, Phase::StepComplete | Phase::Terminated) {
+            self.state = previous;
+            return Err(FmuError::State(
+                "the state was saved after initialization but holds no simulator state".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    // ---- variable access -------------------------------------------------------------------
+
+    fn check_readable(&self) -> Result<(), FmuError> {
+        allowed(
+            self.state.phase,
+            &[
+                Phase::InitializationMode,
+                Phase::StepComplete,
+                Phase::Terminated,
+                Phase::Error,
+            ],
+            "InitializationMode, StepComplete, Terminated, Error (debugging)",
+        )
+    }
+
+    fn lookup(base_type: BaseType, vr: u32) -> Result<&'static Variable, FmuError> {
+        variables::find(base_type, vr).ok_or(FmuError::UnknownValueReference {
+            base_type,
+            value_reference: vr,
+        })
+    }
+
+    fn outputs(&mut self) -> Result<(&SimOutputs, BearingLayout), FmuError> {
+        if self.state.phase == Phase::InitializationMode {
+            self.ensure_simulator()?;
+        }
+        let live = self.live.as_ref().ok_or_else(|| {
+            FmuError::Simulation(
+                "outputs are not available: no simulator (initialization failed)".into(),
+            )
+        })?;
+        Ok((live.simulator.outputs(), live.layout))
+    }
+
+    fn real_value(&mut self, v: &Variable) -> Result<f64, FmuError> {
+        let p = &self.state.parameters;
+        Ok(match v.binding {
+            Binding::Time => self.state.time,
+            Binding::Setting(Setting::ShaftSpeed) => self.state.shaft_speed,
+            Binding::Setting(Setting::Gravity) => p.gravity,
+            Binding::Setting(Setting::RelativeTolerance) => p.relative_tolerance,
+            Binding::Setting(Setting::RingSpeedRatio(s)) => p.ring_speed_ratio[slot_index(s)],
+            Binding::Setting(Setting::AlfordScale) => p.alford_scale,
+            Binding::Setting(Setting::UnbalanceScale) => p.unbalance_scale,
+            Binding::Setting(s @ (Setting::ModelFile | Setting::Seized(_))) => {
+                unreachable!("{s:?} is not Real")
+            }
+            Binding::Probe { index, vertical } => {
+                let (outputs, _) = self.outputs()?;
+                let probe = outputs.probes.get(index).ok_or_else(|| {
+                    FmuError::Simulation(format!(
+                        "simulator reported {} probes, expected >= {}",
+                        outputs.probes.len(),
+                        index + 1
+                    ))
+                })?;
+                if vertical {
+                    probe.y
+                } else {
+                    probe.x
+                }
+            }
+            Binding::Bearing(slot, q) => {
+                let (outputs, layout) = self.outputs()?;
+                let i = layout.index[slot_index(slot)];
+                let b: &BearingOutput = outputs.bearings.get(i).ok_or_else(|| {
+                    FmuError::Simulation(format!(
+                        "simulator reported {} bearings, expected 2",
+                        outputs.bearings.len()
+                    ))
+                })?;
+                match q {
+                    BearingQuantity::RingSpeed => b.ring_speed,
+                    BearingQuantity::RingSpeedRatio => b.ring_speed_ratio,
+                    BearingQuantity::InnerEccentricity => b.inner_eccentricity,
+                    BearingQuantity::OuterEccentricity => b.outer_eccentricity,
+                    BearingQuantity::InnerMinFilm => b.inner_min_film,
+                    BearingQuantity::OuterMinFilm => b.outer_min_film,
+                    BearingQuantity::ForceX => b.force_x,
+                    BearingQuantity::ForceY => b.force_y,
+                    BearingQuantity::FrictionPower => b.friction_power,
+                }
+            }
+            Binding::TotalFrictionPower => self.outputs()?.0.total_friction_power,
+        })
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmuError> {
+        self.check_readable()?;
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = Self::lookup(BaseType::Real, *vr)?;
+            *out = self.real_value(v)?;
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmuError> {
+        self.check_readable()?;
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let v = Self::lookup(BaseType::Boolean, *vr)?;
+            *out = match v.binding {
+                Binding::Setting(Setting::Seized(s)) => self.state.parameters.seized[slot_index(s)],
+                other => unreachable!("Boolean variable bound to {other:?}"),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
+        self.check_readable()?;
+        vrs.iter()
+            .map(|vr| {
+                let v = Self::lookup(BaseType::String, *vr)?;
+                match v.binding {
+                    Binding::Setting(Setting::ModelFile) => {
+                        Ok(self.state.parameters.model_file.clone())
+                    }
+                    other => unreachable!("String variable bound to {other:?}"),
+                }
+            })
+            .collect()
+    }
+
+    /// May `v` be set now? (FMI 2.0 section 4.2.4, liberal about inputs before initialization.)
+    fn check_settable(&self, v: &Variable) -> Result<(), FmuError> {
+        match (self.state.phase, v.causality) {
+            (
+                Phase::Instantiated | Phase::InitializationMode,
+                Causality::Parameter | Causality::Input,
+            ) => Ok(()),
+            (Phase::StepComplete, Causality::Input) => Ok(()),
+            (Phase::StepComplete, Causality::Parameter) => Err(FmuError::NotSettable {
+                name: v.name,
+                reason: "it is a fixed parameter and initialization is over (value unchanged)"
+                    .into(),
+            }),
+            (_, Causality::Output | Causality::Independent) => Err(FmuError::NotSettable {
+                name: v.name,
+                reason: format!("its causality is {:?}", v.causality),
+            }),
+            (phase, _) => Err(FmuError::WrongState {
+                phase,
+                allowed:
+                    "Instantiated, InitializationMode (parameters, inputs), StepComplete (inputs)",
+            }),
+        }
+    }
+
+    fn check_real_range(v: &Variable, x: f64) -> Result<(), FmuError> {
+        let (lo, hi) = (
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY),
+        );
+        let inside = if v.open_interval {
+            x > lo && x < hi
+        } else {
+            x >= lo && x <= hi
+        };
+        if x.is_finite() && inside {
+            return Ok(());
+        }
+        let expected = if v.open_interval {
+            format!("a finite value in the open interval ({lo}, {hi})")
+        } else {
+            format!("a finite value in [{lo}, {hi}]")
+        };
+        Err(FmuError::InvalidValue {
+            name: v.name.into(),
+            value: x.to_string(),
+            expected,
+        })
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
+        // Validate everything first: a rejected call changes nothing.
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = Self::lookup(BaseType::Real, *vr)?;
+            self.check_settable(v)?;
+            Self::check_real_range(v, *x)?;
+            rows.push((v, *x));
+        }
+        for (v, x) in rows {
+            let p = &mut self.state.parameters;
+            match v.binding {
+                Binding::Setting(Setting::ShaftSpeed) => self.state.shaft_speed = x,
+                Binding::Setting(Setting::Gravity) => p.gravity = x,
+                Binding::Setting(Setting::RelativeTolerance) => p.relative_tolerance = x,
+                Binding::Setting(Setting::RingSpeedRatio(s)) => {
+                    p.ring_speed_ratio[slot_index(s)] = x
+                }
+                Binding::Setting(Setting::AlfordScale) => p.alford_scale = x,
+                Binding::Setting(Setting::UnbalanceScale) => p.unbalance_scale = x,
+                other => unreachable!("settable Real bound to {other:?}"),
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (vr, b) in vrs.iter().zip(values) {
+            let v = Self::lookup(BaseType::Boolean, *vr)?;
+            self.check_settable(v)?;
+            rows.push((v, *b));
+        }
+        for (v, b) in rows {
+            match v.binding {
+                Binding::Setting(Setting::Seized(s)) => {
+                    self.state.parameters.seized[slot_index(s)] = b
+                }
+                other => unreachable!("Boolean variable bound to {other:?}"),
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<(), FmuError> {
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (vr, s) in vrs.iter().zip(values) {
+            let v = Self::lookup(BaseType::String, *vr)?;
+            self.check_settable(v)?;
+            rows.push((v, s.clone()));
+        }
+        for (v, s) in rows {
+            match v.binding {
+                Binding::Setting(Setting::ModelFile) => self.state.parameters.model_file = s,
+                other => unreachable!("String variable bound to {other:?}"),
+            }
+        }
+        Ok(())
+    }
+
+    /// Status queries (section 4.2.3) are allowed after initialization.
+    pub fn check_status_query(&self) -> Result<(), FmuError> {
+        allowed(
+            self.state.phase,
+            &[Phase::StepComplete, Phase::Terminated],
+            "StepComplete, Terminated",
+        )
+    }
+}

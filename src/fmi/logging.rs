@@ -1,0 +1,131 @@
+//! Logging through the importer's callback. Messages are passed as the argument of a "%s" format
+//! so that `%` in paths never reaches the importer's printf. Error messages are always reported
+//! (category logStatusError); the other categories follow loggingOn / fmi2SetDebugLogging.
+
+use super::bindings::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::ffi::CString;
+
+/// Log categories declared in modelDescription.xml: (name, description).
+pub static LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusError",
+        "Errors: a call returned fmi2Error (always reported)",
+    ),
+    ("logStatusWarning", "Warnings: a call returned fmi2Warning"),
+    (
+        "logEvents",
+        "Life-cycle events: instantiation, initialization, parameters applied",
+    ),
+    (
+        "logCalls",
+        "Every FMI function call with its arguments (verbose)",
+    ),
+];
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    StatusError = 0,
+    StatusWarning = 1,
+    Events = 2,
+    Calls = 3,
+}
+
+impl Category {
+    pub fn name(self) -> &'static str {
+        LOG_CATEGORIES[self as usize].0
+    }
+}
+
+/// The importer's logger, its environment pointer and the copied instance name.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    logging_on: bool,
+    enabled: [bool; 4],
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: CString,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback,
+            environment,
+            instance_name,
+            logging_on,
+            enabled: [true; 4],
+        }
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("?")
+    }
+
+    /// fmi2SetDebugLogging: no categories = all; unknown names are an error.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        let mut indices = Vec::with_capacity(categories.len());
+        for name in categories {
+            match LOG_CATEGORIES.iter().position(|(n, _)| n == name) {
+                Some(i) => indices.push(i),
+                None => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    return Err(format!(
+                        "unknown log category '{name}'; declared: {}",
+                        known.join(", ")
+                    ));
+                }
+            }
+        }
+        if indices.is_empty() {
+            self.logging_on = on;
+            self.enabled = [on; 4];
+        } else {
+            for i in indices {
+                self.enabled[i] = on;
+            }
+            if on {
+                self.logging_on = true;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn is_enabled(&self, category: Category) -> bool {
+        category == Category::StatusError || (self.logging_on && self.enabled[category as usize])
+    }
+
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        let Some(callback) = self.callback else {
+            return;
+        };
+        let text = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
+        let category_name = CString::new(category.name()).unwrap_or_default();
+        // SAFETY: the callback is the importer's logger (checked non-NULL at instantiation); all
+        // strings are NUL-terminated and outlive the call; "%s" consumes exactly one char*.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status,
+                category_name.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            );
+        }
+    }
+
+    pub fn error(&self, message: &str) {
+        self.log(fmi2Status::fmi2Error, Category::StatusError, message);
+    }
+
+    pub fn event(&self, message: &str) {
+        self.log(fmi2Status::fmi2OK, Category::Events, message);
+    }
+}

@@ -1,0 +1,315 @@
+//! `modelDescription.xml`, generated from the variable table (`variables.rs`), the log categories
+//! and the capability flags. The GUID is a fingerprint of the rest of the description, so the
+//! binary (which computes it with this same code) and the XML always agree.
+
+use super::logging::LOG_CATEGORIES;
+use super::variables::{
+    BaseType, Causality, Initial, Quantity, Start, Variability, Variable, UNITS, VARIABLES,
+};
+use std::fmt::Write as _;
+
+pub const MODEL_NAME: &str = "TurboRotor";
+/// CoSimulation modelIdentifier: the shared library is binaries/linux64/TurboRotor.so.
+pub const MODEL_IDENTIFIER: &str = "TurboRotor";
+/// Fixed: a generated description must not depend on the time of the build.
+pub const GENERATION_DATE: &str = "2026-12-13T00:00:00Z";
+pub const DESCRIPTION: &str = "Rotor dynamics of an automotive turbocharger on two floating-bush \
+    (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film \
+    eccentricities and thicknesses, transmitted forces and friction power out";
+
+/// DefaultExperiment: (startTime, stopTime, tolerance, stepSize).
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64, f64) = (0.0, 0.01, 1e-6, 1e-4);
+
+/// FNV-1a, 64 bit, from a given offset basis (content fingerprint, not cryptographic).
+fn fnv1a64_from(basis: u64, bytes: &[u8]) -> u64 {
+    bytes.iter().fold(basis, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// FNV-1a, 64 bit, standard offset basis.
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    fnv1a64_from(0xcbf2_9ce4_8422_2325, bytes)
+}
+
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// xs:double text that parses back to the same f64.
+pub fn number(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn scalar_variable(out: &mut String, v: &Variable) {
+    let _ = write!(
+        out,
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
+        escape(v.name),
+        v.value_reference,
+        causality_name(v.causality),
+        variability_name(v.variability)
+    );
+    match v.initial {
+        Initial::None => {}
+        Initial::Exact => out.push_str(" initial=\"exact\""),
+        Initial::Calculated => out.push_str(" initial=\"calculated\""),
+    }
+    let _ = writeln!(out, "\n        description=\"{}\">", escape(v.description));
+    match v.base_type {
+        BaseType::Real => {
+            let q: Quantity = v.quantity.expect("Real variables have a quantity");
+            let _ = write!(
+                out,
+                "      <Real declaredType=\"{}\" unit=\"{}\"",
+                q.type_name(),
+                escape(q.unit())
+            );
+            if let Some(d) = q.display_unit() {
+                let _ = write!(out, " displayUnit=\"{}\"", escape(d));
+            }
+            if let Some(min) = v.min {
+                let _ = write!(out, " min=\"{}\"", number(min));
+            }
+            if let Some(max) = v.max {
+                let _ = write!(out, " max=\"{}\"", number(max));
+            }
+            if let Start::Real(s) = v.start {
+                let _ = write!(out, " start=\"{}\"", number(s));
+            }
+            out.push_str("/>\n");
+        }
+        BaseType::Boolean => match v.start {
+            Start::Boolean(b) => {
+                let _ = writeln!(out, "      <Boolean start=\"{b}\"/>");
+            }
+            _ => out.push_str("      <Boolean/>\n"),
+        },
+        BaseType::String => match v.start {
+            Start::String(s) => {
+                let _ = writeln!(out, "      <String start=\"{}\"/>", escape(s));
+            }
+            _ => out.push_str("      <String/>\n"),
+        },
+    }
+    out.push_str("    </ScalarVariable>\n");
+}
+
+fn render(guid: &str) -> String {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x.push_str("<!-- Generated from src/fmi/variables.rs by `cargo run --bin package-fmu -- --write-model-description`. Do not edit. -->\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n  \
+         description=\"{}\"\n  author=\"TurboRotor contributors\"\n  version=\"{}\"\n  \
+         copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
+         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
+         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
+        escape(DESCRIPTION),
+        env!("CARGO_PKG_VERSION"),
+        escape(env!("CARGO_PKG_LICENSE")),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    needsExecutionTool=\"false\"\n    \
+         canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    \
+         maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    \
+         canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    \
+         canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    \
+         providesDirectionalDerivative=\"false\"/>"
+    );
+
+    x.push_str("  <UnitDefinitions>\n");
+    for u in UNITS {
+        let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
+        for (attr, e) in [
+            ("kg", u.kg),
+            ("m", u.m),
+            ("s", u.s),
+            ("K", u.k),
+            ("rad", u.rad),
+        ] {
+            if e != 0 {
+                let _ = write!(x, " {attr}=\"{e}\"");
+            }
+        }
+        x.push_str("/>\n");
+        for (name, factor, offset) in u.display_units {
+            let _ = write!(
+                x,
+                "      <DisplayUnit name=\"{}\" factor=\"{}\"",
+                escape(name),
+                number(*factor)
+            );
+            if *offset != 0.0 {
+                let _ = write!(x, " offset=\"{}\"", number(*offset));
+            }
+            x.push_str("/>\n");
+        }
+        x.push_str("    </Unit>\n");
+    }
+    x.push_str("  </UnitDefinitions>\n");
+
+    x.push_str("  <TypeDefinitions>\n");
+    for q in Quantity::ALL {
+        let _ = write!(
+            x,
+            "    <SimpleType name=\"{}\">\n      <Real quantity=\"{}\" unit=\"{}\"",
+            q.type_name(),
+            q.quantity(),
+            escape(q.unit())
+        );
+        if let Some(d) = q.display_unit() {
+            let _ = write!(x, " displayUnit=\"{}\"", escape(d));
+        }
+        x.push_str("/>\n    </SimpleType>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
+
+    x.push_str("  <LogCategories>\n");
+    for (name, description) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(description)
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+
+    let (start, stop, tolerance, step) = DEFAULT_EXPERIMENT;
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>",
+        number(start),
+        number(stop),
+        number(tolerance),
+        number(step)
+    );
+
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in VARIABLES.iter().enumerate() {
+        let _ = writeln!(x, "    <!-- {} -->", i + 1);
+        scalar_variable(&mut x, v);
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    // Outputs are rotor states: no direct feedthrough from the input (dependencies="").
+    x.push_str("  <ModelStructure>\n    <Outputs>\n");
+    let outputs: Vec<usize> = VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    for i in &outputs {
+        let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
+    }
+    x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for (i, v) in VARIABLES.iter().enumerate() {
+        if v.causality == Causality::Output && v.initial == Initial::Calculated {
+            let _ = writeln!(x, "      <Unknown index=\"{}\"/>", i + 1);
+        }
+    }
+    x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}
+
+/// The GUID: 128 bits of fingerprint of the description without the GUID, formatted as
+/// 8-4-4-4-12 hex digits (no braces: some importers use the GUID as a directory name).
+pub fn guid() -> String {
+    let text = render("");
+    let a = fnv1a64(text.as_bytes());
+    let b = fnv1a64_from(0x6c62_272e_07bb_0142, text.as_bytes());
+    format!(
+        "{:08x}-{:04x}-{:04x}-{:04x}-{:012x}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// The complete modelDescription.xml.
+pub fn model_description_xml() -> String {
+    render(&guid())
+}
+
+/// Path of the committed copy, relative to the repository root.
+pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_model_description_is_up_to_date() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == model_description_xml(),
+            "{COMMITTED_PATH} differs from the description generated from src/fmi/variables.rs; \
+             regenerate it with `cargo run --bin package-fmu -- --write-model-description` and commit it"
+        );
+    }
+
+    #[test]
+    fn guid_is_stable_and_depends_on_the_content() {
+        assert_eq!(guid(), guid());
+        assert_eq!(guid().len(), 36);
+        assert_ne!(
+            fnv1a64(render("").as_bytes()),
+            fnv1a64(render("x").as_bytes())
+        );
+        assert!(model_description_xml().contains(&format!("guid=\"{}\"", guid())));
+    }
+
+    #[test]
+    fn outputs_and_initial_unknowns_list_every_output_once() {
+        let xml = model_description_xml();
+        let n_out = VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count();
+        assert_eq!(xml.matches("dependencies=\"\"").count(), n_out);
+        assert_eq!(xml.matches("<Unknown index=").count(), 2 * n_out);
+        assert_eq!(xml.matches("<ScalarVariable ").count(), VARIABLES.len());
+    }
+
+    #[test]
+    fn xml_escaping() {
+        assert_eq!(
+            escape("a<b & \"c\">'"),
+            "a&lt;b &amp; &quot;c&quot;&gt;&apos;"
+        );
+    }
+}

@@ -1,0 +1,870 @@
+//! The FMU's variable table: one declarative row per scalar variable. It drives the get/set
+//! dispatch in `instance.rs`, `modelDescription.xml` and the HTML documentation, so the three can
+//! never disagree. Value references are stable: never renumber a released variable.
+
+/// Base type of a scalar variable (value references are unique per base type).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Boolean,
+    String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Independent,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Continuous,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// Attribute omitted (inputs, independent).
+    None,
+    Exact,
+    Calculated,
+}
+
+/// Physical quantity of a Real variable: the TypeDefinition it declares, with unit and the display
+/// unit importers should show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    Time,
+    AngularVelocity,
+    Acceleration,
+    Displacement,
+    FilmThickness,
+    Force,
+    Power,
+    /// Dimensionless (unit "1").
+    Ratio,
+}
+
+impl Quantity {
+    pub const ALL: [Quantity; 8] = [
+        Quantity::Time,
+        Quantity::AngularVelocity,
+        Quantity::Acceleration,
+        Quantity::Displacement,
+        Quantity::FilmThickness,
+        Quantity::Force,
+        Quantity::Power,
+        Quantity::Ratio,
+    ];
+
+    /// Name of the SimpleType in `<TypeDefinitions>`.
+    pub fn type_name(self) -> &'static str {
+        match self {
+            Quantity::Time => "Time",
+            Quantity::AngularVelocity => "AngularVelocity",
+            Quantity::Acceleration => "Acceleration",
+            Quantity::Displacement => "Displacement",
+            Quantity::FilmThickness => "FilmThickness",
+            Quantity::Force => "Force",
+            Quantity::Power => "Power",
+            Quantity::Ratio => "Ratio",
+        }
+    }
+
+    /// The physical quantity name (the `quantity` attribute).
+    pub fn quantity(self) -> &'static str {
+        match self {
+            Quantity::Time => "Time",
+            Quantity::AngularVelocity => "AngularVelocity",
+            Quantity::Acceleration => "Acceleration",
+            Quantity::Displacement => "Length",
+            Quantity::FilmThickness => "Length",
+            Quantity::Force => "Force",
+            Quantity::Power => "Power",
+            Quantity::Ratio => "Dimensionless",
+        }
+    }
+
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Time => "s",
+            Quantity::AngularVelocity => "rad/s",
+            Quantity::Acceleration => "m/s2",
+            Quantity::Displacement | Quantity::FilmThickness => "m",
+            Quantity::Force => "N",
+            Quantity::Power => "W",
+            Quantity::Ratio => "1",
+        }
+    }
+
+    pub fn display_unit(self) -> Option<&'static str> {
+        match self {
+            Quantity::AngularVelocity => Some("rpm"),
+            Quantity::Displacement => Some("mil"),
+            Quantity::FilmThickness => Some("um"),
+            Quantity::Force => Some("lbf"),
+            Quantity::Power => Some("kW"),
+            _ => None,
+        }
+    }
+}
+
+/// One unit of `<UnitDefinitions>`: SI base-unit exponents and its display units.
+pub struct UnitDefinition {
+    pub name: &'static str,
+    /// Exponents of (kg, m, s, K, rad).
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub k: i32,
+    pub rad: i32,
+    /// (name, factor, offset): display = factor * value + offset.
+    pub display_units: &'static [(&'static str, f64, f64)],
+}
+
+/// 60 / (2 pi): rad/s -> rpm.
+pub const RPM_PER_RAD_S: f64 = 9.549296585513721;
+/// 1 / 25.4e-6: m -> mil (thousandth of an inch).
+pub const MIL_PER_M: f64 = 39370.07874015748;
+/// 1 / 4.4482216152605: N -> lbf.
+pub const LBF_PER_N: f64 = 0.2248089430997105;
+/// 1 / (0.028349523125 kg * 0.0254 m): kg.m -> oz*in (unbalance).
+pub const OZ_IN_PER_KG_M: f64 = 1388.7386594322995;
+
+pub static UNITS: &[UnitDefinition] = &[
+    UnitDefinition {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        k: 0,
+        rad: 0,
+        display_units: &[("ms", 1e3, 0.0)],
+    },
+    UnitDefinition {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        k: 0,
+        rad: 1,
+        display_units: &[("rpm", RPM_PER_RAD_S, 0.0)],
+    },
+    UnitDefinition {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        k: 0,
+        rad: 0,
+        display_units: &[],
+    },
+    UnitDefinition {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        k: 0,
+        rad: 0,
+        display_units: &[("mil", MIL_PER_M, 0.0), ("um", 1e6, 0.0)],
+    },
+    UnitDefinition {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        k: 0,
+        rad: 0,
+        display_units: &[("lbf", LBF_PER_N, 0.0)],
+    },
+    UnitDefinition {
+        name: "W",
+        kg: 1,
+        m: 2,
+        s: -3,
+        k: 0,
+        rad: 0,
+        display_units: &[("kW", 1e-3, 0.0)],
+    },
+    UnitDefinition {
+        name: "K",
+        kg: 0,
+        m: 0,
+        s: 0,
+        k: 1,
+        rad: 0,
+        display_units: &[("degC", 1.0, -273.15)],
+    },
+    UnitDefinition {
+        name: "kg.m",
+        kg: 1,
+        m: 1,
+        s: 0,
+        k: 0,
+        rad: 0,
+        display_units: &[("oz*in", OZ_IN_PER_KG_M, 0.0)],
+    },
+    UnitDefinition {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        k: 0,
+        rad: 0,
+        display_units: &[],
+    },
+];
+
+/// Which of the FMU's two bearings (bearing 1 and 2 of the model in axial order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BearingSlot {
+    Compressor,
+    Turbine,
+}
+
+impl BearingSlot {
+    pub fn prefix(self) -> &'static str {
+        match self {
+            BearingSlot::Compressor => "compressor_bearing",
+            BearingSlot::Turbine => "turbine_bearing",
+        }
+    }
+}
+
+/// A quantity of one bearing, as in `turborotor::transient::BearingOutput`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BearingQuantity {
+    RingSpeed,
+    RingSpeedRatio,
+    InnerEccentricity,
+    OuterEccentricity,
+    InnerMinFilm,
+    OuterMinFilm,
+    ForceX,
+    ForceY,
+    FrictionPower,
+}
+
+/// The parameter or input a settable variable stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Setting {
+    ShaftSpeed,
+    ModelFile,
+    Gravity,
+    RelativeTolerance,
+    Seized(BearingSlot),
+    RingSpeedRatio(BearingSlot),
+    AlfordScale,
+    UnbalanceScale,
+}
+
+/// Where a variable's value comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Binding {
+    Time,
+    Setting(Setting),
+    /// Probe index (0-based, model order), true = y.
+    Probe {
+        index: usize,
+        vertical: bool,
+    },
+    Bearing(BearingSlot, BearingQuantity),
+    TotalFrictionPower,
+}
+
+/// Start value of a variable (by base type).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One scalar variable of modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub base_type: BaseType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    /// Real variables only.
+    pub quantity: Option<Quantity>,
+    pub start: Start,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// True when min and max themselves are excluded (checked by the FMU; XML bounds are inclusive).
+    pub open_interval: bool,
+    pub description: &'static str,
+    pub binding: Binding,
+}
+
+const fn real_parameter(
+    name: &'static str,
+    vr: u32,
+    quantity: Quantity,
+    start: f64,
+    min: f64,
+    max: f64,
+    open_interval: bool,
+    description: &'static str,
+    setting: Setting,
+) -> Variable {
+    Variable {
+        name,
+        value_reference: vr,
+        base_type: BaseType::Real,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Initial::Exact,
+        quantity: Some(quantity),
+        start: Start::Real(start),
+        min: Some(min),
+        max: Some(max),
+        open_interval,
+        description,
+        binding: Binding::Setting(setting),
+    }
+}
+
+const fn boolean_parameter(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    setting: Setting,
+) -> Variable {
+    Variable {
+        name,
+        value_reference: vr,
+        base_type: BaseType::Boolean,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Initial::Exact,
+        quantity: None,
+        start: Start::Boolean(false),
+        min: None,
+        max: None,
+        open_interval: false,
+        description,
+        binding: Binding::Setting(setting),
+    }
+}
+
+const fn output(
+    name: &'static str,
+    vr: u32,
+    quantity: Quantity,
+    description: &'static str,
+    binding: Binding,
+) -> Variable {
+    Variable {
+        name,
+        value_reference: vr,
+        base_type: BaseType::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Initial::Calculated,
+        quantity: Some(quantity),
+        start: Start::None,
+        min: None,
+        max: None,
+        open_interval: false,
+        description,
+        binding,
+    }
+}
+
+const fn probe(
+    name: &'static str,
+    vr: u32,
+    index: usize,
+    vertical: bool,
+    description: &'static str,
+) -> Variable {
+    output(
+        name,
+        vr,
+        Quantity::Displacement,
+        description,
+        Binding::Probe { index, vertical },
+    )
+}
+
+const fn bearing(
+    name: &'static str,
+    vr: u32,
+    slot: BearingSlot,
+    q: BearingQuantity,
+    quantity: Quantity,
+    description: &'static str,
+) -> Variable {
+    output(name, vr, quantity, description, Binding::Bearing(slot, q))
+}
+
+use BearingQuantity as BQ;
+use BearingSlot::{Compressor as C, Turbine as T};
+
+/// Default shaft speed: 100,000 rpm in rad/s.
+pub const DEFAULT_SHAFT_SPEED: f64 = 10471.975511965977;
+/// Upper bound of the shaft speed input [rad/s] (the simulator's accepted range).
+pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
+/// Number of probes the FMU reports (the model may have more; the first five are used).
+pub const PROBE_COUNT: usize = 5;
+
+/// Every scalar variable, in modelDescription.xml order (the 1-based position is the index used
+/// by `<ModelStructure>`).
+pub static VARIABLES: &[Variable] = &[
+    Variable {
+        name: "time",
+        value_reference: 0,
+        base_type: BaseType::Real,
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        initial: Initial::None,
+        quantity: Some(Quantity::Time),
+        start: Start::None,
+        min: None,
+        max: None,
+        open_interval: false,
+        description: "Simulation time",
+        binding: Binding::Time,
+    },
+    Variable {
+        name: "shaft.speed",
+        value_reference: 1,
+        base_type: BaseType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: Initial::None,
+        quantity: Some(Quantity::AngularVelocity),
+        start: Start::Real(DEFAULT_SHAFT_SPEED),
+        min: Some(0.0),
+        max: Some(MAX_SHAFT_SPEED),
+        open_interval: false,
+        description: "Prescribed shaft spin speed (held constant over each communication step)",
+        binding: Binding::Setting(Setting::ShaftSpeed),
+    },
+    Variable {
+        name: "model_file",
+        value_reference: 1,
+        base_type: BaseType::String,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Initial::Exact,
+        quantity: None,
+        start: Start::String(""),
+        min: None,
+        max: None,
+        open_interval: false,
+        description: "Rotor model file (TOML or JSON); empty = resources/reference-turbo.toml; \
+                      a relative path is relative to the FMU's resources directory",
+        binding: Binding::Setting(Setting::ModelFile),
+    },
+    real_parameter(
+        "gravity",
+        2,
+        Quantity::Acceleration,
+        9.80665,
+        0.0,
+        100.0,
+        false,
+        "Gravitational acceleration acting along -y",
+        Setting::Gravity,
+    ),
+    real_parameter(
+        "solver.relative_tolerance",
+        3,
+        Quantity::Ratio,
+        1e-6,
+        1e-12,
+        1e-2,
+        false,
+        "Relative tolerance of the error-controlled time integrator",
+        Setting::RelativeTolerance,
+    ),
+    boolean_parameter(
+        "compressor_bearing.seized",
+        1,
+        "Compressor bearing ring seized to the shaft (acts as a plain journal bearing)",
+        Setting::Seized(C),
+    ),
+    boolean_parameter(
+        "turbine_bearing.seized",
+        2,
+        "Turbine bearing ring seized to the shaft (acts as a plain journal bearing)",
+        Setting::Seized(T),
+    ),
+    real_parameter(
+        "compressor_bearing.ring_speed_ratio",
+        4,
+        Quantity::Ratio,
+        0.2,
+        0.0,
+        1.0,
+        true,
+        "Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1)",
+        Setting::RingSpeedRatio(C),
+    ),
+    real_parameter(
+        "turbine_bearing.ring_speed_ratio",
+        5,
+        Quantity::Ratio,
+        0.2,
+        0.0,
+        1.0,
+        true,
+        "Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1)",
+        Setting::RingSpeedRatio(T),
+    ),
+    real_parameter(
+        "alford_scale",
+        6,
+        Quantity::Ratio,
+        1.0,
+        0.0,
+        1000.0,
+        false,
+        "Factor applied to every Alford aerodynamic cross-coupling stiffness of the model",
+        Setting::AlfordScale,
+    ),
+    real_parameter(
+        "unbalance_scale",
+        7,
+        Quantity::Ratio,
+        1.0,
+        0.0,
+        1000.0,
+        false,
+        "Factor applied to every unbalance magnitude of the model",
+        Setting::UnbalanceScale,
+    ),
+    probe(
+        "probe[1].x",
+        100,
+        0,
+        false,
+        "Horizontal displacement at probe 1 (reference model: compressor_nut)",
+    ),
+    probe(
+        "probe[1].y",
+        101,
+        0,
+        true,
+        "Vertical displacement at probe 1 (reference model: compressor_nut)",
+    ),
+    probe(
+        "probe[2].x",
+        102,
+        1,
+        false,
+        "Horizontal displacement at probe 2 (reference model: compressor_wheel)",
+    ),
+    probe(
+        "probe[2].y",
+        103,
+        1,
+        true,
+        "Vertical displacement at probe 2 (reference model: compressor_wheel)",
+    ),
+    probe(
+        "probe[3].x",
+        104,
+        2,
+        false,
+        "Horizontal displacement at probe 3 (reference model: compressor_journal)",
+    ),
+    probe(
+        "probe[3].y",
+        105,
+        2,
+        true,
+        "Vertical displacement at probe 3 (reference model: compressor_journal)",
+    ),
+    probe(
+        "probe[4].x",
+        106,
+        3,
+        false,
+        "Horizontal displacement at probe 4 (reference model: turbine_journal)",
+    ),
+    probe(
+        "probe[4].y",
+        107,
+        3,
+        true,
+        "Vertical displacement at probe 4 (reference model: turbine_journal)",
+    ),
+    probe(
+        "probe[5].x",
+        108,
+        4,
+        false,
+        "Horizontal displacement at probe 5 (reference model: turbine_wheel)",
+    ),
+    probe(
+        "probe[5].y",
+        109,
+        4,
+        true,
+        "Vertical displacement at probe 5 (reference model: turbine_wheel)",
+    ),
+    bearing(
+        "compressor_bearing.ring_speed",
+        200,
+        C,
+        BQ::RingSpeed,
+        Quantity::AngularVelocity,
+        "Ring spin speed of the compressor bearing",
+    ),
+    bearing(
+        "compressor_bearing.ring_speed_ratio_actual",
+        201,
+        C,
+        BQ::RingSpeedRatio,
+        Quantity::Ratio,
+        "Ring speed / shaft speed of the compressor bearing (0 at rest)",
+    ),
+    bearing(
+        "compressor_bearing.inner_eccentricity",
+        202,
+        C,
+        BQ::InnerEccentricity,
+        Quantity::Ratio,
+        "Inner film eccentricity ratio of the compressor bearing",
+    ),
+    bearing(
+        "compressor_bearing.outer_eccentricity",
+        203,
+        C,
+        BQ::OuterEccentricity,
+        Quantity::Ratio,
+        "Outer film eccentricity ratio of the compressor bearing",
+    ),
+    bearing(
+        "compressor_bearing.inner_min_film",
+        204,
+        C,
+        BQ::InnerMinFilm,
+        Quantity::FilmThickness,
+        "Minimum inner film thickness of the compressor bearing",
+    ),
+    bearing(
+        "compressor_bearing.outer_min_film",
+        205,
+        C,
+        BQ::OuterMinFilm,
+        Quantity::FilmThickness,
+        "Minimum outer film thickness of the compressor bearing",
+    ),
+    bearing(
+        "compressor_bearing.force_x",
+        206,
+        C,
+        BQ::ForceX,
+        Quantity::Force,
+        "Horizontal force transmitted by the compressor bearing to the housing",
+    ),
+    bearing(
+        "compressor_bearing.force_y",
+        207,
+        C,
+        BQ::ForceY,
+        Quantity::Force,
+        "Vertical force transmitted by the compressor bearing to the housing",
+    ),
+    bearing(
+        "compressor_bearing.friction_power",
+        208,
+        C,
+        BQ::FrictionPower,
+        Quantity::Power,
+        "Friction power dissipated in both films of the compressor bearing",
+    ),
+    bearing(
+        "turbine_bearing.ring_speed",
+        300,
+        T,
+        BQ::RingSpeed,
+        Quantity::AngularVelocity,
+        "Ring spin speed of the turbine bearing",
+    ),
+    bearing(
+        "turbine_bearing.ring_speed_ratio_actual",
+        301,
+        T,
+        BQ::RingSpeedRatio,
+        Quantity::Ratio,
+        "Ring speed / shaft speed of the turbine bearing (0 at rest)",
+    ),
+    bearing(
+        "turbine_bearing.inner_eccentricity",
+        302,
+        T,
+        BQ::InnerEccentricity,
+        Quantity::Ratio,
+        "Inner film eccentricity ratio of the turbine bearing",
+    ),
+    bearing(
+        "turbine_bearing.outer_eccentricity",
+        303,
+        T,
+        BQ::OuterEccentricity,
+        Quantity::Ratio,
+        "Outer film eccentricity ratio of the turbine bearing",
+    ),
+    bearing(
+        "turbine_bearing.inner_min_film",
+        304,
+        T,
+        BQ::InnerMinFilm,
+        Quantity::FilmThickness,
+        "Minimum inner film thickness of the turbine bearing",
+    ),
+    bearing(
+        "turbine_bearing.outer_min_film",
+        305,
+        T,
+        BQ::OuterMinFilm,
+        Quantity::FilmThickness,
+        "Minimum outer film thickness of the turbine bearing",
+    ),
+    bearing(
+        "turbine_bearing.force_x",
+        306,
+        T,
+        BQ::ForceX,
+        Quantity::Force,
+        "Horizontal force transmitted by the turbine bearing to the housing",
+    ),
+    bearing(
+        "turbine_bearing.force_y",
+        307,
+        T,
+        BQ::ForceY,
+        Quantity::Force,
+        "Vertical force transmitted by the turbine bearing to the housing",
+    ),
+    bearing(
+        "turbine_bearing.friction_power",
+        308,
+        T,
+        BQ::FrictionPower,
+        Quantity::Power,
+        "Friction power dissipated in both films of the turbine bearing",
+    ),
+    output(
+        "total_friction_power",
+        400,
+        Quantity::Power,
+        "Friction power of both bearings",
+        Binding::TotalFrictionPower,
+    ),
+];
+
+/// The variable of a base type with this value reference.
+pub fn find(base_type: BaseType, value_reference: u32) -> Option<&'static Variable> {
+    VARIABLES
+        .iter()
+        .find(|v| v.base_type == base_type && v.value_reference == value_reference)
+}
+
+/// The variable bound to a setting (every setting has exactly one).
+pub fn setting_variable(setting: Setting) -> &'static Variable {
+    VARIABLES
+        .iter()
+        .find(|v| v.binding == Binding::Setting(setting))
+        .expect("every Setting has a row in VARIABLES (checked by a unit test)")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_are_unique_and_value_references_unique_per_base_type() {
+        let mut names = HashSet::new();
+        let mut refs = HashSet::new();
+        for v in VARIABLES {
+            assert!(names.insert(v.name), "duplicate name {}", v.name);
+            assert!(
+                refs.insert((v.base_type as u8, v.value_reference)),
+                "duplicate vr {} for {}",
+                v.value_reference,
+                v.name
+            );
+        }
+    }
+
+    #[test]
+    fn every_setting_has_one_variable() {
+        let settings = [
+            Setting::ShaftSpeed,
+            Setting::ModelFile,
+            Setting::Gravity,
+            Setting::RelativeTolerance,
+            Setting::Seized(C),
+            Setting::Seized(T),
+            Setting::RingSpeedRatio(C),
+            Setting::RingSpeedRatio(T),
+            Setting::AlfordScale,
+            Setting::UnbalanceScale,
+        ];
+        for s in settings {
+            let n = VARIABLES
+                .iter()
+                .filter(|v| v.binding == Binding::Setting(s))
+                .count();
+            assert_eq!(n, 1, "{s:?}");
+        }
+    }
+
+    #[test]
+    fn legal_causality_variability_initial_and_start() {
+        for v in VARIABLES {
+            match v.causality {
+                Causality::Parameter => {
+                    assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
+                    assert_eq!(v.initial, Initial::Exact, "{}", v.name);
+                    assert_ne!(v.start, Start::None, "{}", v.name);
+                }
+                Causality::Input => {
+                    assert_eq!(v.initial, Initial::None, "{}", v.name);
+                    assert_ne!(v.start, Start::None, "{}", v.name);
+                }
+                Causality::Output => {
+                    assert_eq!(v.initial, Initial::Calculated, "{}", v.name);
+                    assert_eq!(v.start, Start::None, "{}", v.name);
+                }
+                Causality::Independent => {
+                    assert_eq!(v.start, Start::None, "{}", v.name);
+                    assert_eq!(v.base_type, BaseType::Real);
+                }
+            }
+            if v.variability == Variability::Continuous {
+                assert_eq!(v.base_type, BaseType::Real, "{}", v.name);
+            }
+            if v.base_type == BaseType::Real {
+                let q = v.quantity.expect("Real variables have a quantity");
+                assert!(UNITS.iter().any(|u| u.name == q.unit()));
+                if let Some(d) = q.display_unit() {
+                    let unit = UNITS.iter().find(|u| u.name == q.unit()).unwrap();
+                    assert!(unit.display_units.iter().any(|(n, _, _)| *n == d), "{d}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn display_unit_factors_match_their_definitions() {
+        assert!((RPM_PER_RAD_S - 60.0 / (2.0 * std::f64::consts::PI)).abs() < 1e-12);
+        assert!((MIL_PER_M * 25.4e-6 - 1.0).abs() < 1e-14);
+        assert!((LBF_PER_N * 4.4482216152605 - 1.0).abs() < 1e-14);
+        assert!((OZ_IN_PER_KG_M * 0.028349523125 * 0.0254 - 1.0).abs() < 1e-12);
+        assert!((DEFAULT_SHAFT_SPEED * RPM_PER_RAD_S - 100_000.0).abs() < 1e-8);
+    }
+}
