@@ -57,7 +57,8 @@ impl Logger {
             environment,
             instance_name,
             logging_on,
-            enabled: [true; 4],
+            // logCalls is verbose: off until fmi2SetDebugLogging asks for it.
+            enabled: [true, true, true, false],
         }
     }
 
