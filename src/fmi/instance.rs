@@ -745,3 +745,68 @@ impl Instance {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::reference_model;
+
+    #[test]
+    fn parameters_are_applied_to_the_model_in_axial_bearing_order() {
+        let mut model = reference_model();
+        model.bearings.reverse(); // the FMU must not rely on file order
+        let layout = bearing_layout(&model).unwrap();
+        assert_eq!(layout.index, [1, 0]);
+        let p = Parameters {
+            seized: [false, true],
+            ring_speed_ratio: [0.3, 0.1],
+            alford_scale: 2.0,
+            unbalance_scale: 0.5,
+            ..Parameters::default()
+        };
+        let applied = apply_parameters(&model, layout, &p);
+        let bush = |i: usize| match &applied.bearings[i].kind {
+            BearingKind::FloatingBush(fb) => fb.clone(),
+            other => panic!("{other:?}"),
+        };
+        let (compressor, turbine) = (bush(1), bush(0));
+        assert!(applied.bearings[1].z < applied.bearings[0].z);
+        assert!(!compressor.seized && turbine.seized);
+        assert_eq!(compressor.ring_speed, RingSpeed::Ratio(0.3));
+        assert_eq!(turbine.ring_speed, RingSpeed::Ratio(0.1));
+        for (a, b) in applied.alford.iter().zip(&model.alford) {
+            assert_eq!(a.k, 2.0 * b.k);
+        }
+        for (a, b) in applied.unbalances.iter().zip(&model.unbalances) {
+            assert_eq!(a.magnitude, 0.5 * b.magnitude);
+        }
+    }
+
+    #[test]
+    fn models_that_do_not_fit_are_refused_with_a_reason() {
+        let mut three = reference_model();
+        three.bearings.push(three.bearings[0].clone());
+        assert!(bearing_layout(&three)
+            .unwrap_err()
+            .to_string()
+            .contains("3 bearings"));
+        let mut few = reference_model();
+        few.probes.truncate(4);
+        assert!(bearing_layout(&few)
+            .unwrap_err()
+            .to_string()
+            .contains("4 probes"));
+    }
+
+    #[test]
+    fn default_parameters_are_the_table_start_values() {
+        let p = Parameters::default();
+        assert_eq!(p.gravity, 9.80665);
+        assert_eq!(p.ring_speed_ratio, [0.2, 0.2]);
+        assert_eq!(p.model_file, "");
+        assert_eq!(
+            InstanceState::default().shaft_speed,
+            variables::DEFAULT_SHAFT_SPEED
+        );
+    }
+}
