@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Generated from src/fmi/variables.rs by `cargo run --bin package-fmu -- --write-model-description`. Do not edit. -->
+<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="4e7967e6-d202-8624-1aa5-760e827cd4b5"
+  guid="438d02ea-1f98-9e18-afe2-a7cf6547f8a1"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"

@@ -2,6 +2,7 @@
 //!
 //! Usage:
 //!   cargo run --release --bin package-fmu                 build the cdylib and write the FMU
+//!   cargo run --bin package-fmu -- --debug                 package a debug build (quick checks)
 //!   cargo run --bin package-fmu -- --write-model-description
 //!       regenerate the committed modelDescription/modelDescription.xml and docs/fmu.md
 //!
@@ -39,25 +40,23 @@ fn write_committed_files() -> Result<(), String> {
     Ok(())
 }
 
-/// Build the release cdylib and return its path (from cargo's artifact messages).
-fn build_cdylib() -> Result<PathBuf, String> {
+/// Build the cdylib (release or debug) and return its path (from cargo's artifact messages).
+fn build_cdylib(release: bool) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(repo_root())
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "--message-format=json-render-diagnostics",
-        ])
+        .args(["build", "--lib", "--message-format=json-render-diagnostics"])
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit());
+    if release {
+        cmd.arg("--release");
+    }
     let output = cmd
         .output()
         .map_err(|e| format!("cannot run {cargo}: {e}"))?;
     if !output.status.success() {
         return Err(format!(
-            "`{cargo} build --release --lib` failed ({})",
+            "`{cargo} build --lib` (release: {release}) failed ({})",
             output.status
         ));
     }
@@ -178,12 +177,14 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = if args.iter().any(|a| a == "--write-model-description") {
         write_committed_files()
-    } else if let Some(bad) = args.first() {
+    } else if let Some(bad) = args.iter().find(|a| *a != "--debug") {
         Err(format!(
-            "unknown argument '{bad}'; expected no argument or --write-model-description"
+            "unknown argument '{bad}'; expected --debug or --write-model-description"
         ))
     } else {
-        build_cdylib().and_then(|so| package(&so, &repo_root().join("target/fmu/TurboRotor.fmu")))
+        let release = !args.iter().any(|a| a == "--debug");
+        build_cdylib(release)
+            .and_then(|so| package(&so, &repo_root().join("target/fmu/TurboRotor.fmu")))
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -57,8 +57,9 @@ impl Logger {
             environment,
             instance_name,
             logging_on,
-            // logCalls is verbose: off until fmi2SetDebugLogging asks for it.
-            enabled: [true, true, true, false],
+            // logCalls is verbose: off until fmi2SetDebugLogging asks for it. With loggingOn
+            // false, fmi2SetDebugLogging(true, [c]) enables category c only.
+            enabled: [true, logging_on, logging_on, false],
         }
     }
 

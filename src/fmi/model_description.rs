@@ -125,7 +125,8 @@ fn scalar_variable(out: &mut String, v: &Variable) {
 fn render(guid: &str) -> String {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    x.push_str("<!-- Generated from src/fmi/variables.rs by `cargo run --bin package-fmu -- --write-model-description`. Do not edit. -->\n");
+    // No "--" inside XML comments: the regeneration command is in the Rust test message.
+    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
     let _ = writeln!(
         x,
         "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n  \
