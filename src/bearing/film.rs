@@ -54,7 +54,7 @@ pub struct Film {
     pub viscosity: f64,
 }
 
-/// Model switches of the film.
+/// Model switches of the film. Not re-checked in the hot path: call `validate` once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FilmOptions {
     /// Include the pressure term -(e/2) F_t in the friction torques (physics.md B.1). Default on.

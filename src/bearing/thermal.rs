@@ -101,6 +101,7 @@ impl ThermalBush {
     }
 
     /// Residual T - T_supply - kappa P / (rho c_p Q) of one film at temperature `t`.
+    #[allow(clippy::too_many_arguments)]
     pub fn film_residual(
         &self,
         film: &Film,
@@ -123,7 +124,6 @@ impl ThermalBush {
     }
 
     /// Film temperature at fixed eccentricity and speeds (bisection on [T_supply, T_supply + 1000 K]).
-    #[allow(clippy::too_many_arguments)]
     fn film_temperature(
         &self,
         film: &Film,
@@ -139,7 +139,7 @@ impl ThermalBush {
             return Ok(lo);
         }
         let rhi = r(hi);
-        if !(rhi > 0.0) {
+        if rhi.is_nan() || rhi <= 0.0 {
             return Err(BearingError::NoConvergence {
                 what: "film temperature (no oil flow?)",
                 iterations: 0,
