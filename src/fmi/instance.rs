@@ -308,6 +308,7 @@ impl Instance {
         SimSettings {
             gravity: p.gravity,
             relative_tolerance: tolerance,
+            ..SimSettings::default()
         }
     }
 
