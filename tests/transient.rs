@@ -5,7 +5,9 @@
 use faer::linalg::solvers::Solve;
 use faer::{c64, Mat};
 use turborotor::fe::{Dof, Rotor};
-use turborotor::model::{reference_model, Bearing, BearingKind, LinearBearing, LinearCoefficients, RotorModel};
+use turborotor::model::{
+    reference_model, Bearing, BearingKind, LinearBearing, LinearCoefficients, RotorModel,
+};
 use turborotor::transient::{SimSettings, Simulator};
 
 const K_BEARING: f64 = 4.0e6; // N/m
@@ -31,11 +33,18 @@ fn linear_model() -> RotorModel {
 }
 
 /// Full-order dynamic stiffness Z(Omega) = K + K_b + K_alford - w^2 M + i w (C_b + Omega G), w = Omega.
-fn full_order_unbalance_response(model: &RotorModel, omega: f64, probe_station: usize) -> (c64, c64) {
+fn full_order_unbalance_response(
+    model: &RotorModel,
+    omega: f64,
+    probe_station: usize,
+) -> (c64, c64) {
     let rotor = Rotor::assemble(model).unwrap();
     let n = rotor.n_dof();
     let mut z = Mat::<c64>::from_fn(n, n, |r, c| {
-        c64::new(rotor.stiffness[(r, c)] - omega * omega * rotor.mass[(r, c)], omega * omega * rotor.gyroscopic[(r, c)])
+        c64::new(
+            rotor.stiffness[(r, c)] - omega * omega * rotor.mass[(r, c)],
+            omega * omega * rotor.gyroscopic[(r, c)],
+        )
     });
     for b in &model.bearings {
         let s = rotor.station_at(b.z).unwrap();
@@ -59,13 +68,24 @@ fn full_order_unbalance_response(model: &RotorModel, omega: f64, probe_station: 
         f[(rotor.dof(s, Dof::Y), 0)] += a * c64::new(0.0, -1.0);
     }
     let q = z.partial_piv_lu().solve(&f);
-    (q[(rotor.dof(probe_station, Dof::X), 0)], q[(rotor.dof(probe_station, Dof::Y), 0)])
+    (
+        q[(rotor.dof(probe_station, Dof::X), 0)],
+        q[(rotor.dof(probe_station, Dof::Y), 0)],
+    )
 }
 
 #[test]
 fn gravity_sag_matches_full_order_static_solution() {
     let model = linear_model();
-    let mut sim = Simulator::new(&model, &SimSettings { relative_tolerance: 1e-8, ..SimSettings::default() }, 0.0).unwrap();
+    let mut sim = Simulator::new(
+        &model,
+        &SimSettings {
+            relative_tolerance: 1e-8,
+            ..SimSettings::default()
+        },
+        0.0,
+    )
+    .unwrap();
     sim.advance_to(0.08).unwrap();
     // Independent: K_full q = -g M 1_y with the bearing springs, solved on the full FE model.
     let rotor = Rotor::assemble(&model).unwrap();
@@ -94,8 +114,20 @@ fn gravity_sag_matches_full_order_static_solution() {
     for (p, out) in model.probes.iter().zip(&sim.outputs().probes) {
         let s = rotor.station_at(p.z).unwrap();
         let (x_ref, y_ref) = (q[(rotor.dof(s, Dof::X), 0)], q[(rotor.dof(s, Dof::Y), 0)]);
-        assert!((out.y / y_ref - 1.0).abs() < 2e-3, "probe {}: y {} vs {}", p.name, out.y, y_ref);
-        assert!((out.x - x_ref).abs() < 2e-3 * y_ref.abs(), "probe {}: x {} vs {}", p.name, out.x, x_ref);
+        assert!(
+            (out.y / y_ref - 1.0).abs() < 2e-3,
+            "probe {}: y {} vs {}",
+            p.name,
+            out.y,
+            y_ref
+        );
+        assert!(
+            (out.x - x_ref).abs() < 2e-3 * y_ref.abs(),
+            "probe {}: x {} vs {}",
+            p.name,
+            out.x,
+            x_ref
+        );
     }
 }
 
@@ -103,7 +135,16 @@ fn gravity_sag_matches_full_order_static_solution() {
 fn unbalance_orbit_matches_full_order_frequency_response() {
     let model = linear_model();
     let omega = 60_000.0 * std::f64::consts::PI / 30.0;
-    let mut sim = Simulator::new(&model, &SimSettings { gravity: 0.0, relative_tolerance: 1e-8, ..SimSettings::default() }, 0.0).unwrap();
+    let mut sim = Simulator::new(
+        &model,
+        &SimSettings {
+            gravity: 0.0,
+            relative_tolerance: 1e-8,
+            ..SimSettings::default()
+        },
+        0.0,
+    )
+    .unwrap();
     sim.set_shaft_speed(omega).unwrap();
     let period = 2.0 * std::f64::consts::PI / omega;
     // Let the start-up transient decay, then sample one revolution.
@@ -124,7 +165,11 @@ fn unbalance_orbit_matches_full_order_frequency_response() {
         let (qx, _qy) = full_order_unbalance_response(&model, omega, s);
         let amp_sim = 0.5 * (xmax[ip] - xmin[ip]);
         let amp_ref = qx.norm();
-        assert!((amp_sim / amp_ref - 1.0).abs() < 5e-3, "probe {}: {amp_sim} vs {amp_ref}", p.name);
+        assert!(
+            (amp_sim / amp_ref - 1.0).abs() < 5e-3,
+            "probe {}: {amp_sim} vs {amp_ref}",
+            p.name
+        );
     }
 }
 
@@ -132,7 +177,8 @@ fn unbalance_orbit_matches_full_order_frequency_response() {
 fn reference_run(settings: &SimSettings, t_end: f64) -> (f64, turborotor::transient::SimOutputs) {
     let model = reference_model();
     let mut sim = Simulator::new(&model, settings, 0.0).unwrap();
-    sim.set_shaft_speed(100_000.0 * std::f64::consts::PI / 30.0).unwrap();
+    sim.set_shaft_speed(100_000.0 * std::f64::consts::PI / 30.0)
+        .unwrap();
     let (mut hi, mut lo) = (f64::MIN, f64::MAX);
     let n = 400;
     for k in 1..=n {
@@ -150,15 +196,39 @@ fn reference_run(settings: &SimSettings, t_end: f64) -> (f64, turborotor::transi
 fn floating_bush_transient_converges_in_tolerance_and_modes() {
     let t_end = 0.008;
     let (pp_default, out_default) = reference_run(&SimSettings::default(), t_end);
-    let (pp_tight, out_tight) =
-        reference_run(&SimSettings { modes: Some(24), relative_tolerance: 1e-8, ..SimSettings::default() }, t_end);
-    assert!(pp_default > 1e-6 && pp_default < 1e-3, "plausible orbit size {pp_default}");
-    assert!((pp_default / pp_tight - 1.0).abs() < 0.01, "p-p {pp_default} vs {pp_tight}");
-    let (p0, p1) = (out_default.total_friction_power, out_tight.total_friction_power);
-    assert!(p0 > 0.0 && (p0 / p1 - 1.0).abs() < 0.01, "friction {p0} vs {p1}");
+    let (pp_tight, out_tight) = reference_run(
+        &SimSettings {
+            modes: Some(24),
+            relative_tolerance: 1e-8,
+            ..SimSettings::default()
+        },
+        t_end,
+    );
+    assert!(
+        pp_default > 1e-6 && pp_default < 1e-3,
+        "plausible orbit size {pp_default}"
+    );
+    assert!(
+        (pp_default / pp_tight - 1.0).abs() < 0.01,
+        "p-p {pp_default} vs {pp_tight}"
+    );
+    let (p0, p1) = (
+        out_default.total_friction_power,
+        out_tight.total_friction_power,
+    );
+    assert!(
+        p0 > 0.0 && (p0 / p1 - 1.0).abs() < 0.01,
+        "friction {p0} vs {p1}"
+    );
     for (a, b) in out_default.bearings.iter().zip(&out_tight.bearings) {
-        assert!((a.outer_eccentricity - b.outer_eccentricity).abs() < 0.01, "{a:?} vs {b:?}");
-        assert!(a.inner_eccentricity < 1.0 && a.outer_eccentricity < 1.0, "no contact: {a:?}");
+        assert!(
+            (a.outer_eccentricity - b.outer_eccentricity).abs() < 0.01,
+            "{a:?} vs {b:?}"
+        );
+        assert!(
+            a.inner_eccentricity < 1.0 && a.outer_eccentricity < 1.0,
+            "no contact: {a:?}"
+        );
     }
 }
 
@@ -186,7 +256,16 @@ fn snapshot_restore_continues_bit_for_bit_and_bad_inputs_are_rejected() {
         assert!(e.contains("t_end"), "{e}");
     }
     assert_eq!(a.time(), t, "a rejected call changes nothing");
-    let e = Simulator::new(&model, &SimSettings { relative_tolerance: 0.0, ..settings.clone() }, 0.0).err().unwrap();
+    let e = Simulator::new(
+        &model,
+        &SimSettings {
+            relative_tolerance: 0.0,
+            ..settings.clone()
+        },
+        0.0,
+    )
+    .err()
+    .unwrap();
     assert!(e.to_string().contains("relative_tolerance"), "{e}");
 }
 
@@ -203,6 +282,9 @@ fn seized_bush_runs_as_plain_bearing_with_ring_at_shaft_speed() {
     let tb = sim.outputs().bearings[1];
     assert_eq!(tb.ring_speed_ratio, 1.0);
     assert_eq!(tb.inner_eccentricity, 0.0);
-    assert!(tb.outer_eccentricity > 0.0 && tb.outer_eccentricity < 1.0, "{tb:?}");
+    assert!(
+        tb.outer_eccentricity > 0.0 && tb.outer_eccentricity < 1.0,
+        "{tb:?}"
+    );
     assert!((sim.outputs().bearings[0].ring_speed_ratio - 0.2).abs() < 1e-12);
 }

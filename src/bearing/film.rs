@@ -287,7 +287,11 @@ impl Film {
             let delta = p.e - c;
             let normal = opts.contact_stiffness * delta;
             let slip = p.vt + k.omega_inner * self.radius - k.omega_outer * (self.radius + p.e);
-            let g = slip / slip.hypot(opts.friction_regularisation_speed);
+            // sqrt rather than hypot: hypot pulls in a GLIBC_2.35 symbol and raises the FMU's glibc floor.
+            let g = slip
+                / (slip * slip
+                    + opts.friction_regularisation_speed * opts.friction_regularisation_speed)
+                    .sqrt();
             let friction = -opts.contact_friction * normal * g;
             fr -= normal;
             ft += friction;
@@ -400,7 +404,7 @@ impl Film {
             let mu = opts.contact_friction;
             let vreg = opts.friction_regularisation_speed;
             let slip = p.vt + kk.omega_inner * r - kk.omega_outer * (r + p.e);
-            let h = slip.hypot(vreg);
+            let h = (slip * slip + vreg * vreg).sqrt();
             let g = slip / h;
             let dg = vreg * vreg / (h * h * h);
             fric = -mu * kc * delta * g;

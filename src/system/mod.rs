@@ -24,7 +24,11 @@ pub struct SystemOptions {
 
 impl Default for SystemOptions {
     fn default() -> Self {
-        SystemOptions { gravity: 9.80665, modes: Some(DEFAULT_MODES), film: FilmOptions::default() }
+        SystemOptions {
+            gravity: 9.80665,
+            modes: Some(DEFAULT_MODES),
+            film: FilmOptions::default(),
+        }
     }
 }
 
@@ -44,10 +48,21 @@ impl std::error::Error for SystemError {}
 #[derive(Debug, Clone)]
 enum BearingElement {
     /// Ring free: inner film journal-ring, outer film ring-housing. `ring` = state offset.
-    FloatingBush { inner: Film, outer: Film, ring_mass: f64, ring_inertia: f64, ring: usize, spin: RingSpin },
+    FloatingBush {
+        inner: Film,
+        outer: Film,
+        ring_mass: f64,
+        ring_inertia: f64,
+        ring: usize,
+        spin: RingSpin,
+    },
     /// Plain film between journal and housing (also a seized floating bush).
     Plain { film: Film },
-    Linear { table: LinearBearing, k: [[f64; 2]; 2], c: [[f64; 2]; 2] },
+    Linear {
+        table: LinearBearing,
+        k: [[f64; 2]; 2],
+        c: [[f64; 2]; 2],
+    },
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -136,18 +151,27 @@ impl RotorBearingSystem {
         let mut stiffness = rotor.stiffness.clone();
         let gyro = rotor.gyroscopic.clone();
         if model.bearings.is_empty() {
-            return Err(SystemError(format!("model '{}' has no bearings: the rotor is unsupported", model.name)));
+            return Err(SystemError(format!(
+                "model '{}' has no bearings: the rotor is unsupported",
+                model.name
+            )));
         }
 
         // Bearing stations become the boundary DOFs of the reduction.
         let mut boundary = vec![];
         let mut stations = vec![];
         for b in &model.bearings {
-            let s = rotor
-                .station_at(b.z)
-                .ok_or_else(|| SystemError(format!("bearing '{}' at z = {} m is not at a station", b.name, b.z)))?;
+            let s = rotor.station_at(b.z).ok_or_else(|| {
+                SystemError(format!(
+                    "bearing '{}' at z = {} m is not at a station",
+                    b.name, b.z
+                ))
+            })?;
             if stations.contains(&s) {
-                return Err(SystemError(format!("bearing '{}' shares station {s} with another bearing", b.name)));
+                return Err(SystemError(format!(
+                    "bearing '{}' shares station {s} with another bearing",
+                    b.name
+                )));
             }
             stations.push(s);
             boundary.push(rotor.dof(s, Dof::X));
@@ -166,9 +190,12 @@ impl RotorBearingSystem {
         // reduction; keep it apart so the reduction sees the symmetric shaft only.
         let mut alford = Mat::<f64>::zeros(n, n);
         for a in &model.alford {
-            let s = rotor
-                .station_at(a.z)
-                .ok_or_else(|| SystemError(format!("Alford coupling at z = {} m is not at a station", a.z)))?;
+            let s = rotor.station_at(a.z).ok_or_else(|| {
+                SystemError(format!(
+                    "Alford coupling at z = {} m is not at a station",
+                    a.z
+                ))
+            })?;
             let (ix, iy) = (rotor.dof(s, Dof::X), rotor.dof(s, Dof::Y));
             alford[(ix, iy)] += a.k;
             alford[(iy, ix)] -= a.k;
@@ -178,8 +205,10 @@ impl RotorBearingSystem {
 
         let translational: Vec<bool> = (0..n).map(|i| i % 4 < 2).collect();
         let red: Reduction = match opts.modes {
-            Some(m) => reduction::craig_bampton(&mass, &stiffness, &gyro, &boundary, m, &translational)
-                .map_err(|e| SystemError(e.to_string()))?,
+            Some(m) => {
+                reduction::craig_bampton(&mass, &stiffness, &gyro, &boundary, m, &translational)
+                    .map_err(|e| SystemError(e.to_string()))?
+            }
             None => reduction::identity(&mass, &stiffness, &gyro, &boundary),
         };
         let nr = red.t.ncols();
@@ -251,14 +280,28 @@ impl RotorBearingSystem {
                     }
                 }
                 BearingKind::PlainJournal(p) => BearingElement::Plain {
-                    film: Film { radius: p.diameter / 2.0, length: p.length, clearance: p.clearance, viscosity: p.viscosity },
+                    film: Film {
+                        radius: p.diameter / 2.0,
+                        length: p.length,
+                        clearance: p.clearance,
+                        viscosity: p.viscosity,
+                    },
                 },
                 BearingKind::Linear(lb) => {
                     let (k, c) = interpolate(lb, 0.0);
-                    BearingElement::Linear { table: lb.clone(), k, c }
+                    BearingElement::Linear {
+                        table: lb.clone(),
+                        k,
+                        c,
+                    }
                 }
             };
-            bearings.push(BearingSlot { name: b.name.clone(), jx, jy, element });
+            bearings.push(BearingSlot {
+                name: b.name.clone(),
+                jx,
+                jy,
+                element,
+            });
         }
         let theta = n_state;
         n_state += 1;
@@ -266,9 +309,9 @@ impl RotorBearingSystem {
         let t_row = |dof: usize| -> Vec<f64> { (0..nr).map(|c| t[(dof, c)]).collect() };
         let mut unbalances = vec![];
         for u in &model.unbalances {
-            let s = rotor
-                .station_at(u.z)
-                .ok_or_else(|| SystemError(format!("unbalance at z = {} m is not at a station", u.z)))?;
+            let s = rotor.station_at(u.z).ok_or_else(|| {
+                SystemError(format!("unbalance at z = {} m is not at a station", u.z))
+            })?;
             let col = |d: Dof| -> Vec<f64> {
                 let mut e = Mat::<f64>::zeros(nr, 1);
                 let row = t_row(rotor.dof(s, d));
@@ -278,13 +321,21 @@ impl RotorBearingSystem {
                 let sol = m_llt.solve(&e);
                 (0..nr).map(|r| sol[(r, 0)]).collect()
             };
-            unbalances.push(UnbalanceSlot { col_x: col(Dof::X), col_y: col(Dof::Y), magnitude: u.magnitude, phase: u.phase });
+            unbalances.push(UnbalanceSlot {
+                col_x: col(Dof::X),
+                col_y: col(Dof::Y),
+                magnitude: u.magnitude,
+                phase: u.phase,
+            });
         }
         let mut probe_rows = vec![];
         for p in &model.probes {
-            let s = rotor
-                .station_at(p.z)
-                .ok_or_else(|| SystemError(format!("probe '{}' at z = {} m is not at a station", p.name, p.z)))?;
+            let s = rotor.station_at(p.z).ok_or_else(|| {
+                SystemError(format!(
+                    "probe '{}' at z = {} m is not at a station",
+                    p.name, p.z
+                ))
+            })?;
             probe_rows.push((t_row(rotor.dof(s, Dof::X)), t_row(rotor.dof(s, Dof::Y))));
         }
 
@@ -340,7 +391,13 @@ impl RotorBearingSystem {
     pub fn initial_state(&self) -> Vec<f64> {
         let mut y = vec![0.0; self.n_state];
         for b in &self.bearings {
-            if let BearingElement::FloatingBush { inner, outer, spin: RingSpin::State(i), .. } = &b.element {
+            if let BearingElement::FloatingBush {
+                inner,
+                outer,
+                spin: RingSpin::State(i),
+                ..
+            } = &b.element
+            {
                 y[*i] = concentric_ring_speed_ratio(inner, outer) * self.omega;
             }
         }
@@ -354,7 +411,9 @@ impl RotorBearingSystem {
             .bearings
             .iter()
             .map(|b| match &b.element {
-                BearingElement::FloatingBush { inner, outer, .. } => inner.clearance.min(outer.clearance),
+                BearingElement::FloatingBush { inner, outer, .. } => {
+                    inner.clearance.min(outer.clearance)
+                }
                 BearingElement::Plain { film } => film.clearance,
                 BearingElement::Linear { .. } => 25e-6,
             })
@@ -385,22 +444,49 @@ impl RotorBearingSystem {
     }
 
     /// Evaluate one bearing; returns the journal force and writes ring derivatives into `dy`.
-    fn bearing_forces(&self, b: &BearingSlot, y: &[f64], dy: Option<&mut [f64]>, omega: f64) -> (BearingReport, [FilmResponse; 2]) {
+    fn bearing_forces(
+        &self,
+        b: &BearingSlot,
+        y: &[f64],
+        dy: Option<&mut [f64]>,
+        omega: f64,
+    ) -> (BearingReport, [FilmResponse; 2]) {
         let nr = self.nr;
         let (xj, yj, vxj, vyj) = (y[b.jx], y[b.jy], y[nr + b.jx], y[nr + b.jy]);
         let mut rep = BearingReport::default();
         let mut films = [FilmResponse::default(); 2];
         match &b.element {
-            BearingElement::FloatingBush { inner, outer, ring_mass, ring_inertia, ring, spin } => {
+            BearingElement::FloatingBush {
+                inner,
+                outer,
+                ring_mass,
+                ring_inertia,
+                ring,
+                spin,
+            } => {
                 let r = *ring;
                 let (xr, yr, vxr, vyr) = (y[r], y[r + 1], y[r + 2], y[r + 3]);
                 let wr = self.ring_speed(*spin, y, omega);
                 let fi = inner.response(
-                    &FilmKinematics { x: xj - xr, y: yj - yr, vx: vxj - vxr, vy: vyj - vyr, omega_inner: omega, omega_outer: wr },
+                    &FilmKinematics {
+                        x: xj - xr,
+                        y: yj - yr,
+                        vx: vxj - vxr,
+                        vy: vyj - vyr,
+                        omega_inner: omega,
+                        omega_outer: wr,
+                    },
                     &self.film_options,
                 );
                 let fo = outer.response(
-                    &FilmKinematics { x: xr, y: yr, vx: vxr, vy: vyr, omega_inner: wr, omega_outer: 0.0 },
+                    &FilmKinematics {
+                        x: xr,
+                        y: yr,
+                        vx: vxr,
+                        vy: vyr,
+                        omega_inner: wr,
+                        omega_outer: 0.0,
+                    },
                     &self.film_options,
                 );
                 if let Some(dy) = dy {
@@ -426,7 +512,14 @@ impl RotorBearingSystem {
             }
             BearingElement::Plain { film } => {
                 let f = film.response(
-                    &FilmKinematics { x: xj, y: yj, vx: vxj, vy: vyj, omega_inner: omega, omega_outer: 0.0 },
+                    &FilmKinematics {
+                        x: xj,
+                        y: yj,
+                        vx: vxj,
+                        vy: vyj,
+                        omega_inner: omega,
+                        omega_outer: 0.0,
+                    },
                     &self.film_options,
                 );
                 rep.ring_speed = omega;
@@ -445,7 +538,8 @@ impl RotorBearingSystem {
                 rep.journal_force = [fx, fy];
                 rep.housing_force = [-fx, -fy];
                 // Power dissipated by the damping part.
-                rep.friction_power = c[0][0] * vxj * vxj + (c[0][1] + c[1][0]) * vxj * vyj + c[1][1] * vyj * vyj;
+                rep.friction_power =
+                    c[0][0] * vxj * vxj + (c[0][1] + c[1][0]) * vxj * vyj + c[1][1] * vyj * vyj;
             }
         }
         (rep, films)
@@ -454,7 +548,10 @@ impl RotorBearingSystem {
     /// Bearing reports at state y and time t.
     pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Vec<BearingReport> {
         let (omega, _) = self.speed_at(t);
-        self.bearings.iter().map(|b| self.bearing_forces(b, y, None, omega).0).collect()
+        self.bearings
+            .iter()
+            .map(|b| self.bearing_forces(b, y, None, omega).0)
+            .collect()
     }
 
     /// Physical (x, y) of every probe.
@@ -489,7 +586,10 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         let mut acc = std::mem::take(&mut self.acc);
         // acc = M^-1 (f_grav - (K + Omega' G) q - Omega G q').
         for r in 0..nr {
-            let (rk, rg) = (&self.a_k[r * nr..(r + 1) * nr], &self.a_g[r * nr..(r + 1) * nr]);
+            let (rk, rg) = (
+                &self.a_k[r * nr..(r + 1) * nr],
+                &self.a_g[r * nr..(r + 1) * nr],
+            );
             let mut s = self.a_grav[r];
             for c in 0..nr {
                 s -= rk[c] * q[c] + rg[c] * (omega * v[c] + omega_dot * q[c]);

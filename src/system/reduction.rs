@@ -32,7 +32,12 @@ impl std::fmt::Display for ReductionError {
 }
 
 /// No reduction: T = I, boundary DOFs keep their indices. The full-order reference.
-pub fn identity(mass: &Mat<f64>, stiffness: &Mat<f64>, gyroscopic: &Mat<f64>, boundary: &[usize]) -> Reduction {
+pub fn identity(
+    mass: &Mat<f64>,
+    stiffness: &Mat<f64>,
+    gyroscopic: &Mat<f64>,
+    boundary: &[usize],
+) -> Reduction {
     let n = mass.nrows();
     Reduction {
         t: Mat::identity(n, n),
@@ -59,7 +64,9 @@ pub fn craig_bampton(
     let mut is_boundary = vec![false; n];
     for &b in boundary {
         if b >= n || is_boundary[b] {
-            return Err(ReductionError(format!("boundary DOF {b} invalid or repeated (n = {n})")));
+            return Err(ReductionError(format!(
+                "boundary DOF {b} invalid or repeated (n = {n})"
+            )));
         }
         is_boundary[b] = true;
     }
@@ -72,23 +79,31 @@ pub fn craig_bampton(
     let kib = Mat::from_fn(ni, nb, |r, c| stiffness[(interior[r], boundary[c])]);
 
     // Constraint modes: Psi_i = -K_ii^-1 K_ib.
-    let k_llt = kii
-        .llt(Side::Lower)
-        .map_err(|_| ReductionError("interior stiffness is not positive definite: the bearings do not restrain the rotor".into()))?;
+    let k_llt = kii.llt(Side::Lower).map_err(|_| {
+        ReductionError(
+            "interior stiffness is not positive definite: the bearings do not restrain the rotor"
+                .into(),
+        )
+    })?;
     let lk = k_llt.L();
     let mut psi_i = -&kib;
     lk.solve_lower_triangular_in_place(psi_i.as_mut());
-    lk.transpose().solve_upper_triangular_in_place(psi_i.as_mut());
+    lk.transpose()
+        .solve_upper_triangular_in_place(psi_i.as_mut());
 
     // Fixed-interface modes: K_ii phi = w^2 M_ii phi via M_ii = L L^T.
-    let m_llt = mii.llt(Side::Lower).map_err(|_| ReductionError("interior mass matrix is not positive definite".into()))?;
+    let m_llt = mii
+        .llt(Side::Lower)
+        .map_err(|_| ReductionError("interior mass matrix is not positive definite".into()))?;
     let lm = m_llt.L();
     let mut x = kii.clone();
     lm.solve_lower_triangular_in_place(x.as_mut()); // L^-1 K
     let mut a = x.transpose().to_owned(); // K L^-T
     lm.solve_lower_triangular_in_place(a.as_mut()); // L^-1 K L^-T
     let a = Mat::from_fn(ni, ni, |r, c| 0.5 * (a[(r, c)] + a[(c, r)]));
-    let evd = a.self_adjoint_eigen(Side::Lower).map_err(|_| ReductionError("eigen solver did not converge".into()))?;
+    let evd = a
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| ReductionError("eigen solver did not converge".into()))?;
     let mut phi = evd.U().subcols(0, n_modes).to_owned();
     lm.transpose().solve_upper_triangular_in_place(phi.as_mut());
     let s = evd.S().column_vector();
@@ -165,7 +180,10 @@ mod tests {
         let qr = red.stiffness.llt(Side::Lower).unwrap().solve(&fr);
         let q = &red.t * &qr;
         for i in 0..n {
-            assert!((q[(i, 0)] - full[(i, 0)]).abs() < 1e-12 * full[(15, 0)].abs(), "dof {i}");
+            assert!(
+                (q[(i, 0)] - full[(i, 0)]).abs() < 1e-12 * full[(15, 0)].abs(),
+                "dof {i}"
+            );
         }
         // Lowest eigenvalue of the reduced model within 1e-6 of the full one.
         let eig = |mm: &Mat<f64>, kk: &Mat<f64>| {
@@ -181,7 +199,10 @@ mod tests {
         let rel_err = |modes: usize| {
             let red = craig_bampton(&m, &k, &g, &boundary, modes, &vec![true; n]).unwrap();
             let er = eig(&red.mass, &red.stiffness);
-            assert!(er[0] >= ef[0] * (1.0 - 1e-12) && er[1] >= ef[1] * (1.0 - 1e-12), "Rayleigh-Ritz upper bound");
+            assert!(
+                er[0] >= ef[0] * (1.0 - 1e-12) && er[1] >= ef[1] * (1.0 - 1e-12),
+                "Rayleigh-Ritz upper bound"
+            );
             er[0] / ef[0] - 1.0
         };
         let (e6, e14) = (rel_err(6), rel_err(14));

@@ -29,7 +29,12 @@ pub struct StepControl {
 
 impl Default for StepControl {
     fn default() -> Self {
-        StepControl { h: 0.0, err_prev: 1e-4, accepted: 0, rejected: 0 }
+        StepControl {
+            h: 0.0,
+            err_prev: 1e-4,
+            accepted: 0,
+            rejected: 0,
+        }
     }
 }
 
@@ -48,7 +53,10 @@ impl std::fmt::Display for IntegrationError {
                 write!(f, "step size fell to {h:.3e} s at t = {t:.9} s (the system is too stiff or singular there)")
             }
             IntegrationError::TooManySteps { t, steps } => {
-                write!(f, "gave up after {steps} steps at t = {t:.9} s; shorten the communication step")
+                write!(
+                    f,
+                    "gave up after {steps} steps at t = {t:.9} s; shorten the communication step"
+                )
             }
         }
     }
@@ -104,7 +112,11 @@ pub struct DormandPrince {
 
 impl DormandPrince {
     pub fn new(dim: usize, rtol: f64, atol: Vec<f64>, h_max: f64) -> Self {
-        assert_eq!(atol.len(), dim, "atol length must equal the system dimension");
+        assert_eq!(
+            atol.len(),
+            dim,
+            "atol length must equal the system dimension"
+        );
         DormandPrince {
             k: std::array::from_fn(|_| vec![0.0; dim]),
             y_stage: vec![0.0; dim],
@@ -127,7 +139,10 @@ impl DormandPrince {
         let n = y.len();
         for i in 0..n {
             let e = h
-                * (E1 * self.k[0][i] + E3 * self.k[2][i] + E4 * self.k[3][i] + E5 * self.k[4][i]
+                * (E1 * self.k[0][i]
+                    + E3 * self.k[2][i]
+                    + E4 * self.k[3][i]
+                    + E5 * self.k[4][i]
                     + E6 * self.k[5][i]
                     + E7 * self.k[6][i]);
             let sc = self.atol[i] + self.rtol * y[i].abs().max(self.y_new[i].abs());
@@ -147,7 +162,11 @@ impl DormandPrince {
             d1 += (self.k[0][i] / sc).powi(2);
         }
         let (d0, d1) = ((d0 / n as f64).sqrt(), (d1 / n as f64).sqrt());
-        let h = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h.min(self.h_max).min(t_span.max(f64::MIN_POSITIVE))
     }
 
@@ -165,7 +184,8 @@ impl DormandPrince {
             return Ok(());
         }
         if !self.fsal_valid {
-            sys.rhs(*t, y, &mut self.k[0]).map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+            sys.rhs(*t, y, &mut self.k[0])
+                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
             self.fsal_valid = true;
         }
         if ctl.h <= 0.0 || !ctl.h.is_finite() {
@@ -176,7 +196,10 @@ impl DormandPrince {
         while *t < t_end {
             steps += 1;
             if steps > self.max_steps {
-                return Err(IntegrationError::TooManySteps { t: *t, steps: steps - 1 });
+                return Err(IntegrationError::TooManySteps {
+                    t: *t,
+                    steps: steps - 1,
+                });
             }
             let proposed = ctl.h.min(self.h_max);
             let remaining = t_end - *t;
@@ -186,7 +209,8 @@ impl DormandPrince {
             if h < 1e-14 * t.abs().max(1.0) {
                 return Err(IntegrationError::StepSizeUnderflow { t: *t, h });
             }
-            self.stages(sys, *t, y, h).map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+            self.stages(sys, *t, y, h)
+                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
             let err = self.error_norm(y, h);
             if err <= 1.0 && err.is_finite() {
                 // PI controller (Hairer & Wanner II, beta = 0.04).
@@ -201,17 +225,31 @@ impl DormandPrince {
                 y.copy_from_slice(&self.y_new[..n]);
                 self.k.swap(0, 6);
                 // A forced landing keeps the controller's own proposal for the next step.
-                ctl.h = if last { proposed.max(h * fac).min(proposed * 5.0) } else { h * fac };
+                ctl.h = if last {
+                    proposed.max(h * fac).min(proposed * 5.0)
+                } else {
+                    h * fac
+                };
             } else {
                 ctl.rejected += 1;
-                let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.1, 0.9) } else { 0.1 };
+                let fac = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                } else {
+                    0.1
+                };
                 ctl.h = h * fac;
             }
         }
         Ok(())
     }
 
-    fn stages<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64], h: f64) -> Result<(), String> {
+    fn stages<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<(), String> {
         let n = y.len();
         let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
         let ys = &mut self.y_stage;
@@ -232,7 +270,8 @@ impl DormandPrince {
         }
         sys.rhs(t + C5 * h, ys, k5)?;
         for i in 0..n {
-            ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            ys[i] =
+                y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
         }
         sys.rhs(t + h, ys, k6)?;
         let yn = &mut self.y_new;
@@ -273,23 +312,37 @@ mod tests {
     fn oscillator_matches_closed_form_and_converges_with_tolerance() {
         let mut errors = vec![];
         for rtol in [1e-5, 1e-7, 1e-9] {
-            let mut sys = Oscillator { w: 50.0, zeta: 0.05 };
+            let mut sys = Oscillator {
+                w: 50.0,
+                zeta: 0.05,
+            };
             let mut dp = DormandPrince::new(2, rtol, vec![rtol * 1e-3; 2], 1.0);
             let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
             // Many communication points, one not commensurate with the others.
             for k in 1..=37 {
-                dp.advance(&mut sys, &mut t, &mut y, k as f64 * 0.027, &mut ctl).unwrap();
-                assert_eq!(t, k as f64 * 0.027, "lands exactly on the communication point");
+                dp.advance(&mut sys, &mut t, &mut y, k as f64 * 0.027, &mut ctl)
+                    .unwrap();
+                assert_eq!(
+                    t,
+                    k as f64 * 0.027,
+                    "lands exactly on the communication point"
+                );
             }
             errors.push((y[0] - exact(50.0, 0.05, t)).abs());
         }
         assert!(errors[0] < 1e-4, "{errors:?}");
-        assert!(errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0, "{errors:?}");
+        assert!(
+            errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0,
+            "{errors:?}"
+        );
     }
 
     #[test]
     fn snapshot_continuation_is_bitwise_identical() {
-        let mut sys = Oscillator { w: 80.0, zeta: 0.01 };
+        let mut sys = Oscillator {
+            w: 80.0,
+            zeta: 0.01,
+        };
         let mut dp = DormandPrince::new(2, 1e-8, vec![1e-12; 2], 1.0);
         let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
         dp.advance(&mut sys, &mut t, &mut y, 0.1, &mut ctl).unwrap();
@@ -297,7 +350,8 @@ mod tests {
         dp.advance(&mut sys, &mut t, &mut y, 0.2, &mut ctl).unwrap();
         let mut dp2 = DormandPrince::new(2, 1e-8, vec![1e-12; 2], 1.0);
         let (mut t2, mut y2, mut ctl2) = snap;
-        dp2.advance(&mut sys, &mut t2, &mut y2, 0.2, &mut ctl2).unwrap();
+        dp2.advance(&mut sys, &mut t2, &mut y2, 0.2, &mut ctl2)
+            .unwrap();
         assert_eq!((t, y), (t2, y2));
     }
 
@@ -318,12 +372,22 @@ mod tests {
         }
         let mut dp = DormandPrince::new(1, 1e-6, vec![1e-9], 0.01);
         let (mut t, mut y, mut ctl) = (0.0, [0.0], StepControl::default());
-        let e = dp.advance(&mut Failing, &mut t, &mut y, 1.0, &mut ctl).unwrap_err();
+        let e = dp
+            .advance(&mut Failing, &mut t, &mut y, 1.0, &mut ctl)
+            .unwrap_err();
         assert!(matches!(e, IntegrationError::Rhs { .. }), "{e:?}");
         let mut dp = DormandPrince::new(2, 1e-6, vec![1e-9; 2], 1e-3);
         dp.max_steps = 10;
         let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
-        let e = dp.advance(&mut Oscillator { w: 1.0, zeta: 0.0 }, &mut t, &mut y, 1.0, &mut ctl).unwrap_err();
+        let e = dp
+            .advance(
+                &mut Oscillator { w: 1.0, zeta: 0.0 },
+                &mut t,
+                &mut y,
+                1.0,
+                &mut ctl,
+            )
+            .unwrap_err();
         assert!(matches!(e, IntegrationError::TooManySteps { .. }), "{e:?}");
     }
 }

@@ -7,4 +7,7 @@
 pub mod integrator;
 mod simulator;
 
-pub use simulator::{BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator, MAX_SHAFT_SPEED};
+pub use simulator::{
+    BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,
+    MAX_SHAFT_SPEED,
+};

@@ -20,14 +20,23 @@ pub struct SimSettings {
 
 impl Default for SimSettings {
     fn default() -> Self {
-        SimSettings { gravity: 9.80665, relative_tolerance: 1e-6, modes: Some(crate::system::DEFAULT_MODES), max_advance: 10.0 }
+        SimSettings {
+            gravity: 9.80665,
+            relative_tolerance: 1e-6,
+            modes: Some(crate::system::DEFAULT_MODES),
+            max_advance: 10.0,
+        }
     }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
     /// An argument is out of its allowed range: (what, value, allowed range).
-    InvalidInput { field: String, value: f64, expected: String },
+    InvalidInput {
+        field: String,
+        value: f64,
+        expected: String,
+    },
     /// The model cannot be simulated (missing bearings, etc.).
     Model(String),
     /// The integrator failed (step size underflow, non-finite state...).
@@ -37,7 +46,11 @@ pub enum SimError {
 impl std::fmt::Display for SimError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SimError::InvalidInput { field, value, expected } => {
+            SimError::InvalidInput {
+                field,
+                value,
+                expected,
+            } => {
                 write!(f, "{field} = {value} is out of range: expected {expected}")
             }
             SimError::Model(m) => write!(f, "model error: {m}"),
@@ -115,13 +128,26 @@ pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
 impl Simulator {
     /// Build the simulator for a model. The initial time is `start_time`, the shaft at rest and
     /// centred; call `set_shaft_speed` before advancing.
-    pub fn new(model: &RotorModel, settings: &SimSettings, start_time: f64) -> Result<Self, SimError> {
+    pub fn new(
+        model: &RotorModel,
+        settings: &SimSettings,
+        start_time: f64,
+    ) -> Result<Self, SimError> {
         check_settings(settings)?;
         if !start_time.is_finite() {
-            return Err(SimError::InvalidInput { field: "start_time".into(), value: start_time, expected: "a finite time".into() });
+            return Err(SimError::InvalidInput {
+                field: "start_time".into(),
+                value: start_time,
+                expected: "a finite time".into(),
+            });
         }
-        let opts = SystemOptions { gravity: settings.gravity, modes: settings.modes, ..SystemOptions::default() };
-        let mut system = RotorBearingSystem::new(model, &opts).map_err(|e| SimError::Model(e.to_string()))?;
+        let opts = SystemOptions {
+            gravity: settings.gravity,
+            modes: settings.modes,
+            ..SystemOptions::default()
+        };
+        let mut system =
+            RotorBearingSystem::new(model, &opts).map_err(|e| SimError::Model(e.to_string()))?;
         system.set_speed(0.0, 0.0, start_time);
         let y = system.initial_state();
         let integrator = Self::make_integrator(&system, settings, 0.0);
@@ -129,15 +155,29 @@ impl Simulator {
             system,
             integrator,
             settings: settings.clone(),
-            state: SimState { time: start_time, shaft_speed: 0.0, y, control: StepControl::default(), outputs: SimOutputs::default() },
+            state: SimState {
+                time: start_time,
+                shaft_speed: 0.0,
+                y,
+                control: StepControl::default(),
+                outputs: SimOutputs::default(),
+            },
         };
         sim.update_outputs();
         Ok(sim)
     }
 
-    fn make_integrator(system: &RotorBearingSystem, settings: &SimSettings, omega: f64) -> DormandPrince {
+    fn make_integrator(
+        system: &RotorBearingSystem,
+        settings: &SimSettings,
+        omega: f64,
+    ) -> DormandPrince {
         let rtol = settings.relative_tolerance;
-        let atol = system.error_scales(omega).into_iter().map(|s| s * rtol).collect();
+        let atol = system
+            .error_scales(omega)
+            .into_iter()
+            .map(|s| s * rtol)
+            .collect();
         DormandPrince::new(system.state_len(), rtol, atol, 1e-3)
     }
 
@@ -169,7 +209,12 @@ impl Simulator {
         let w = self.state.shaft_speed;
         self.system.set_speed(w, 0.0, self.state.time);
         let rtol = self.settings.relative_tolerance;
-        for (a, s) in self.integrator.atol.iter_mut().zip(self.system.error_scales(w)) {
+        for (a, s) in self
+            .integrator
+            .atol
+            .iter_mut()
+            .zip(self.system.error_scales(w))
+        {
             *a = s * rtol;
         }
         self.integrator.invalidate();
@@ -183,14 +228,20 @@ impl Simulator {
             return Err(SimError::InvalidInput {
                 field: "t_end".into(),
                 value: t_end,
-                expected: format!("a finite time in [{t0}, {}] s (at most max_advance = {} s ahead)", t0 + self.settings.max_advance, self.settings.max_advance),
+                expected: format!(
+                    "a finite time in [{t0}, {}] s (at most max_advance = {} s ahead)",
+                    t0 + self.settings.max_advance,
+                    self.settings.max_advance
+                ),
             });
         }
         // The speed input is held over the interval; re-anchor the speed profile at t0.
         self.system.set_speed(self.state.shaft_speed, 0.0, t0);
         let st = &mut self.state;
         let mut t = st.time;
-        let res = self.integrator.advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control);
+        let res =
+            self.integrator
+                .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control);
         st.time = t;
         self.update_outputs();
         res.map_err(|e| SimError::Solver(e.to_string()))
@@ -203,7 +254,8 @@ impl Simulator {
         let probes = self.system.probe_positions(&st.y);
         let out = &mut st.outputs;
         out.probes.clear();
-        out.probes.extend(probes.iter().map(|&(x, y)| ProbeOutput { x, y }));
+        out.probes
+            .extend(probes.iter().map(|&(x, y)| ProbeOutput { x, y }));
         out.bearings.clear();
         out.bearings.extend(reports.iter().map(|r| BearingOutput {
             ring_speed: r.ring_speed,
@@ -248,13 +300,25 @@ impl Simulator {
 
 fn check_settings(s: &SimSettings) -> Result<(), SimError> {
     let bad = |field: &str, value: f64, expected: &str| {
-        Err(SimError::InvalidInput { field: field.into(), value, expected: expected.into() })
+        Err(SimError::InvalidInput {
+            field: field.into(),
+            value,
+            expected: expected.into(),
+        })
     };
     if !s.gravity.is_finite() || s.gravity.abs() > 1000.0 {
-        return bad("gravity", s.gravity, "a finite acceleration in [-1000, 1000] m/s^2");
+        return bad(
+            "gravity",
+            s.gravity,
+            "a finite acceleration in [-1000, 1000] m/s^2",
+        );
     }
     if !(1e-12..=1e-2).contains(&s.relative_tolerance) {
-        return bad("relative_tolerance", s.relative_tolerance, "a value in [1e-12, 1e-2]");
+        return bad(
+            "relative_tolerance",
+            s.relative_tolerance,
+            "a value in [1e-12, 1e-2]",
+        );
     }
     if !(s.max_advance > 0.0 && s.max_advance.is_finite()) {
         return bad("max_advance", s.max_advance, "a finite positive time in s");
