@@ -30,7 +30,7 @@ for k in range(1, 6):
     print(f"  probe[{k}]: x p-p {np.ptp(x) * mil:7.3f} mil, y p-p {np.ptp(y) * mil:7.3f} mil (second half of the run)")
 for b in ("compressor_bearing", "turbine_bearing"):
     print(
-        f"  {b}: ring speed ratio {res[b + '.ring_speed_ratio'][-1]:.4f}, "
+        f"  {b}: ring speed ratio {res[b + '.ring_speed_ratio_actual'][-1]:.4f}, "
         f"eps inner/outer {res[b + '.inner_eccentricity'][-1]:.3f}/{res[b + '.outer_eccentricity'][-1]:.3f}, "
         f"friction {res[b + '.friction_power'][-1]:.1f} W"
     )
