@@ -8,6 +8,7 @@
 pub mod reduction;
 
 use crate::bearing::film::{Film, FilmKinematics, FilmOptions, FilmResponse};
+use crate::bearing::floating_bush::{BodyState, FloatingBushBearing};
 use crate::fe::{Dof, Rotor};
 use crate::model::{BearingKind, LinearBearing, RingSpeed, RotorModel};
 use faer::Mat;
@@ -49,10 +50,7 @@ impl std::error::Error for SystemError {}
 enum BearingElement {
     /// Ring free: inner film journal-ring, outer film ring-housing. `ring` = state offset.
     FloatingBush {
-        inner: Film,
-        outer: Film,
-        ring_mass: f64,
-        ring_inertia: f64,
+        bush: FloatingBushBearing,
         ring: usize,
         spin: RingSpin,
     },
@@ -245,20 +243,11 @@ impl RotorBearingSystem {
             let (jx, jy) = (red.boundary[2 * ib], red.boundary[2 * ib + 1]);
             let element = match &b.kind {
                 BearingKind::FloatingBush(fb) => {
-                    let inner = Film {
-                        radius: fb.journal_diameter / 2.0,
-                        length: fb.inner_length,
-                        clearance: fb.inner_clearance,
-                        viscosity: fb.inner_viscosity,
-                    };
-                    let outer = Film {
-                        radius: fb.ring_outer_diameter / 2.0,
-                        length: fb.outer_length,
-                        clearance: fb.outer_clearance,
-                        viscosity: fb.outer_viscosity,
-                    };
+                    let bush = FloatingBushBearing::from_model(fb)
+                        .map_err(|e| SystemError(format!("bearing '{}': {e}", b.name)))?;
                     if fb.seized {
-                        BearingElement::Plain { film: outer }
+                        // A seized ring turns the bush into a plain bearing with the outer film.
+                        BearingElement::Plain { film: bush.outer }
                     } else {
                         let ring = n_state;
                         n_state += 4;
@@ -269,14 +258,7 @@ impl RotorBearingSystem {
                                 RingSpin::State(ring + 4)
                             }
                         };
-                        BearingElement::FloatingBush {
-                            inner,
-                            outer,
-                            ring_mass: fb.ring_mass,
-                            ring_inertia: fb.ring_polar_inertia,
-                            ring,
-                            spin,
-                        }
+                        BearingElement::FloatingBush { bush, ring, spin }
                     }
                 }
                 BearingKind::PlainJournal(p) => BearingElement::Plain {
@@ -392,13 +374,12 @@ impl RotorBearingSystem {
         let mut y = vec![0.0; self.n_state];
         for b in &self.bearings {
             if let BearingElement::FloatingBush {
-                inner,
-                outer,
+                bush,
                 spin: RingSpin::State(i),
                 ..
             } = &b.element
             {
-                y[*i] = concentric_ring_speed_ratio(inner, outer) * self.omega;
+                y[*i] = bush.concentric_ring_speed_ratio() * self.omega;
             }
         }
         y
@@ -411,8 +392,8 @@ impl RotorBearingSystem {
             .bearings
             .iter()
             .map(|b| match &b.element {
-                BearingElement::FloatingBush { inner, outer, .. } => {
-                    inner.clearance.min(outer.clearance)
+                BearingElement::FloatingBush { bush, .. } => {
+                    bush.inner.clearance.min(bush.outer.clearance)
                 }
                 BearingElement::Plain { film } => film.clearance,
                 BearingElement::Linear { .. } => 25e-6,
@@ -456,57 +437,31 @@ impl RotorBearingSystem {
         let mut rep = BearingReport::default();
         let mut films = [FilmResponse::default(); 2];
         match &b.element {
-            BearingElement::FloatingBush {
-                inner,
-                outer,
-                ring_mass,
-                ring_inertia,
-                ring,
-                spin,
-            } => {
+            BearingElement::FloatingBush { bush, ring, spin } => {
                 let r = *ring;
-                let (xr, yr, vxr, vyr) = (y[r], y[r + 1], y[r + 2], y[r + 3]);
+                let journal = BodyState { x: xj, y: yj, vx: vxj, vy: vyj };
+                let ring_body = BodyState { x: y[r], y: y[r + 1], vx: y[r + 2], vy: y[r + 3] };
                 let wr = self.ring_speed(*spin, y, omega);
-                let fi = inner.response(
-                    &FilmKinematics {
-                        x: xj - xr,
-                        y: yj - yr,
-                        vx: vxj - vxr,
-                        vy: vyj - vyr,
-                        omega_inner: omega,
-                        omega_outer: wr,
-                    },
-                    &self.film_options,
-                );
-                let fo = outer.response(
-                    &FilmKinematics {
-                        x: xr,
-                        y: yr,
-                        vx: vxr,
-                        vy: vyr,
-                        omega_inner: wr,
-                        omega_outer: 0.0,
-                    },
-                    &self.film_options,
-                );
+                let res = bush.response(&journal, &ring_body, omega, wr, &self.film_options);
                 if let Some(dy) = dy {
-                    dy[r] = vxr;
-                    dy[r + 1] = vyr;
-                    dy[r + 2] = (-fi.fx + fo.fx) / ring_mass;
-                    dy[r + 3] = (-fi.fy + fo.fy) / ring_mass - self.gravity;
+                    dy[r] = ring_body.vx;
+                    dy[r + 1] = ring_body.vy;
+                    dy[r + 2] = res.ring_force[0] / bush.ring_mass;
+                    dy[r + 3] = res.ring_force[1] / bush.ring_mass - self.gravity;
                     if let RingSpin::State(i) = spin {
-                        dy[*i] = (fi.torque_outer + fo.torque_inner) / ring_inertia;
+                        dy[*i] = res.ring_torque / bush.ring_polar_inertia;
                     }
                 }
+                let (fi, fo) = (res.inner, res.outer);
                 rep.ring_speed = wr;
                 rep.inner_eccentricity = fi.eccentricity_ratio;
                 rep.outer_eccentricity = fo.eccentricity_ratio;
                 rep.inner_min_film = fi.min_thickness;
                 rep.outer_min_film = fo.min_thickness;
-                rep.journal_force = [fi.fx, fi.fy];
-                rep.housing_force = [-fo.fx, -fo.fy];
-                rep.friction_power = fi.power_loss + fo.power_loss;
-                rep.shaft_torque = fi.torque_inner;
+                rep.journal_force = res.journal_force;
+                rep.housing_force = res.housing_force;
+                rep.friction_power = res.power_loss;
+                rep.shaft_torque = res.journal_torque;
                 rep.in_contact = fi.in_contact || fo.in_contact;
                 films = [fi, fo];
             }
@@ -653,13 +608,4 @@ fn interpolate(lb: &LinearBearing, speed: f64) -> ([[f64; 2]; 2], [[f64; 2]; 2])
     }
     let last = rows.last().unwrap();
     (last.k, last.c)
-}
-
-/// Concentric ring speed ratio (physics.md B3).
-pub fn concentric_ring_speed_ratio(inner: &Film, outer: &Film) -> f64 {
-    1.0 / (1.0
-        + (outer.viscosity / inner.viscosity)
-            * (outer.length / inner.length)
-            * (outer.radius / inner.radius).powi(3)
-            * (inner.clearance / outer.clearance))
 }
