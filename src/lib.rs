@@ -10,6 +10,7 @@ pub mod bearing;
 pub mod fe;
 pub mod fmi;
 pub mod model;
+pub mod plot;
 pub mod system;
 pub mod transient;
 pub mod units;
