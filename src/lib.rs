@@ -7,6 +7,7 @@
 
 pub mod analysis;
 pub mod bearing;
+pub mod cli;
 pub mod fe;
 pub mod fmi;
 pub mod model;
