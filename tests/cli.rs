@@ -178,3 +178,240 @@ fn model_and_plot_files_are_checked() {
     assert!(err.contains("bad.toml"), "the error names the file: {err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// ------------------------------------------------------------------------------------------------
+// Subcommands wired to the analysis layer, end to end through the binary.
+
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = turborotor(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out)
+        .unwrap_or_else(|e| panic!("{args:?}: stdout is not JSON ({e}): {out}"))
+}
+
+fn f(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("turborotor-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The reference turbocharger's header quotes an independent FE code: 18,999 / 23,866 /
+/// 103,159 rpm and energy splits (shaft / compressor bearing / turbine bearing) of 15/30/54,
+/// 64/19/17 and 81/18/1 % at 25,000 lbf/in per bearing.
+#[test]
+fn critical_speeds_of_the_reference_turbocharger() {
+    let j = json_of(&["critical-speeds", "--json"]);
+    assert!((f(&j["bearing_stiffness_n_per_m"]) - 25000.0 * 4.4482216152605 / 0.0254).abs() < 1e-3);
+    let modes = j["critical_speeds"].as_array().unwrap();
+    assert_eq!(modes.len(), 3);
+    let expected = [
+        (18999.0, [15.0, 30.0, 54.0]),
+        (23866.0, [64.0, 19.0, 17.0]),
+        (103159.0, [81.0, 18.0, 1.0]),
+    ];
+    for (m, (rpm, split)) in modes.iter().zip(expected) {
+        assert!(
+            (f(&m["rpm"]) / rpm - 1.0).abs() < 5e-4,
+            "{} rpm vs {rpm}",
+            m["rpm"]
+        );
+        assert!((f(&m["rad_s"]) - f(&m["rpm"]) * std::f64::consts::PI / 30.0).abs() < 1e-9);
+        let e = &m["energy"];
+        let got = [
+            f(&e["shaft"]),
+            f(&e["bearings"]["compressor_bearing"]),
+            f(&e["bearings"]["turbine_bearing"]),
+        ];
+        for (g, x) in got.iter().zip(split) {
+            assert!((100.0 * g - x).abs() <= 1.0, "energy {got:?} vs {split:?}");
+        }
+        assert!(
+            (got.iter().sum::<f64>() - 1.0).abs() < 1e-9,
+            "fractions sum to 1"
+        );
+        let regions: f64 = e["regions"].as_object().unwrap().values().map(f).sum();
+        assert!(
+            (regions - got[0]).abs() < 1e-9,
+            "regions split the shaft energy"
+        );
+        assert_eq!(
+            m["shape"].as_array().unwrap().len(),
+            45,
+            "one shape point per station"
+        );
+    }
+}
+
+#[test]
+fn critical_speed_map_starts_at_the_critical_speeds_and_rises_with_stiffness() {
+    let cs = json_of(&["critical-speeds", "--json", "--modes", "3"]);
+    let map = json_of(&[
+        "csmap",
+        "--json",
+        "--stiffness-range",
+        "25000lbf/in:2.5e6lbf/in:5",
+        "--modes",
+        "3",
+    ]);
+    let k = map["stiffness_n_per_m"].as_array().unwrap();
+    assert_eq!(k.len(), 5);
+    assert!((f(&k[0]) / f(&cs["bearing_stiffness_n_per_m"]) - 1.0).abs() < 1e-12);
+    let rows = map["critical_speeds_rpm"].as_array().unwrap();
+    for (m, c) in cs["critical_speeds"].as_array().unwrap().iter().enumerate() {
+        assert!((f(&rows[0][m]) / f(&c["rpm"]) - 1.0).abs() < 1e-9);
+        // Stiffer bearings never lower a critical speed (Rayleigh).
+        for w in rows.windows(2) {
+            assert!(f(&w[1][m]) >= f(&w[0][m]) * (1.0 - 1e-12));
+        }
+    }
+}
+
+/// Friswell et al. (2010) Example 5.9.1 (validation.md): 1.5 m x 50 mm shaft, 6 elements, disks
+/// 70 mm thick at 0.5 m (280/50 mm) and 1.0 m (350/50 mm), 1 MN/m undamped bearings.
+fn friswell_model(dir: &std::path::Path) -> std::path::PathBuf {
+    let (m1, ip1, id1) = turborotor::fe::hollow_cylinder(7810.0, 0.07, 0.28, 0.05);
+    let (m2, ip2, id2) = turborotor::fe::hollow_cylinder(7810.0, 0.07, 0.35, 0.05);
+    let text = format!(
+        r#"[model]
+name = "friswell-5.9.1"
+[material.steel]
+youngs_modulus = "211 GPa"
+shear_modulus = "81.2 GPa"
+density = "7810 kg/m^3"
+[[shaft]]
+label = "shaft"
+length = "1.5 m"
+outer_diameter = "50 mm"
+material = "steel"
+elements = 6
+[[disk]]
+name = "disk1"
+z = "0.5 m"
+mass = "{m1} kg"
+polar_inertia = "{ip1} kg*m^2"
+transverse_inertia = "{id1} kg*m^2"
+[[disk]]
+name = "disk2"
+z = "1.0 m"
+mass = "{m2} kg"
+polar_inertia = "{ip2} kg*m^2"
+transverse_inertia = "{id2} kg*m^2"
+[[bearing]]
+name = "left"
+z = "0 m"
+type = "linear"
+kxx = "1e6 N/m"
+kyy = "1e6 N/m"
+[[bearing]]
+name = "right"
+z = "1.5 m"
+type = "linear"
+kxx = "1e6 N/m"
+kyy = "1e6 N/m"
+"#
+    );
+    let path = dir.join("friswell.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn eigen_reproduces_friswell_example_5_9_1_at_4000_rpm() {
+    let dir = scratch_dir("eigen");
+    let model = friswell_model(&dir);
+    let j = json_of(&[
+        "eigen",
+        "--json",
+        "--model",
+        model.to_str().unwrap(),
+        "--speed",
+        "4000rpm",
+        "--modes",
+        "5",
+    ]);
+    assert!((f(&j["speed_rpm"]) - 4000.0).abs() < 1e-9);
+    let modes = j["modes"].as_array().unwrap();
+    for (m, expected) in modes.iter().zip([85.39, 87.80, 251.78, 294.71, 600.18]) {
+        assert!(
+            (f(&m["whirl_rad_s"]) / expected - 1.0).abs() < 1e-3,
+            "{} vs {expected}",
+            m["whirl_rad_s"]
+        );
+        assert!(
+            (f(&m["whirl_cpm"]) - f(&m["whirl_rad_s"]) * 30.0 / std::f64::consts::PI).abs() < 1e-6
+        );
+        assert!(
+            f(&m["log_dec"]).abs() < 1e-6,
+            "undamped, no cross-coupling: log dec {}",
+            m["log_dec"]
+        );
+    }
+    // Gyroscopic splitting: the lower mode of each pair whirls backward, the upper forward.
+    assert_eq!(modes[0]["direction"], "backward");
+    assert_eq!(modes[1]["direction"], "forward");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn campbell_sweep_matches_eigen_and_finds_the_1x_crossings() {
+    let dir = scratch_dir("campbell");
+    let model = friswell_model(&dir);
+    let plot = dir.join("campbell.svg");
+    let (m, p) = (model.to_str().unwrap(), plot.to_str().unwrap());
+    let j = json_of(&[
+        "campbell",
+        "--json",
+        "--model",
+        m,
+        "--speeds",
+        "0rpm:4000rpm:11",
+        "--modes",
+        "4",
+        "--plot",
+        p,
+    ]);
+    let points = j["points"].as_array().unwrap();
+    assert_eq!(points.len(), 11);
+    assert_eq!(j["speeds_rpm"].as_array().unwrap().len(), 11);
+    let last = &points[10];
+    for (m, expected) in last["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip([85.39, 87.80, 251.78, 294.71])
+    {
+        assert!((f(&m["whirl_rad_s"]) / expected - 1.0).abs() < 1e-3);
+    }
+    // The first two modes (about 86 rad/s = 820 rpm) cross 1x inside 0..4000 rpm, where whirl = speed.
+    let crossings = j["crossings_1x"].as_array().unwrap();
+    assert!(crossings.len() >= 2, "{crossings:?}");
+    for c in crossings {
+        let (s, w) = (f(&c["speed_rpm"]), f(&c["whirl_cpm"]));
+        assert!(
+            (w / s - 1.0).abs() < 1e-2,
+            "crossing at {s} rpm whirls at {w} cpm"
+        );
+    }
+    let svg = std::fs::read_to_string(&plot).expect("plot written");
+    assert!(
+        svg.starts_with("<svg")
+            && svg.trim_end().ends_with("</svg>")
+            && svg.contains("Campbell diagram")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn fluid_film_bearings_are_reported_as_not_available_for_eigen() {
+    let (code, out, err) = turborotor(&["eigen"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(out.is_empty(), "no results may be printed: {out}");
+    assert!(
+        err.contains("not available in this build") && err.contains("compressor_bearing"),
+        "{err}"
+    );
+}

@@ -16,6 +16,16 @@ const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
 /// N/m in one lbf/in (lbf = 4.4482216152605 N, in = 0.0254 m).
 const N_PER_M_PER_LBF_PER_IN: f64 = 4.4482216152605 / 0.0254;
 
+/// A log decrement or damping ratio: 4 decimals, or 3 significant digits when smaller than 1e-3
+/// (undamped models with weak cross-coupling give log decs of 1e-5 whose sign still matters).
+fn small(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && v.abs() < 1e-3 {
+        format!("{v:.2e}")
+    } else {
+        fixed(v, 4)
+    }
+}
+
 fn rpm(rad_s: f64) -> f64 {
     rad_s / RAD_S_PER_RPM
 }
@@ -269,8 +279,8 @@ pub fn eigen_report(model: &RotorModel, speed_rad_s: f64, modes: &[EigenRow]) ->
             (i + 1).to_string(),
             fixed(rpm(m.whirl_rad_s), 0),
             fixed(m.whirl_rad_s / (2.0 * std::f64::consts::PI), 1),
-            fixed(m.log_dec, 4),
-            fixed(m.damping_ratio, 4),
+            small(m.log_dec),
+            small(m.damping_ratio),
             m.direction.name().to_string(),
             if m.log_dec > 0.0 {
                 "stable"
@@ -360,7 +370,7 @@ pub fn campbell_report(
                     "{} {} / {}",
                     fixed(rpm(e.whirl_rad_s), 0),
                     tag,
-                    fixed(e.log_dec, 3)
+                    small(e.log_dec)
                 )
             })
         }));
@@ -381,7 +391,7 @@ pub fn campbell_report(
             t.row(vec![
                 (c.mode_index + 1).to_string(),
                 fixed(rpm(c.speed_rad_s), 0),
-                fixed(c.log_dec, 4),
+                small(c.log_dec),
                 c.direction.name().to_string(),
             ]);
         }
