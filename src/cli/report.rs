@@ -481,14 +481,15 @@ fn campbell_figure(model: &RotorModel, rows: &[CampbellRow], crossings: &[Crossi
                 .colour(Colour::BLACK)
                 .marker(Marker::Cross, 10.0),
         );
+        // One label per cluster: split pairs cross 1x at nearly the same speed.
+        let mut labelled: Vec<f64> = Vec::new();
         for c in crossings {
             let s = rpm(c.speed_rad_s);
-            fig.annotate(
-                Annotation::new(s, s, &format!("{s:.0} rpm"))
-                    .offset(8.0, 14.0)
-                    .size(10.0)
-                    .colour(Colour::BLACK),
-            );
+            if labelled.iter().any(|l| (l - s).abs() <= 0.02 * s.abs().max(1.0)) {
+                continue;
+            }
+            labelled.push(s);
+            fig.annotate(Annotation::new(s, s, &format!("{s:.0} rpm")).offset(8.0, 14.0).size(10.0).colour(Colour::BLACK));
         }
     }
     fig.set_colour_bar(ColourBar::new("log dec", "-", scale).note_below_centre("unstable"));
