@@ -7,9 +7,11 @@
 
 pub mod analysis;
 pub mod bearing;
+pub mod cli;
 pub mod fe;
 pub mod fmi;
 pub mod model;
+pub mod plot;
 pub mod system;
 pub mod transient;
 pub mod units;
