@@ -2,7 +2,8 @@
 //! curves with excitation orders (whirl = order * speed), interpolated linearly between speeds.
 
 use super::eigen::{
-    damped_modes, damped_modes_reduced, DampedModes, EigenOptions, ModalBasis, WhirlDirection,
+    damped_modes, damped_modes_reduced, DampedModes, EigenOptions, ModalBasis, ReducedSystem,
+    WhirlDirection,
 };
 use super::linear::LinearSystem;
 use super::AnalysisError;
@@ -88,8 +89,8 @@ pub fn campbell(
     speeds: &[f64],
     opts: &CampbellOptions,
 ) -> Result<Campbell, AnalysisError> {
-    let basis = match opts.reduction_modes {
-        Some(m) => Some(ModalBasis::new(sys, m)?),
+    let reduced = match opts.reduction_modes {
+        Some(m) => Some(ReducedSystem::new(sys, &ModalBasis::new(sys, m)?)),
         None => None,
     };
     let eo = EigenOptions {
@@ -98,8 +99,8 @@ pub fn campbell(
     };
     let mut points = Vec::with_capacity(speeds.len());
     for &w in speeds {
-        let dm = match &basis {
-            Some(b) => damped_modes_reduced(sys, b, w, eo)?,
+        let dm = match &reduced {
+            Some(r) => r.damped_modes(sys, w, eo)?,
             None => damped_modes(sys, w, eo)?,
         };
         points.push(summarise(&dm));

@@ -275,16 +275,55 @@ pub fn damped_modes_reduced(
     speed: f64,
     opts: EigenOptions,
 ) -> Result<DampedModes, AnalysisError> {
-    let p = &basis.vectors;
-    let pt = p.transpose();
-    let k = sys.total_stiffness();
-    let kr = pt * (&k * p);
-    let dfull = Mat::from_fn(sys.n_dof(), sys.n_dof(), |i, j| {
-        sys.damping[(i, j)] + speed * sys.gyroscopic[(i, j)]
-    });
-    let dr = pt * (&dfull * p);
-    let mr = pt * (&sys.mass * p);
-    solve_pencil(sys, speed, &mr, &dr, &kr, Some(p), opts)
+    ReducedSystem::new(sys, basis).damped_modes(sys, speed, opts)
+}
+
+/// The system projected once onto a modal basis; solving at a speed then costs one small eigen
+/// problem (used by Campbell diagrams).
+#[derive(Debug, Clone)]
+pub struct ReducedSystem {
+    pub basis: Mat<f64>,
+    pub mass: Mat<f64>,
+    pub damping: Mat<f64>,
+    pub stiffness: Mat<f64>,
+    pub gyroscopic: Mat<f64>,
+}
+
+impl ReducedSystem {
+    pub fn new(sys: &LinearSystem, basis: &ModalBasis) -> ReducedSystem {
+        let p = &basis.vectors;
+        let pt = p.transpose();
+        let k = sys.total_stiffness();
+        ReducedSystem {
+            mass: pt * (&sys.mass * p),
+            damping: pt * (&sys.damping * p),
+            stiffness: pt * (&k * p),
+            gyroscopic: pt * (&sys.gyroscopic * p),
+            basis: p.clone(),
+        }
+    }
+
+    /// Damped modes at `speed`; `sys` must be the system the reduction was built from.
+    pub fn damped_modes(
+        &self,
+        sys: &LinearSystem,
+        speed: f64,
+        opts: EigenOptions,
+    ) -> Result<DampedModes, AnalysisError> {
+        let m = self.mass.nrows();
+        let d = Mat::from_fn(m, m, |i, j| {
+            self.damping[(i, j)] + speed * self.gyroscopic[(i, j)]
+        });
+        solve_pencil(
+            sys,
+            speed,
+            &self.mass,
+            &d,
+            &self.stiffness,
+            Some(&self.basis),
+            opts,
+        )
+    }
 }
 
 /// Eigenvalues and displacement eigenvectors of lambda^2 M + lambda D + K.

@@ -17,8 +17,8 @@ pub use critical::{
 };
 pub use eigen::{
     damped_modes, damped_modes_reduced, generalized_symmetric, state_matrix,
-    undamped_natural_frequencies, DampedMode, DampedModes, EigenOptions, ModalBasis, StationShape,
-    WhirlDirection,
+    undamped_natural_frequencies, DampedMode, DampedModes, EigenOptions, ModalBasis, ReducedSystem,
+    StationShape, WhirlDirection,
 };
 pub use energy::{energy_split, EnergySplit};
 pub use linear::{
