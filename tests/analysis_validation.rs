@@ -576,3 +576,18 @@ fn builder_errors_and_interpolation() {
     };
     assert!(linear_system_at_speed(&rotor, &model, 500.0, &[ext]).is_ok());
 }
+
+#[test]
+fn parsed_reference_model_matches_the_hand_built_copy() {
+    // The model file (parsed) and the hand-built copy must give the same rotor and criticals.
+    let parsed = turborotor::model::reference_model();
+    let a = critical_speeds(&Rotor::assemble(&parsed).unwrap(), K_REF, 3).unwrap();
+    let b = critical_speeds(&Rotor::assemble(&reference_turbo(K_REF)).unwrap(), K_REF, 3).unwrap();
+    assert_eq!(
+        a.bearings.iter().map(|x| x.station).collect::<Vec<_>>(),
+        b.bearings.iter().map(|x| x.station).collect::<Vec<_>>()
+    );
+    for (x, y) in a.modes.iter().zip(&b.modes) {
+        assert!(rel(x.rpm, y.rpm) < 1e-6, "{} vs {}", x.rpm, y.rpm);
+    }
+}
