@@ -71,7 +71,7 @@ fn fmpy_example() -> String {
          # Default experiment: 0 to {} s at 100,000 rpm.\n\
          result = simulate_fmu('{MODEL_IDENTIFIER}.fmu', output=['probe[2].x', 'probe[2].y',\n\
          \x20                     'turbine_bearing.outer_eccentricity', 'total_friction_power'])\n\n\
-         # Parameters and a speed ramp as input (display units are converted by fmpy).\n\
+         # Parameters, and a shaft-speed ramp in rad/s as input (interpolated by fmpy).\n\
          speed = np.array([(0.0, 8000.0), (0.005, 11000.0)],\n\
          \x20                dtype=[('time', np.float64), ('shaft.speed', np.float64)])\n\
          result = simulate_fmu('{MODEL_IDENTIFIER}.fmu', stop_time=0.005, output_interval=1e-4,\n\
