@@ -308,8 +308,10 @@ impl Instance {
         SimSettings {
             gravity: p.gravity,
             relative_tolerance: tolerance,
+            ..SimSettings::default()
         }
     }
+
 
     /// Build the simulator from the current parameters unless the live one was built from them.
     /// A rebuilt simulator starts at the experiment's start time.
