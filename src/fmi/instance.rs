@@ -312,7 +312,6 @@ impl Instance {
         }
     }
 
-
     /// Build the simulator from the current parameters unless the live one was built from them.
     /// A rebuilt simulator starts at the experiment's start time.
     fn ensure_simulator(&mut self) -> Result<&mut LiveSimulator, FmuError> {
