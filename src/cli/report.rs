@@ -485,11 +485,19 @@ fn campbell_figure(model: &RotorModel, rows: &[CampbellRow], crossings: &[Crossi
         let mut labelled: Vec<f64> = Vec::new();
         for c in crossings {
             let s = rpm(c.speed_rad_s);
-            if labelled.iter().any(|l| (l - s).abs() <= 0.02 * s.abs().max(1.0)) {
+            if labelled
+                .iter()
+                .any(|l| (l - s).abs() <= 0.02 * s.abs().max(1.0))
+            {
                 continue;
             }
             labelled.push(s);
-            fig.annotate(Annotation::new(s, s, &format!("{s:.0} rpm")).offset(8.0, 14.0).size(10.0).colour(Colour::BLACK));
+            fig.annotate(
+                Annotation::new(s, s, &format!("{s:.0} rpm"))
+                    .offset(8.0, 14.0)
+                    .size(10.0)
+                    .colour(Colour::BLACK),
+            );
         }
     }
     fig.set_colour_bar(ColourBar::new("log dec", "-", scale).note_below_centre("unstable"));

@@ -9,8 +9,9 @@ pub mod reduction;
 
 use crate::bearing::film::{Film, FilmKinematics, FilmOptions, FilmResponse};
 use crate::bearing::floating_bush::{BodyState, FloatingBushBearing};
+use crate::bearing::linear::LinearTable;
 use crate::fe::{Dof, Rotor};
-use crate::model::{BearingKind, LinearBearing, RingSpeed, RotorModel};
+use crate::model::{BearingKind, RingSpeed, RotorModel};
 use faer::Mat;
 use reduction::Reduction;
 
@@ -57,7 +58,7 @@ enum BearingElement {
     /// Plain film between journal and housing (also a seized floating bush).
     Plain { film: Film },
     Linear {
-        table: LinearBearing,
+        table: LinearTable,
         k: [[f64; 2]; 2],
         c: [[f64; 2]; 2],
     },
@@ -270,11 +271,13 @@ impl RotorBearingSystem {
                     },
                 },
                 BearingKind::Linear(lb) => {
-                    let (k, c) = interpolate(lb, 0.0);
+                    let table = LinearTable::from_model(lb)
+                        .map_err(|e| SystemError(format!("bearing '{}': {e}", b.name)))?;
+                    let co = table.coefficients_at(0.0);
                     BearingElement::Linear {
-                        table: lb.clone(),
-                        k,
-                        c,
+                        table,
+                        k: co.k,
+                        c: co.c,
                     }
                 }
             };
@@ -359,7 +362,8 @@ impl RotorBearingSystem {
         self.t0 = t0;
         for b in &mut self.bearings {
             if let BearingElement::Linear { table, k, c } = &mut b.element {
-                (*k, *c) = interpolate(table, omega);
+                let co = table.coefficients_at(omega);
+                (*k, *c) = (co.k, co.c);
             }
         }
     }
@@ -439,8 +443,18 @@ impl RotorBearingSystem {
         match &b.element {
             BearingElement::FloatingBush { bush, ring, spin } => {
                 let r = *ring;
-                let journal = BodyState { x: xj, y: yj, vx: vxj, vy: vyj };
-                let ring_body = BodyState { x: y[r], y: y[r + 1], vx: y[r + 2], vy: y[r + 3] };
+                let journal = BodyState {
+                    x: xj,
+                    y: yj,
+                    vx: vxj,
+                    vy: vyj,
+                };
+                let ring_body = BodyState {
+                    x: y[r],
+                    y: y[r + 1],
+                    vx: y[r + 2],
+                    vy: y[r + 3],
+                };
                 let wr = self.ring_speed(*spin, y, omega);
                 let res = bush.response(&journal, &ring_body, omega, wr, &self.film_options);
                 if let Some(dy) = dy {
@@ -580,32 +594,4 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
             Err("the state derivative became non-finite".into())
         }
     }
-}
-
-/// Linear interpolation of a coefficient table at `speed`, held constant outside.
-fn interpolate(lb: &LinearBearing, speed: f64) -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
-    let rows = &lb.table;
-    if rows.is_empty() {
-        return ([[0.0; 2]; 2], [[0.0; 2]; 2]);
-    }
-    if speed <= rows[0].speed || rows.len() == 1 {
-        return (rows[0].k, rows[0].c);
-    }
-    for w in rows.windows(2) {
-        if speed <= w[1].speed {
-            let f = (speed - w[0].speed) / (w[1].speed - w[0].speed);
-            let lerp = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
-                let mut o = [[0.0; 2]; 2];
-                for i in 0..2 {
-                    for j in 0..2 {
-                        o[i][j] = a[i][j] + f * (b[i][j] - a[i][j]);
-                    }
-                }
-                o
-            };
-            return (lerp(w[0].k, w[1].k), lerp(w[0].c, w[1].c));
-        }
-    }
-    let last = rows.last().unwrap();
-    (last.k, last.c)
 }
