@@ -37,7 +37,7 @@ def test_null_resource_location_needs_resources_for_the_default_model(slave_fact
     _failed(slave_factory(resource_uri=NULL), "fmuResourceLocation was NULL")
 
 
-@pytest.mark.parametrize("uri", ["http://example.com/resources", "file://otherhost/tmp/resources",
+@pytest.mark.parametrize("uri", ["http://example.com/resources", "file://otherhost/opt/resources",
                                  "relative/resources", "file:///nonexistent/dir"])
 def test_unusable_resource_locations(slave_factory, uri):
     s = slave_factory(resource_uri=uri)

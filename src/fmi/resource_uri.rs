@@ -117,35 +117,35 @@ mod tests {
 
     #[test]
     fn accepts_the_three_spellings_and_trailing_slash() {
-        assert_eq!(ok("file:///tmp/fmu/resources"), "/tmp/fmu/resources");
-        assert_eq!(ok("file:/tmp/fmu/resources"), "/tmp/fmu/resources");
+        assert_eq!(ok("file:///opt/fmu/resources"), "/opt/fmu/resources");
+        assert_eq!(ok("file:/opt/fmu/resources"), "/opt/fmu/resources");
         assert_eq!(
-            ok("file://localhost/tmp/fmu/resources/"),
-            "/tmp/fmu/resources"
+            ok("file://localhost/opt/fmu/resources/"),
+            "/opt/fmu/resources"
         );
-        assert_eq!(ok("FILE:///tmp/x/"), "/tmp/x");
+        assert_eq!(ok("FILE:///opt/x/"), "/opt/x");
         assert_eq!(ok("file:///"), "/");
     }
 
     #[test]
     fn percent_decodes_spaces_percent_and_utf8() {
-        assert_eq!(ok("file:///tmp/a%20b/r%25s"), "/tmp/a b/r%s");
-        assert_eq!(ok("file:///tmp/M%C3%BCller/%E6%97%A5"), "/tmp/Müller/日");
+        assert_eq!(ok("file:///opt/a%20b/r%25s"), "/opt/a b/r%s");
+        assert_eq!(ok("file:///opt/M%C3%BCller/%E6%97%A5"), "/opt/Müller/日");
         // Unencoded non-ASCII is tolerated too.
-        assert_eq!(ok("file:///tmp/Müller"), "/tmp/Müller");
+        assert_eq!(ok("file:///opt/Müller"), "/opt/Müller");
     }
 
     #[test]
     fn rejects_other_schemes_hosts_relative_and_bad_escapes() {
         for bad in [
-            "/tmp/x",
+            "/opt/x",
             "http://host/x",
             "file://server/share",
             "file:relative/x",
-            "file:///tmp/%zz",
-            "file:///tmp/%4",
-            "file:///tmp/%FF%FE",
-            "file:///tmp/%00x",
+            "file:///opt/%zz",
+            "file:///opt/%4",
+            "file:///opt/%FF%FE",
+            "file:///opt/%00x",
         ] {
             let e = resource_dir_from_uri(bad).unwrap_err();
             assert!(e.to_string().contains(bad), "{e}");
