@@ -130,7 +130,7 @@ fn counts_and_sweeps_are_checked() {
     );
     expect_usage_error(
         &["campbell", "--speeds", "0rpm:150000rpm"],
-        &["'--speeds'", "start:stop:count", "0rpm:150000rpm:31"],
+        &["'--speeds'", "start:stop:count", "10000rpm:150000rpm:29"],
     );
     expect_usage_error(
         &["campbell", "--speeds", "150000rpm:0rpm:11"],
@@ -403,15 +403,4 @@ fn campbell_sweep_matches_eigen_and_finds_the_1x_crossings() {
             && svg.contains("Campbell diagram")
     );
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
-fn fluid_film_bearings_are_reported_as_not_available_for_eigen() {
-    let (code, out, err) = turborotor(&["eigen"]);
-    assert_eq!(code, 1, "{err}");
-    assert!(out.is_empty(), "no results may be printed: {out}");
-    assert!(
-        err.contains("not available in this build") && err.contains("compressor_bearing"),
-        "{err}"
-    );
 }

@@ -595,3 +595,43 @@ fn classify(sys: &LinearSystem, shapes: &[StationShape]) -> WhirlDirection {
         (false, false) => WhirlDirection::Unclassified,
     }
 }
+
+/// How two shaft stations (the compressor and turbine wheels) move relative to each other in a
+/// mode: together (cylindrical, translatory) or against each other (conical, pivoting).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelPhase {
+    pub in_phase: bool,
+    /// Phase of station b's (x, y) motion relative to station a's, in (-180, 180] degrees.
+    pub relative_phase_deg: f64,
+    /// |motion at b| / |motion at a|.
+    pub amplitude_ratio: f64,
+}
+
+/// Wheel phase of `mode` between shaft stations `a` and `b`; None when the mode has no shapes or
+/// either station barely moves (below 1e-6 of the largest translation).
+pub fn wheel_phase(mode: &DampedMode, a: usize, b: usize) -> Option<WheelPhase> {
+    let at = |s: usize| {
+        mode.shape
+            .iter()
+            .find(|p| p.body == "shaft" && p.station == s)
+    };
+    let (pa, pb) = (at(a)?, at(b)?);
+    let na = (pa.x.norm_sqr() + pa.y.norm_sqr()).sqrt();
+    let nb = (pb.x.norm_sqr() + pb.y.norm_sqr()).sqrt();
+    let largest = mode
+        .shape
+        .iter()
+        .map(|p| (p.x.norm_sqr() + p.y.norm_sqr()).sqrt())
+        .fold(0.0, f64::max);
+    if na <= 1e-6 * largest || nb <= 1e-6 * largest {
+        return None;
+    }
+    // Hermitian inner product of the two (x, y) motions: its phase is the mean phase lag.
+    let p = pb.x * pa.x.conj() + pb.y * pa.y.conj();
+    let deg = p.im.atan2(p.re).to_degrees();
+    Some(WheelPhase {
+        in_phase: p.re > 0.0,
+        relative_phase_deg: if deg <= -180.0 { 180.0 } else { deg },
+        amplitude_ratio: nb / na,
+    })
+}

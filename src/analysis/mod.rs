@@ -1,11 +1,14 @@
 //! Linear analyses: critical speeds with strain energy, critical speed map, damped eigenvalues,
-//! Campbell diagram.
+//! Campbell diagram, whole-rotor static equilibrium on fluid films and its linearisation.
 
 mod campbell;
 mod critical;
 mod eigen;
 mod energy;
+mod equilibrium;
 mod linear;
+mod linearise;
+mod stability;
 
 pub use campbell::{
     campbell, campbell_with, crossings, Campbell, CampbellMode, CampbellOptions, CampbellPoint,
@@ -18,9 +21,20 @@ pub use critical::{
 pub use eigen::{
     damped_modes, damped_modes_reduced, generalized_symmetric, state_matrix,
     undamped_natural_frequencies, DampedMode, DampedModes, EigenOptions, ModalBasis, ReducedSystem,
-    StationShape, WhirlDirection,
+    StationShape, WheelPhase, WhirlDirection, wheel_phase,
 };
 pub use energy::{energy_split, EnergySplit};
+pub use equilibrium::{
+    static_equilibrium, BearingEquilibrium, EquilibriumOptions, FilmState, RotorEquilibrium,
+    SupportKind,
+};
+pub use stability::{
+    stability_map, stability_transitions, StabilityMap, StabilityOptions, StabilityPoint,
+    StabilityTransition,
+};
+pub use linearise::{
+    all_bearings_linear, linear_system_at_equilibrium, linear_system_of_model, ring_body,
+};
 pub use linear::{
     interpolate_linear_bearing, isotropic_bearing_system, linear_system_at_speed,
     BearingCoefficients, DofLabel, EnergyGroup, EnergyTerm, LinearSystem, LinearSystemBuilder,

@@ -3,6 +3,7 @@
 
 use super::args::{count, quantity, sweep, OptionSpec, ParsedArgs, Spacing};
 use super::error::CliError;
+use super::overrides::{self, INNER_CLEARANCE, OUTER_CLEARANCE, RING_SPEED, SEIZE};
 use super::wiring;
 use crate::model::{parse_model_str, ModelFormat, RotorModel, REFERENCE_TURBO_TOML};
 use crate::units::Quantity;
@@ -59,37 +60,71 @@ const CSMAP_OPTIONS: [OptionSpec; 2] = [
     },
 ];
 
-const EIGEN_OPTIONS: [OptionSpec; 2] = [
-    OptionSpec {
-        name: "speed",
-        value: Some("SPEED"),
-        default: "100000rpm",
-        help: "rotor speed",
-    },
+const SPEED_OPTION: OptionSpec = OptionSpec {
+    name: "speed",
+    value: Some("SPEED"),
+    default: "100000rpm",
+    help: "rotor speed (> 0 for fluid-film bearings)",
+};
+
+const SPEEDS_OPTION: OptionSpec = OptionSpec {
+    name: "speeds",
+    value: Some("START:STOP:COUNT"),
+    default: "10000rpm:150000rpm:29",
+    help: "linear sweep of the rotor speed (COUNT 2 to 1001; START > 0 for fluid-film bearings)",
+};
+
+const EIGEN_OPTIONS: [OptionSpec; 6] = [
+    SPEED_OPTION,
     OptionSpec {
         name: "modes",
         value: Some("N"),
         default: "8",
         help: "number of modes listed, lowest whirl frequency first (1 to 40)",
     },
+    INNER_CLEARANCE,
+    OUTER_CLEARANCE,
+    RING_SPEED,
+    SEIZE,
 ];
 
-const CAMPBELL_OPTIONS: [OptionSpec; 2] = [
-    OptionSpec {
-        name: "speeds",
-        value: Some("START:STOP:COUNT"),
-        default: "0rpm:150000rpm:31",
-        help: "linear sweep of the rotor speed (COUNT 2 to 1001)",
-    },
+const CAMPBELL_OPTIONS: [OptionSpec; 6] = [
+    SPEEDS_OPTION,
     OptionSpec {
         name: "modes",
         value: Some("N"),
         default: "6",
         help: "number of modes tracked, lowest whirl frequency first (1 to 40)",
     },
+    INNER_CLEARANCE,
+    OUTER_CLEARANCE,
+    RING_SPEED,
+    SEIZE,
 ];
 
-pub const COMMANDS: [Command; 4] = [
+const STABILITY_MAP_OPTIONS: [OptionSpec; 6] = [
+    SPEEDS_OPTION,
+    OptionSpec {
+        name: "modes",
+        value: Some("N"),
+        default: "8",
+        help: "number of modes per speed, lowest whirl frequency first (1 to 40)",
+    },
+    INNER_CLEARANCE,
+    OUTER_CLEARANCE,
+    RING_SPEED,
+    SEIZE,
+];
+
+const EQUILIBRIUM_OPTIONS: [OptionSpec; 5] = [
+    SPEED_OPTION,
+    INNER_CLEARANCE,
+    OUTER_CLEARANCE,
+    RING_SPEED,
+    SEIZE,
+];
+
+pub const COMMANDS: [Command; 6] = [
     Command {
         name: "critical-speeds",
         summary: "undamped critical speeds, strain-energy distribution and mode shapes",
@@ -121,6 +156,24 @@ pub const COMMANDS: [Command; 4] = [
                       (red = unstable) and marks where modes cross the synchronous 1x line.",
         options: &CAMPBELL_OPTIONS,
         run: run_campbell,
+    },
+    Command {
+        name: "stability-map",
+        summary: "log decrements of the lowest modes against speed, and the onset speed of instability",
+        description: "At each speed of the sweep: static equilibrium on the bearings, films linearised there\n\
+                      (floating-bush rings as DOFs), damped modes; the least stable mode and where the rotor\n\
+                      loses or regains linear stability. Clearance and seized-bush studies via the options.",
+        options: &STABILITY_MAP_OPTIONS,
+        run: run_stability_map,
+    },
+    Command {
+        name: "equilibrium",
+        summary: "static equilibrium on the bearings at a speed: eccentricities, ring speeds, loads, film coefficients",
+        description: "Whole-rotor static equilibrium under gravity: shaft deflection, journal and ring positions\n\
+                      in their films (eccentricity ratio, attitude angle, minimum film), ring speed ratio,\n\
+                      bearing loads, friction power per film, and each film's linearised K and C.",
+        options: &EQUILIBRIUM_OPTIONS,
+        run: run_equilibrium,
     },
 ];
 
@@ -224,10 +277,10 @@ pub fn campbell_options(parsed: &ParsedArgs) -> Result<CampbellOptions, CliError
     Ok(CampbellOptions {
         speeds: sweep(
             "speeds",
-            option_or(parsed, "speeds", "0rpm:150000rpm:31"),
+            option_or(parsed, "speeds", "10000rpm:150000rpm:29"),
             Quantity::AngularSpeed,
             Spacing::Linear,
-            "0rpm:150000rpm:31",
+            "10000rpm:150000rpm:29",
             1001,
         )?,
         modes: count("modes", option_or(parsed, "modes", "6"), 1, MODES_MAX)?,
@@ -246,14 +299,69 @@ fn run_csmap(parsed: &ParsedArgs) -> Result<Report, CliError> {
     wiring::csmap(&model, &options)
 }
 
+/// The model of `--model` with the bearing overrides applied.
+fn study_model(parsed: &ParsedArgs) -> Result<RotorModel, CliError> {
+    overrides::apply(load_model(parsed)?, parsed)
+}
+
 fn run_eigen(parsed: &ParsedArgs) -> Result<Report, CliError> {
     let options = eigen_options(parsed)?;
-    let model = load_model(parsed)?;
+    let model = study_model(parsed)?;
     wiring::eigen(&model, &options)
 }
 
 fn run_campbell(parsed: &ParsedArgs) -> Result<Report, CliError> {
     let options = campbell_options(parsed)?;
-    let model = load_model(parsed)?;
+    let model = study_model(parsed)?;
     wiring::campbell(&model, &options)
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StabilityMapOptions {
+    pub speeds: Vec<f64>,
+    pub modes: usize,
+}
+
+pub fn stability_map_options(parsed: &ParsedArgs) -> Result<StabilityMapOptions, CliError> {
+    Ok(StabilityMapOptions {
+        speeds: sweep(
+            "speeds",
+            option_or(parsed, "speeds", "10000rpm:150000rpm:29"),
+            Quantity::AngularSpeed,
+            Spacing::Linear,
+            "10000rpm:150000rpm:29",
+            1001,
+        )?,
+        modes: count("modes", option_or(parsed, "modes", "8"), 1, MODES_MAX)?,
+    })
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct EquilibriumCliOptions {
+    pub speed: f64,
+}
+
+pub fn equilibrium_options(parsed: &ParsedArgs) -> Result<EquilibriumCliOptions, CliError> {
+    Ok(EquilibriumCliOptions {
+        speed: quantity(
+            "speed",
+            option_or(parsed, "speed", "100000rpm"),
+            Quantity::AngularSpeed,
+            0.0,
+            true,
+            "100000rpm",
+        )?,
+    })
+}
+
+fn run_stability_map(parsed: &ParsedArgs) -> Result<Report, CliError> {
+    let options = stability_map_options(parsed)?;
+    let model = study_model(parsed)?;
+    wiring::stability_map(&model, &options)
+}
+
+fn run_equilibrium(parsed: &ParsedArgs) -> Result<Report, CliError> {
+    let options = equilibrium_options(parsed)?;
+    let model = study_model(parsed)?;
+    wiring::equilibrium(&model, &options)
 }

@@ -7,7 +7,9 @@
 mod args;
 mod commands;
 mod error;
+mod overrides;
 mod report;
+mod stability_report;
 mod table;
 mod wiring;
 
@@ -18,7 +20,7 @@ pub use commands::{Command, Report, COMMANDS};
 pub use error::{CliError, EXIT_FAILURE, EXIT_USAGE};
 pub use report::{
     campbell_report, critical_speeds_report, csmap_report, eigen_report, CampbellRow,
-    CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions,
+    CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions, WheelMotion,
 };
 pub use table::{fixed, percent, Align, Table};
 

@@ -18,7 +18,7 @@ const N_PER_M_PER_LBF_PER_IN: f64 = 4.4482216152605 / 0.0254;
 
 /// A log decrement or damping ratio: 4 decimals, or 3 significant digits when smaller than 1e-3
 /// (undamped models with weak cross-coupling give log decs of 1e-5 whose sign still matters).
-fn small(v: f64) -> String {
+pub(super) fn small(v: f64) -> String {
     if v.is_finite() && v != 0.0 && v.abs() < 1e-3 {
         format!("{v:.2e}")
     } else {
@@ -26,12 +26,12 @@ fn small(v: f64) -> String {
     }
 }
 
-fn rpm(rad_s: f64) -> f64 {
+pub(super) fn rpm(rad_s: f64) -> f64 {
     rad_s / RAD_S_PER_RPM
 }
 
 /// JSON number, or null for a non-finite value (JSON has no NaN).
-fn num(v: f64) -> Value {
+pub(super) fn num(v: f64) -> Value {
     if v.is_finite() {
         json!(v)
     } else {
@@ -39,7 +39,7 @@ fn num(v: f64) -> Value {
     }
 }
 
-fn named(values: &[(String, f64)]) -> Value {
+pub(super) fn named(values: &[(String, f64)]) -> Value {
     let mut map = Map::new();
     for (name, v) in values {
         map.insert(name.clone(), num(*v));
@@ -241,6 +241,17 @@ pub struct EigenRow {
     pub direction: Direction,
     /// (z [m], signed normalised amplitude along the shaft) for the plot; may be empty.
     pub shape: Vec<(f64, f64)>,
+    /// How the outermost wheels move relative to each other (None: not computed or no motion).
+    pub wheels: Option<WheelMotion>,
+}
+
+/// Relative motion of the compressor and turbine wheels (first and last disk) in a mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelMotion {
+    /// true: in phase (cylindrical), false: out of phase (conical).
+    pub in_phase: bool,
+    pub relative_phase_deg: f64,
+    pub amplitude_ratio: f64,
 }
 
 fn eigen_row_json(m: &EigenRow) -> Value {
@@ -253,8 +264,21 @@ fn eigen_row_json(m: &EigenRow) -> Value {
         "direction": m.direction.name(),
         "stable": m.log_dec > 0.0,
     });
-    if let (Some(sigma), Some(map)) = (m.real_per_s, row.as_object_mut()) {
-        map.insert("real_part_per_s".into(), num(sigma));
+    if let Some(map) = row.as_object_mut() {
+        if let Some(sigma) = m.real_per_s {
+            map.insert("real_part_per_s".into(), num(sigma));
+        }
+        if let Some(w) = m.wheels {
+            map.insert(
+                "wheels".into(),
+                json!({
+                    "motion": if w.in_phase { "in_phase" } else { "out_of_phase" },
+                    "conical": !w.in_phase,
+                    "relative_phase_deg": num(w.relative_phase_deg),
+                    "amplitude_ratio": num(w.amplitude_ratio),
+                }),
+            );
+        }
     }
     row
 }
@@ -272,6 +296,7 @@ pub fn eigen_report(model: &RotorModel, speed_rad_s: f64, modes: &[EigenRow]) ->
         ("log dec", Align::Right),
         ("damping ratio", Align::Right),
         ("direction", Align::Left),
+        ("wheels", Align::Left),
         ("stability", Align::Left),
     ]);
     for (i, m) in modes.iter().enumerate() {
@@ -282,6 +307,12 @@ pub fn eigen_report(model: &RotorModel, speed_rad_s: f64, modes: &[EigenRow]) ->
             small(m.log_dec),
             small(m.damping_ratio),
             m.direction.name().to_string(),
+            match m.wheels {
+                Some(w) if w.in_phase => "in phase",
+                Some(_) => "conical",
+                None => "-",
+            }
+            .to_string(),
             if m.log_dec > 0.0 {
                 "stable"
             } else {

@@ -1,24 +1,24 @@
 //! Calls into the analysis layer and converts its results into the CLI's report rows.
 
-use super::commands::{CampbellOptions, CriticalSpeedsOptions, CsmapOptions, EigenOptions, Report};
+use super::commands::{
+    CampbellOptions, CriticalSpeedsOptions, CsmapOptions, EigenOptions, EquilibriumCliOptions,
+    Report, StabilityMapOptions,
+};
 use super::error::CliError;
 use super::report::{
     campbell_report, critical_speeds_report, csmap_report, eigen_report, CampbellRow,
-    CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions,
+    CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions, WheelMotion,
 };
+use super::stability_report::{equilibrium_report, stability_map_report};
 use crate::analysis::{
-    campbell_with, critical_speed_map, critical_speeds as analysis_critical_speeds, damped_modes,
-    linear_system_at_speed, AnalysisError, CampbellOptions as AnalysisCampbellOptions, DampedMode,
+    all_bearings_linear, campbell_with, critical_speed_map,
+    critical_speeds as analysis_critical_speeds, damped_modes, linear_system_of_model,
+    stability_map as analysis_stability_map, static_equilibrium, wheel_phase, AnalysisError,
+    EquilibriumOptions, RotorEquilibrium, StabilityOptions, CampbellOptions as AnalysisCampbellOptions, DampedMode,
     EigenOptions as AnalysisEigenOptions, EnergySplit, LinearSystem, StationShape, WhirlDirection,
 };
 use crate::fe::Rotor;
-use crate::model::{BearingKind, RotorModel};
-
-fn unavailable(command: &str, what: &str) -> CliError {
-    CliError::Unavailable(format!(
-        "'{command}' is not available in this build: {what} (no results are printed)"
-    ))
-}
+use crate::model::RotorModel;
 
 fn assemble(model: &RotorModel) -> Result<Rotor, CliError> {
     Rotor::assemble(model).map_err(|e| CliError::Model(e.to_string()))
@@ -116,38 +116,79 @@ fn eigen_row(m: &DampedMode) -> EigenRow {
         damping_ratio: m.damping_ratio,
         direction: direction(m.direction),
         shape: signed_shaft_shape(&m.shape),
+        wheels: None,
     }
 }
 
-/// The linear system of a model whose bearings are all linear (tabulated K, C) at `speed`.
-/// Floating-bush and plain journal bearings need their films linearised about the static
-/// equilibrium, which this build's analysis layer does not provide.
+/// The linear system of the model at `speed`: linear bearings from their tables, fluid-film
+/// bearings linearised about the whole-rotor static equilibrium (rings as DOFs).
 fn linear_system(
-    command: &str,
     rotor: &Rotor,
     model: &RotorModel,
     speed: f64,
-) -> Result<LinearSystem, CliError> {
-    if let Some(b) = model
-        .bearings
-        .iter()
-        .find(|b| !matches!(b.kind, BearingKind::Linear(_)))
-    {
-        return Err(unavailable(
-            command,
-            &format!(
-                "bearing '{}' is a fluid-film bearing, and linearised fluid-film (floating-bush) coefficients are not part of it yet; \
-                 models with linear bearings (type = \"linear\") work",
-                b.name
-            ),
-        ));
+) -> Result<(LinearSystem, Option<RotorEquilibrium>), CliError> {
+    linear_system_of_model(rotor, model, speed, &EquilibriumOptions::default())
+        .map_err(analysis_error)
+}
+
+/// Fluid films carry no load at rest: their linearisation needs a positive speed.
+fn check_film_speed(model: &RotorModel, option: &str, speed: f64) -> Result<(), CliError> {
+    if all_bearings_linear(model) || speed > 0.0 {
+        return Ok(());
     }
-    linear_system_at_speed(rotor, model, speed, &[]).map_err(analysis_error)
+    Err(CliError::Usage(format!(
+        "invalid value for '--{option}': {speed} rad/s; the model's fluid-film bearings need speeds greater than 0 \
+         (a film has no load capacity at rest), e.g. 10000rpm"
+    )))
+}
+
+/// Stations of the outermost wheels (first and last disk along the shaft), if there are two.
+fn wheel_stations(rotor: &Rotor) -> Option<(usize, usize)> {
+    let first = rotor.disks.iter().map(|d| d.station).min()?;
+    let last = rotor.disks.iter().map(|d| d.station).max()?;
+    (first != last).then_some((first, last))
+}
+
+fn wheel_motion(m: &DampedMode, wheels: Option<(usize, usize)>) -> Option<WheelMotion> {
+    let (a, b) = wheels?;
+    wheel_phase(m, a, b).map(|w| WheelMotion {
+        in_phase: w.in_phase,
+        relative_phase_deg: w.relative_phase_deg,
+        amplitude_ratio: w.amplitude_ratio,
+    })
+}
+
+/// Ring speed ratios and film eccentricities at the equilibrium, for the eigen report.
+fn equilibrium_summary(eq: &RotorEquilibrium) -> (String, serde_json::Value) {
+    let mut text = String::from("\nStatic equilibrium the films are linearised about:\n");
+    let mut map = serde_json::Map::new();
+    for b in &eq.bearings {
+        let ecc = |f: Option<crate::analysis::FilmState>| f.map(|f| f.eccentricity_ratio);
+        text.push_str(&format!(
+            "  {}: inner eccentricity {}, outer eccentricity {}, ring speed ratio {}\n",
+            b.name,
+            ecc(b.inner).map_or("-".into(), |v| format!("{v:.4}")),
+            ecc(b.outer).map_or("-".into(), |v| format!("{v:.4}")),
+            b.ring_speed_ratio.map_or("-".into(), |v| format!("{v:.4}")),
+        ));
+        map.insert(
+            b.name.clone(),
+            serde_json::json!({
+                "inner_eccentricity": ecc(b.inner),
+                "outer_eccentricity": ecc(b.outer),
+                "ring_speed_ratio": b.ring_speed_ratio,
+                "friction_power_w": b.friction_power,
+            }),
+        );
+    }
+    (text, serde_json::Value::Object(map))
 }
 
 pub fn eigen(model: &RotorModel, options: &EigenOptions) -> Result<Report, CliError> {
+    check_film_speed(model, "speed", options.speed)?;
     let rotor = assemble(model)?;
-    let sys = linear_system("eigen", &rotor, model, options.speed)?;
+    let (sys, eq) = linear_system(&rotor, model, options.speed)?;
+    let wheels = wheel_stations(&rotor);
     let modes = damped_modes(
         &sys,
         options.speed,
@@ -157,8 +198,23 @@ pub fn eigen(model: &RotorModel, options: &EigenOptions) -> Result<Report, CliEr
         },
     )
     .map_err(analysis_error)?;
-    let rows: Vec<EigenRow> = modes.modes.iter().map(eigen_row).collect();
-    Ok(eigen_report(model, options.speed, &rows))
+    let rows: Vec<EigenRow> = modes
+        .modes
+        .iter()
+        .map(|m| EigenRow {
+            wheels: wheel_motion(m, wheels),
+            ..eigen_row(m)
+        })
+        .collect();
+    let mut report = eigen_report(model, options.speed, &rows);
+    if let Some(eq) = eq {
+        let (text, json) = equilibrium_summary(&eq);
+        report.text.push_str(&text);
+        if let Some(map) = report.json.as_object_mut() {
+            map.insert("equilibrium".into(), json);
+        }
+    }
+    Ok(report)
 }
 
 pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report, CliError> {
@@ -169,10 +225,9 @@ pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report,
         directions: true,
         orders: vec![1.0],
     };
-    // Check the bearings once, before the sweep.
-    linear_system("campbell", &rotor, model, options.speeds[0])?;
+    check_film_speed(model, "speeds", options.speeds[0])?;
     let result = campbell_with(
-        |w| linear_system_at_speed(&rotor, model, w, &[]),
+        |w| linear_system(&rotor, model, w).map(|(sys, _)| sys).map_err(|e| AnalysisError::new(e.to_string())),
         &options.speeds,
         &analysis_options,
     )
@@ -192,6 +247,7 @@ pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report,
                     damping_ratio: m.damping_ratio,
                     direction: direction(m.direction),
                     shape: Vec::new(),
+                    wheels: None,
                 })
                 .collect(),
         })
@@ -209,4 +265,39 @@ pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report,
         })
         .collect();
     Ok(campbell_report(model, &rows, &crossings))
+}
+
+pub fn equilibrium(model: &RotorModel, options: &EquilibriumCliOptions) -> Result<Report, CliError> {
+    check_film_speed(model, "speed", options.speed)?;
+    if options.speed <= 0.0 {
+        return Err(CliError::Usage(format!(
+            "invalid value for '--speed': {} rad/s; expected a speed greater than 0",
+            options.speed
+        )));
+    }
+    let rotor = assemble(model)?;
+    let eq = static_equilibrium(&rotor, model, options.speed, &EquilibriumOptions::default())
+        .map_err(analysis_error)?;
+    Ok(equilibrium_report(model, &eq))
+}
+
+pub fn stability_map(model: &RotorModel, options: &StabilityMapOptions) -> Result<Report, CliError> {
+    check_film_speed(model, "speeds", options.speeds[0])?;
+    let rotor = assemble(model)?;
+    let map = analysis_stability_map(
+        &rotor,
+        model,
+        &options.speeds,
+        &StabilityOptions {
+            n_modes: options.modes,
+            ..StabilityOptions::default()
+        },
+    )
+    .map_err(analysis_error)?;
+    let directions: Vec<Vec<Direction>> = map
+        .points
+        .iter()
+        .map(|p| p.modes.iter().map(|m| direction(m.direction)).collect())
+        .collect();
+    Ok(stability_map_report(model, &map, &directions))
 }

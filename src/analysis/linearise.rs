@@ -1,0 +1,123 @@
+//! The linear rotor-bearing system of any model at a speed: linear bearings from their tables;
+//! fluid-film bearings linearised about the whole-rotor static equilibrium, each floating-bush
+//! ring kept as two explicit DOFs with its mass between the inner and outer films (physics.md
+//! C.3), at the ring speed of the equilibrium (ring-spin perturbations are not a DOF here).
+
+use super::equilibrium::{static_equilibrium, EquilibriumOptions, RotorEquilibrium, SupportKind};
+use super::linear::{
+    linear_system_at_speed, DofLabel, EnergyGroup, LinearSystem, LinearSystemBuilder,
+};
+use super::AnalysisError;
+use crate::fe::{Dof, Rotor};
+use crate::model::{BearingKind, RotorModel};
+
+/// Body name of the ring of bearing `bearing` in DOF labels and mode shapes.
+pub fn ring_body(bearing: &str) -> String {
+    format!("{bearing} ring")
+}
+
+/// Whether every bearing of the model is a linear (tabulated) bearing, so no equilibrium is needed.
+pub fn all_bearings_linear(model: &RotorModel) -> bool {
+    model
+        .bearings
+        .iter()
+        .all(|b| matches!(b.kind, BearingKind::Linear(_)))
+}
+
+/// The linear system at the static point `eq` (from `static_equilibrium` on the same model).
+/// Alford cross-coupling of the model is included.
+pub fn linear_system_at_equilibrium(
+    rotor: &Rotor,
+    model: &RotorModel,
+    eq: &RotorEquilibrium,
+) -> Result<LinearSystem, AnalysisError> {
+    let mut b = LinearSystemBuilder::new(rotor);
+    if eq.bearings.len() != rotor.bearings.len() {
+        return Err(AnalysisError::new(format!(
+            "equilibrium has {} bearings, the rotor {}",
+            eq.bearings.len(),
+            rotor.bearings.len()
+        )));
+    }
+    for (sb, be) in rotor.bearings.iter().zip(&eq.bearings) {
+        let journal = [rotor.dof(sb.station, Dof::X), rotor.dof(sb.station, Dof::Y)];
+        let ring_mass = match model.bearings.get(sb.model_index).map(|m| &m.kind) {
+            Some(BearingKind::FloatingBush(fb)) => fb.ring_mass,
+            _ => 0.0,
+        };
+        let missing = |what: &str| {
+            AnalysisError::new(format!(
+                "bearing '{}': the equilibrium has no {what}",
+                sb.name
+            ))
+        };
+        match be.kind {
+            SupportKind::Linear => {
+                let k = be.linear_stiffness.ok_or_else(|| missing("stiffness"))?;
+                let c = be.linear_damping.ok_or_else(|| missing("damping"))?;
+                b.add_bearing(&sb.name, journal, k, c)?;
+            }
+            SupportKind::PlainJournal | SupportKind::SeizedBush => {
+                let f = be.inner.ok_or_else(|| missing("film"))?;
+                if be.kind == SupportKind::SeizedBush {
+                    b.add_mass(&journal, ring_mass)?;
+                }
+                b.add_bearing(&sb.name, journal, f.stiffness, f.damping)?;
+            }
+            SupportKind::FloatingBush => {
+                let inner = be.inner.ok_or_else(|| missing("inner film"))?;
+                let outer = be.outer.ok_or_else(|| missing("outer film"))?;
+                let body = ring_body(&sb.name);
+                let labels = [Dof::X, Dof::Y]
+                    .into_iter()
+                    .map(|dof| DofLabel {
+                        body: body.clone(),
+                        station: Some(sb.station),
+                        dof,
+                    })
+                    .collect();
+                let ring = b.add_dofs(labels);
+                let ring = [ring[0], ring[1]];
+                b.add_mass(&ring, ring_mass)?;
+                b.add_coupling(
+                    EnergyGroup::Bearing {
+                        name: format!("{} inner film", sb.name),
+                    },
+                    journal,
+                    Some(ring),
+                    inner.stiffness,
+                    inner.damping,
+                )?;
+                b.add_coupling(
+                    EnergyGroup::Bearing {
+                        name: format!("{} outer film", sb.name),
+                    },
+                    ring,
+                    None,
+                    outer.stiffness,
+                    outer.damping,
+                )?;
+            }
+        }
+    }
+    for a in &rotor.alford {
+        b.add_cross_coupling(a.station, a.k)?;
+    }
+    Ok(b.build())
+}
+
+/// The linear system of `model` at `speed`: straight from the tables when every bearing is
+/// linear (no equilibrium), otherwise linearised about the static equilibrium (returned too).
+pub fn linear_system_of_model(
+    rotor: &Rotor,
+    model: &RotorModel,
+    speed: f64,
+    opts: &EquilibriumOptions,
+) -> Result<(LinearSystem, Option<RotorEquilibrium>), AnalysisError> {
+    if all_bearings_linear(model) {
+        return Ok((linear_system_at_speed(rotor, model, speed, &[])?, None));
+    }
+    let eq = static_equilibrium(rotor, model, speed, opts)?;
+    let sys = linear_system_at_equilibrium(rotor, model, &eq)?;
+    Ok((sys, Some(eq)))
+}
