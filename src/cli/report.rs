@@ -607,6 +607,7 @@ mod tests {
             damping_ratio: log_dec / 6.3,
             direction,
             shape: vec![],
+            wheels: None,
         };
         let r = eigen_report(
             &model(),
@@ -642,6 +643,7 @@ mod tests {
                 damping_ratio: -0.016,
                 direction: Direction::Forward,
                 shape: vec![],
+                wheels: None,
             }],
         };
         let crossing = CrossingRow {
