@@ -1,6 +1,8 @@
 //! Timing of the linear analyses on the reference turbocharger (run with `--release`):
 //! a 100-speed Campbell diagram (isotropic linear bearings 25,000 lbf/in with damping, Alford
-//! cross-coupling at both wheels) full-order and modally reduced, and the critical speeds.
+//! cross-coupling at both wheels) full-order and modally reduced, the critical speeds, and the
+//! floating-bush turbo's Campbell diagram with the static equilibrium and film linearisation redone
+//! at each speed.
 //! Usage: cargo run --release --example bench_linear [path/to/model.toml]
 
 use std::time::Instant;
@@ -174,6 +176,59 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             x.log_dec,
             x.direction
         );
+    }
+    floating_bush_campbell()
+}
+
+/// The floating-bush reference turbo: equilibrium, linearisation and a 100-speed Campbell diagram
+/// with the equilibrium redone at every speed, full order and in modal bases.
+fn floating_bush_campbell() -> Result<(), Box<dyn std::error::Error>> {
+    let model = turborotor::model::reference_model();
+    let rotor = Rotor::assemble(&model)?;
+    let rpm = std::f64::consts::PI / 30.0;
+    let speeds: Vec<f64> = (0..100).map(|i| (10000.0 + 1400.0 * i as f64) * rpm).collect();
+    let eo = EquilibriumOptions::default();
+    let (t_eq, _) = best_of(5, || static_equilibrium(&rotor, &model, speeds[50], &eo));
+    let (t_one, _) = best_of(3, || -> Result<DampedModes, AnalysisError> {
+        let (sys, _) = linear_system_of_model(&rotor, &model, speeds[50], &eo)?;
+        damped_modes(&sys, speeds[50], EigenOptions { n_modes: 8, shapes: true })
+    });
+    println!(
+        "model '{}': {} FE DOFs + 4 ring DOFs; equilibrium {:.2} ms; equilibrium + linearisation + full eigen {:.2} ms",
+        model.name,
+        rotor.n_dof(),
+        1e3 * t_eq,
+        1e3 * t_one
+    );
+    let system_at = |w: f64| linear_system_of_model(&rotor, &model, w, &eo).map(|(s, _)| s);
+    let mut results = vec![];
+    for red in [None, Some(24), Some(40)] {
+        let opts = CampbellOptions {
+            n_modes: 8,
+            reduction_modes: red,
+            directions: true,
+            orders: vec![1.0],
+        };
+        let (t, c) = best_of(1, || campbell_with(system_at, &speeds, &opts));
+        let c = c?;
+        println!(
+            "Campbell 100 speeds, {}: {:.3} s ({:.1} x one equilibrium + eigen)",
+            red.map_or("full order".to_string(), |m| format!("modal basis of {m}")),
+            t,
+            t / t_one
+        );
+        results.push(c);
+    }
+    for (k, c) in results.iter().enumerate().skip(1) {
+        let mut worst_f = 0.0f64;
+        let mut worst_d = 0.0f64;
+        for (a, b) in results[0].points.iter().zip(&c.points) {
+            for (x, y) in a.modes.iter().take(6).zip(&b.modes) {
+                worst_f = worst_f.max(((x.whirl_rad_s - y.whirl_rad_s) / x.whirl_rad_s).abs());
+                worst_d = worst_d.max((x.log_dec - y.log_dec).abs());
+            }
+        }
+        println!("  reduction {k}: lowest 6 modes max rel whirl error {worst_f:.1e}, max |d log dec| {worst_d:.1e}");
     }
     Ok(())
 }
