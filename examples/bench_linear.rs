@@ -202,6 +202,7 @@ fn floating_bush_campbell() -> Result<(), Box<dyn std::error::Error>> {
     );
     let system_at = |w: f64| linear_system_of_model(&rotor, &model, w, &eo).map(|(s, _)| s);
     let mut results = vec![];
+    let mut results_time = vec![];
     for red in [None, Some(24), Some(40)] {
         let opts = CampbellOptions {
             n_modes: 8,
@@ -211,11 +212,31 @@ fn floating_bush_campbell() -> Result<(), Box<dyn std::error::Error>> {
         };
         let (t, c) = best_of(1, || campbell_with(system_at, &speeds, &opts));
         let c = c?;
+        results_time.push(t);
         println!(
             "Campbell 100 speeds, {}: {:.3} s ({:.1} x one equilibrium + eigen)",
             red.map_or("full order".to_string(), |m| format!("modal basis of {m}")),
             t,
             t / t_one
+        );
+        results.push(c);
+    }
+    for m in [8usize, 12, 16, 24] {
+        let sweep = FilmSweepModel::new(&rotor, &model, m)?;
+        let opts = CampbellOptions {
+            n_modes: 8,
+            reduction_modes: None,
+            directions: true,
+            orders: vec![1.0],
+        };
+        let (t, c) = best_of(3, || sweep.campbell(&speeds, &eo, &opts));
+        let (c, _) = c?;
+        println!(
+            "Campbell 100 speeds, Craig-Bampton basis ({} journal DOFs + {m} fixed-interface modes + rings = {} coordinates): {:.3} s ({:.1} x faster than full order)",
+            2 * rotor.bearings.len(),
+            sweep.reduced_dofs(),
+            t,
+            results_time[0] / t
         );
         results.push(c);
     }
@@ -228,7 +249,7 @@ fn floating_bush_campbell() -> Result<(), Box<dyn std::error::Error>> {
                 worst_d = worst_d.max((x.log_dec - y.log_dec).abs());
             }
         }
-        println!("  reduction {k}: lowest 6 modes max rel whirl error {worst_f:.1e}, max |d log dec| {worst_d:.1e}");
+        println!("  variant {k}: lowest 6 modes max rel whirl error {worst_f:.1e}, max |d log dec| {worst_d:.1e}");
     }
     Ok(())
 }

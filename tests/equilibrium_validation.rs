@@ -419,3 +419,40 @@ fn seized_bush_is_linearised_as_a_plain_bearing_on_the_outer_film_with_the_ring_
     let jx = 4 * rotor.bearings[0].station;
     assert!((lin.mass[(jx, jx)] - rotor.mass[(jx, jx)] - fb.ring_mass).abs() < 1e-15);
 }
+
+#[test]
+fn craig_bampton_sweep_matches_the_full_order_modes() {
+    use turborotor::analysis::FilmSweepModel;
+    let model = reference();
+    let rotor = Rotor::assemble(&model).unwrap();
+    let eo = EquilibriumOptions::default();
+    let sweep = FilmSweepModel::new(&rotor, &model, 16).unwrap();
+    for rpm in [30000.0, 100000.0] {
+        let speed = rpm * PI / 30.0;
+        let eq = static_equilibrium(&rotor, &model, speed, &eo).unwrap();
+        let full = damped_modes(
+            &linear_system_at_equilibrium(&rotor, &model, &eq).unwrap(),
+            speed,
+            EigenOptions { n_modes: 12, shapes: true },
+        )
+        .unwrap();
+        let (red, _) = sweep
+            .modes_at(speed, &eo, EigenOptions { n_modes: 8, shapes: true })
+            .unwrap();
+        // The lowest six modes (up to about 1.2x the highest 100,000 rpm whirl of interest).
+        for m in red.modes.iter().take(6) {
+            let best = full
+                .modes
+                .iter()
+                .min_by(|a, b| {
+                    (a.eigenvalue - m.eigenvalue)
+                        .norm()
+                        .total_cmp(&(b.eigenvalue - m.eigenvalue).norm())
+                })
+                .unwrap();
+            let err = (best.eigenvalue - m.eigenvalue).norm() / m.eigenvalue.norm();
+            assert!(err < 2e-3, "{rpm} rpm: {:?} vs {:?}", m.eigenvalue, best.eigenvalue);
+            assert_eq!(m.direction, best.direction);
+        }
+    }
+}

@@ -638,8 +638,35 @@ impl<'a> Problem<'a> {
         Ok(u)
     }
 
-    fn solve(&self, opts: &EquilibriumOptions) -> Result<(Vec<f64>, usize, f64), AnalysisError> {
-        let mut u = self.initial_guess()?;
+    /// Unknowns of a previous solution of the same model (None if it does not fit).
+    fn unknowns_of(&self, eq: &RotorEquilibrium) -> Option<Vec<f64>> {
+        if eq.displacement.len() != self.n_fe || eq.bearings.len() != self.supports.len() {
+            return None;
+        }
+        let mut u = vec![0.0; self.n];
+        u[..self.n_fe].copy_from_slice(&eq.displacement);
+        for (s, b) in self.supports.iter().zip(&eq.bearings) {
+            if let (Some(i), Some(r)) = (s.ring, b.ring) {
+                u[i] = r[0];
+                u[i + 1] = r[1];
+            }
+            if let Some(i) = s.spin {
+                // Keep the ring speed ratio when the shaft speed changes.
+                u[i] = b.ring_speed_ratio? * self.speed;
+            }
+        }
+        self.admissible(&u).then_some(u)
+    }
+
+    fn solve(
+        &self,
+        opts: &EquilibriumOptions,
+        start: Option<&RotorEquilibrium>,
+    ) -> Result<(Vec<f64>, usize, f64), AnalysisError> {
+        let mut u = match start.and_then(|eq| self.unknowns_of(eq)) {
+            Some(u) => u,
+            None => self.initial_guess()?,
+        };
         let mut jac = Mat::<f64>::zeros(self.n, self.n);
         let mut r = self.residual(&u, Some(&mut jac));
         let mut norm = self.scaled_norm(&r);
@@ -803,7 +830,19 @@ pub fn static_equilibrium(
     speed: f64,
     opts: &EquilibriumOptions,
 ) -> Result<RotorEquilibrium, AnalysisError> {
+    static_equilibrium_from(rotor, model, speed, opts, None)
+}
+
+/// As [`static_equilibrium`], starting Newton from `start` (e.g. the previous speed of a sweep) when
+/// it belongs to the same model and lies inside the films; otherwise from the load split.
+pub fn static_equilibrium_from(
+    rotor: &Rotor,
+    model: &RotorModel,
+    speed: f64,
+    opts: &EquilibriumOptions,
+    start: Option<&RotorEquilibrium>,
+) -> Result<RotorEquilibrium, AnalysisError> {
     let p = Problem::new(rotor, model, speed, opts)?;
-    let (u, iterations, residual) = p.solve(opts)?;
+    let (u, iterations, residual) = p.solve(opts, start)?;
     Ok(p.report(u, iterations, residual))
 }

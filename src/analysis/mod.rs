@@ -6,6 +6,7 @@ mod critical;
 mod eigen;
 mod energy;
 mod equilibrium;
+mod film_sweep;
 mod linear;
 mod linearise;
 mod stability;
@@ -25,13 +26,14 @@ pub use eigen::{
 };
 pub use energy::{energy_split, EnergySplit};
 pub use equilibrium::{
-    static_equilibrium, BearingEquilibrium, EquilibriumOptions, FilmState, RotorEquilibrium,
+    static_equilibrium, static_equilibrium_from, BearingEquilibrium, EquilibriumOptions, FilmState, RotorEquilibrium,
     SupportKind,
 };
 pub use stability::{
     stability_map, stability_transitions, StabilityMap, StabilityOptions, StabilityPoint,
     StabilityTransition,
 };
+pub use film_sweep::FilmSweepModel;
 pub use linearise::{
     all_bearings_linear, linear_system_at_equilibrium, linear_system_of_model, ring_body,
 };

@@ -3,8 +3,9 @@
 //! and the speeds where the rotor loses (or regains) linear stability.
 
 use super::campbell::{campbell_with, CampbellMode, CampbellOptions};
-use super::equilibrium::EquilibriumOptions;
-use super::linearise::linear_system_of_model;
+use super::equilibrium::{EquilibriumOptions, RotorEquilibrium};
+use super::film_sweep::FilmSweepModel;
+use super::linearise::{all_bearings_linear, linear_system_of_model};
 use super::AnalysisError;
 use crate::fe::Rotor;
 use crate::model::RotorModel;
@@ -13,7 +14,9 @@ use crate::model::RotorModel;
 pub struct StabilityOptions {
     /// Modes per speed (lowest whirl frequencies).
     pub n_modes: usize,
-    /// Solve in the subspace of this many undamped modes (None: full system).
+    /// Reduced solve: with fluid films, a Craig-Bampton basis of the journals and this many
+    /// fixed-interface shaft modes (see `FilmSweepModel`); with linear bearings only, this many
+    /// undamped modes. None: full order.
     pub reduction_modes: Option<usize>,
     pub equilibrium: EquilibriumOptions,
 }
@@ -109,29 +112,39 @@ pub fn stability_map(
     speeds: &[f64],
     opts: &StabilityOptions,
 ) -> Result<StabilityMap, AnalysisError> {
-    let mut ratios: Vec<Vec<(String, f64)>> = Vec::with_capacity(speeds.len());
-    let campbell = campbell_with(
-        |w| {
-            let (sys, eq) = linear_system_of_model(rotor, model, w, &opts.equilibrium)?;
-            ratios.push(
-                eq.map(|e| {
-                    e.bearings
-                        .iter()
-                        .filter_map(|b| b.ring_speed_ratio.map(|r| (b.name.clone(), r)))
-                        .collect()
-                })
-                .unwrap_or_default(),
-            );
-            Ok(sys)
-        },
-        speeds,
-        &CampbellOptions {
-            n_modes: opts.n_modes,
-            reduction_modes: opts.reduction_modes,
-            directions: true,
-            orders: vec![],
-        },
-    )?;
+    let ratio_list = |eq: &RotorEquilibrium| -> Vec<(String, f64)> {
+        eq.bearings
+            .iter()
+            .filter_map(|b| b.ring_speed_ratio.map(|r| (b.name.clone(), r)))
+            .collect()
+    };
+    let campbell_opts = CampbellOptions {
+        n_modes: opts.n_modes,
+        reduction_modes: opts.reduction_modes,
+        directions: true,
+        orders: vec![],
+    };
+    let (campbell, ratios) = match opts.reduction_modes {
+        // Fluid films in a Craig-Bampton basis with the journals physical (exact coupling).
+        Some(m) if !all_bearings_linear(model) => {
+            let sweep = FilmSweepModel::new(rotor, model, m)?;
+            let (c, eqs) = sweep.campbell(speeds, &opts.equilibrium, &campbell_opts)?;
+            (c, eqs.iter().map(ratio_list).collect::<Vec<_>>())
+        }
+        _ => {
+            let mut ratios: Vec<Vec<(String, f64)>> = Vec::with_capacity(speeds.len());
+            let c = campbell_with(
+                |w| {
+                    let (sys, eq) = linear_system_of_model(rotor, model, w, &opts.equilibrium)?;
+                    ratios.push(eq.as_ref().map(ratio_list).unwrap_or_default());
+                    Ok(sys)
+                },
+                speeds,
+                &campbell_opts,
+            )?;
+            (c, ratios)
+        }
+    };
     let points: Vec<StabilityPoint> = campbell
         .points
         .into_iter()

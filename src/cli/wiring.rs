@@ -14,7 +14,7 @@ use crate::analysis::{
     all_bearings_linear, campbell_with, critical_speed_map,
     critical_speeds as analysis_critical_speeds, damped_modes, linear_system_of_model,
     stability_map as analysis_stability_map, static_equilibrium, wheel_phase, AnalysisError,
-    EquilibriumOptions, RotorEquilibrium, StabilityOptions, CampbellOptions as AnalysisCampbellOptions, DampedMode,
+    linear_system_at_speed, EquilibriumOptions, FilmSweepModel, RotorEquilibrium, StabilityOptions, CampbellOptions as AnalysisCampbellOptions, DampedMode,
     EigenOptions as AnalysisEigenOptions, EnergySplit, LinearSystem, StationShape, WhirlDirection,
 };
 use crate::fe::Rotor;
@@ -122,6 +122,11 @@ fn eigen_row(m: &DampedMode) -> EigenRow {
 
 /// The linear system of the model at `speed`: linear bearings from their tables, fluid-film
 /// bearings linearised about the whole-rotor static equilibrium (rings as DOFs).
+/// Fixed-interface shaft modes of the speed sweeps on fluid films (Craig-Bampton with the journals
+/// physical): the lowest six modes of the reference turbo agree with the full order to 2e-3
+/// (tests/equilibrium_validation.rs) at 40x the speed.
+const FILM_SWEEP_MODES: usize = 16;
+
 fn linear_system(
     rotor: &Rotor,
     model: &RotorModel,
@@ -226,11 +231,18 @@ pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report,
         orders: vec![1.0],
     };
     check_film_speed(model, "speeds", options.speeds[0])?;
-    let result = campbell_with(
-        |w| linear_system(&rotor, model, w).map(|(sys, _)| sys).map_err(|e| AnalysisError::new(e.to_string())),
-        &options.speeds,
-        &analysis_options,
-    )
+    let result = if all_bearings_linear(model) {
+        campbell_with(
+            |w| linear_system_at_speed(&rotor, model, w, &[]),
+            &options.speeds,
+            &analysis_options,
+        )
+    } else {
+        FilmSweepModel::new(&rotor, model, FILM_SWEEP_MODES).and_then(|s| {
+            s.campbell(&options.speeds, &EquilibriumOptions::default(), &analysis_options)
+                .map(|(c, _)| c)
+        })
+    }
     .map_err(analysis_error)?;
     let rows: Vec<CampbellRow> = result
         .points
@@ -290,6 +302,7 @@ pub fn stability_map(model: &RotorModel, options: &StabilityMapOptions) -> Resul
         &options.speeds,
         &StabilityOptions {
             n_modes: options.modes,
+            reduction_modes: (!all_bearings_linear(model)).then_some(FILM_SWEEP_MODES),
             ..StabilityOptions::default()
         },
     )
