@@ -47,6 +47,10 @@ pub enum Quantity {
     Damping,
     /// Dynamic viscosity \[Pa s\].
     Viscosity,
+    /// Kinematic viscosity \[m^2/s\] (oil catalogue values in cSt).
+    KinematicViscosity,
+    /// Thermal expansion coefficient \[1/K\] (oil density law).
+    ThermalExpansion,
     /// Moment of inertia \[kg m^2\].
     Inertia,
     /// Unbalance, mass times eccentricity \[kg m\].
@@ -63,7 +67,7 @@ pub enum Quantity {
 }
 
 /// Every quantity, in the order used to name the dimension of a unit in error messages.
-const ALL_QUANTITIES: [Quantity; 22] = [
+const ALL_QUANTITIES: [Quantity; 24] = [
     Quantity::Length,
     Quantity::Area,
     Quantity::Mass,
@@ -79,6 +83,8 @@ const ALL_QUANTITIES: [Quantity; 22] = [
     Quantity::Stiffness,
     Quantity::Damping,
     Quantity::Viscosity,
+    Quantity::KinematicViscosity,
+    Quantity::ThermalExpansion,
     Quantity::Inertia,
     Quantity::Unbalance,
     Quantity::AngularSpeed,
@@ -107,6 +113,8 @@ impl Quantity {
             Quantity::Stiffness => "a stiffness (force/length)",
             Quantity::Damping => "a damping coefficient (force*time/length)",
             Quantity::Viscosity => "a dynamic viscosity (pressure*time)",
+            Quantity::KinematicViscosity => "a kinematic viscosity (length^2/time)",
+            Quantity::ThermalExpansion => "a thermal expansion coefficient (1/temperature)",
             Quantity::Inertia => "a moment of inertia (mass*length^2)",
             Quantity::Unbalance => "an unbalance (mass*length)",
             Quantity::AngularSpeed => "a rotational speed",
@@ -135,6 +143,8 @@ impl Quantity {
             Quantity::Stiffness => "N/m",
             Quantity::Damping => "N*s/m",
             Quantity::Viscosity => "Pa*s",
+            Quantity::KinematicViscosity => "m^2/s",
+            Quantity::ThermalExpansion => "1/K",
             Quantity::Inertia => "kg*m^2",
             Quantity::Unbalance => "kg*m",
             Quantity::AngularSpeed => "rad/s",
@@ -169,6 +179,8 @@ impl Quantity {
             Quantity::Stiffness => d(1, 0, -2, 0),
             Quantity::Damping => d(1, 0, -1, 0),
             Quantity::Viscosity => d(1, -1, -1, 0),
+            Quantity::KinematicViscosity => d(0, 2, -1, 0),
+            Quantity::ThermalExpansion => d(0, 0, 0, -1),
             Quantity::Inertia => d(1, 2, 0, 0),
             Quantity::Unbalance => d(1, 1, 0, 0),
             Quantity::AngularSpeed | Quantity::Frequency => d(0, 0, -1, 0),
@@ -391,6 +403,8 @@ pub fn example(q: Quantity) -> &'static str {
         Quantity::Stiffness => "25000 lbf/in",
         Quantity::Damping => "3 lbf*s/in",
         Quantity::Viscosity => "4.82 mPa*s",
+        Quantity::KinematicViscosity => "60 cSt",
+        Quantity::ThermalExpansion => "6.5e-4 1/K",
         Quantity::Inertia => "0.092 lb*in^2",
         Quantity::Unbalance => "0.005 oz*in",
         Quantity::AngularSpeed => "100000 rpm",
@@ -447,6 +461,7 @@ const PRESSURE: Dim = dim(1, -1, -2, 0, 0);
 const ENERGY: Dim = dim(1, 2, -2, 0, 0);
 const POWER: Dim = dim(1, 2, -3, 0, 0);
 const VISCOSITY: Dim = dim(1, -1, -1, 0, 0);
+const KINEMATIC_VISCOSITY: Dim = dim(0, 2, -1, 0, 0);
 const ANGLE: Dim = dim(0, 0, 0, 0, 1);
 const TURN_RATE: Dim = dim(0, 0, -1, 0, 1);
 const TEMP: Dim = dim(0, 0, 0, 1, 0);
@@ -517,6 +532,9 @@ const UNITS: &[UnitDef] = &[
         1e-6 * REYN,
         VISCOSITY,
     ),
+    // kinematic viscosity (oil catalogues quote cSt = mm^2/s)
+    u(&["cSt", "centistokes"], 1e-6, KINEMATIC_VISCOSITY),
+    u(&["St", "stokes"], 1e-4, KINEMATIC_VISCOSITY),
     // angle
     u(&["rad"], 1.0, ANGLE),
     u(&["deg", "°"], PI / 180.0, ANGLE),
@@ -1106,6 +1124,10 @@ mod tests {
             ("μreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
             ("microreyn", Viscosity, 1e-6 * lbf / (inch * inch)),
             ("micro-reyn", Viscosity, 1e-6 * lbf / (inch * inch)),
+            ("cSt", KinematicViscosity, 1e-6),
+            ("centistokes", KinematicViscosity, 1e-6),
+            ("St", KinematicViscosity, 1e-4),
+            ("stokes", KinematicViscosity, 1e-4),
             ("rad", Angle, 1.0),
             ("deg", Angle, PI / 180.0),
             ("°", Angle, PI / 180.0),
@@ -1224,6 +1246,40 @@ mod tests {
         assert_close!(q("1.2e-6 reyn", Quantity::Viscosity), r);
         // reference file comment: 4.820 mPa*s = 0.6991 micro-reyn
         assert!((4.82e-3 / (1e-6 * REYN) - 0.6991).abs() < 1e-4);
+    }
+
+    #[test]
+    fn kinematic_viscosity_and_thermal_expansion() {
+        assert_close!(q("60 cSt", Quantity::KinematicViscosity), 60e-6);
+        assert_close!(q("0.6 St", Quantity::KinematicViscosity), 60e-6);
+        assert_close!(q("60 mm^2/s", Quantity::KinematicViscosity), 60e-6);
+        assert_close!(q("6e-5 m^2/s", Quantity::KinematicViscosity), 60e-6);
+        assert_close!(q("1 in^2/s", Quantity::KinematicViscosity), 0.0254 * 0.0254);
+        assert_close!(q("6.5e-4 1/K", Quantity::ThermalExpansion), 6.5e-4);
+        assert_close!(q("6.5e-4 K^-1", Quantity::ThermalExpansion), 6.5e-4);
+        assert_close!(q("5e-4 1/degR", Quantity::ThermalExpansion), 9e-4);
+        assert_close!(
+            from_si(60e-6, Quantity::KinematicViscosity, "cSt").unwrap(),
+            60.0
+        );
+        // A dynamic viscosity is not a kinematic one, and the message says which is which.
+        let m = parse_quantity("10 cP", Quantity::KinematicViscosity)
+            .unwrap_err()
+            .to_string();
+        assert!(m.contains("is a dynamic viscosity"), "{m}");
+        assert!(m.contains("expected a kinematic viscosity"), "{m}");
+        assert!(m.contains("\"60 cSt\""), "{m}");
+        let m = parse_quantity("60 cSt", Quantity::Viscosity)
+            .unwrap_err()
+            .to_string();
+        assert!(m.contains("is a kinematic viscosity"), "{m}");
+        assert!(parse_quantity("60", Quantity::KinematicViscosity).is_err());
+        assert!(parse_quantity("60 mm^2", Quantity::KinematicViscosity).is_err());
+        // degC has an offset, so a "per degC" coefficient must be written per K
+        assert!(matches!(
+            parse_quantity("6.5e-4 1/degC", Quantity::ThermalExpansion),
+            Err(UnitError::OffsetUnitInCompound { .. })
+        ));
     }
 
     #[test]

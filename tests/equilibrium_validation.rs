@@ -64,6 +64,8 @@ fn rigid_rotor(l: f64, d: f64, kind: BearingKind) -> RotorModel {
         alford: vec![],
         regions: vec![],
         probes: vec![],
+        oil: None,
+        film_temperatures: vec![],
     }
 }
 

@@ -1050,6 +1050,11 @@ fn fuzzed_model_files_never_panic_and_accepted_ones_are_valid() {
     assert!(a > 10 && r > 350, "accepted {a}, rejected {r}");
     let plain = std::fs::read_to_string(example_path("plain-journal-rotor.toml")).unwrap();
     fuzz(0x5eed_1234_abcd_0003, &plain, ModelFormat::Toml, 600);
+    // Oil table and film temperatures (the parser computes viscosities from them).
+    let oil =
+        std::fs::read_to_string(example_path("reference-turbo-oil-temperature.toml")).unwrap();
+    let (a, r) = fuzz(0x5eed_1234_abcd_0004, &oil, ModelFormat::Toml, 600);
+    assert!(a > 20 && r > 200, "accepted {a}, rejected {r}");
 }
 
 #[test]

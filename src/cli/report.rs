@@ -565,6 +565,8 @@ mod tests {
             alford: vec![],
             regions: vec![],
             probes: vec![],
+            oil: None,
+            film_temperatures: vec![],
         }
     }
 
@@ -607,6 +609,7 @@ mod tests {
             damping_ratio: log_dec / 6.3,
             direction,
             shape: vec![],
+            wheels: None,
         };
         let r = eigen_report(
             &model(),
@@ -642,6 +645,7 @@ mod tests {
                 damping_ratio: -0.016,
                 direction: Direction::Forward,
                 shape: vec![],
+                wheels: None,
             }],
         };
         let crossing = CrossingRow {

@@ -6,6 +6,7 @@ mod types;
 
 pub use parse::{
     load_model_file, parse_model_str, reference_model, ModelError, ModelErrorKind, ModelFormat,
-    MAX_ELEMENTS_PER_SECTION, MAX_ELEMENTS_TOTAL, REFERENCE_TURBO_TOML,
+    MAX_ELEMENTS_PER_SECTION, MAX_ELEMENTS_TOTAL, OIL_DENSITY_EXPANSION_MAX, OIL_DENSITY_RANGE,
+    OIL_TEMPERATURE_RANGE_C, OIL_VISCOSITY_RANGE_CST, REFERENCE_TURBO_TOML,
 };
 pub use types::*;

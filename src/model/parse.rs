@@ -9,9 +9,10 @@
 
 use super::raw::{
     QText, RawAlford, RawDisk, RawFloatingBush, RawHeader, RawLinear, RawLinearRow, RawMaterial,
-    RawPlainJournal, RawProbe, RawRegion, RawShaft, RawUnbalance,
+    RawOil, RawPlainJournal, RawProbe, RawRegion, RawShaft, RawUnbalance,
 };
 use super::types::*;
+use crate::bearing::viscosity::WaltherOil;
 use crate::units::{self, Quantity, UnitError};
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
@@ -24,6 +25,19 @@ pub const REFERENCE_TURBO_TOML: &str = include_str!("../../resources/reference-t
 /// against typos such as `elements = 1000000` that would exhaust memory downstream).
 pub const MAX_ELEMENTS_PER_SECTION: usize = 1000;
 pub const MAX_ELEMENTS_TOTAL: usize = 5000;
+
+/// Oil catalogue and film temperatures accepted [degC]. Outside this the two-point Walther fit is
+/// an extrapolation beyond any engine-oil data (and 300 degC is past mineral oils' flash point),
+/// so a value there is far more likely a typo or a wrong unit than a real operating point.
+pub const OIL_TEMPERATURE_RANGE_C: (f64, f64) = (-40.0, 300.0);
+/// Catalogue kinematic viscosities accepted [cSt]: ASTM D341's offset 0.7 holds from 2 cSt.
+pub const OIL_VISCOSITY_RANGE_CST: (f64, f64) = (2.0, 1e5);
+/// Oil density at 15 degC accepted [kg/m^3] (catches kg/m^3 vs g/cm^3 slips).
+pub const OIL_DENSITY_RANGE: (f64, f64) = (500.0, 2000.0);
+/// Largest density expansion coefficient accepted [1/K]: keeps rho(T) > 0 up to 300 degC with a
+/// wide margin (mineral oils are near 6.5e-4).
+pub const OIL_DENSITY_EXPANSION_MAX: f64 = 2e-3;
+const KELVIN: f64 = 273.15;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelFormat {
@@ -146,9 +160,10 @@ pub fn reference_model() -> RotorModel {
     .expect("embedded reference model is valid (checked by tests)")
 }
 
-const TOP_LEVEL_KEYS: [&str; 9] = [
+const TOP_LEVEL_KEYS: [&str; 10] = [
     "model",
     "material",
+    "oil",
     "shaft",
     "disk",
     "region",
@@ -392,6 +407,10 @@ impl<'a> Builder<'a> {
             }
         };
         let materials = self.materials(top.get("material"))?;
+        let oil = match top.get("oil") {
+            Some(v) => Some(self.oil(v)?),
+            None => None,
+        };
         let shaft = self.shaft(&list(top, "shaft", self)?, &materials)?;
         let mut model = RotorModel {
             name: self.string("model.name", &header.name)?,
@@ -406,6 +425,8 @@ impl<'a> Builder<'a> {
             alford: vec![],
             regions: vec![],
             probes: vec![],
+            oil: oil.as_ref().map(|(o, _)| o.clone()),
+            film_temperatures: vec![],
         };
         let stations = model.station_positions();
         let total = *stations.last().unwrap_or(&0.0);
@@ -513,8 +534,16 @@ impl<'a> Builder<'a> {
 
         for (i, v) in list(top, "bearing", self)?.iter().enumerate() {
             let path = entry_path("bearing", i, v);
-            let bearing = self.bearing(v, &path, &model, &stations)?;
+            let walther = oil.as_ref().map(|(_, w)| w);
+            let (bearing, temperatures) = self.bearing(v, &path, &model, &stations, walther)?;
             names.check(self, "bearing", &bearing.name, &path)?;
+            if temperatures.0.is_some() || temperatures.1.is_some() {
+                model.film_temperatures.push(FilmTemperatures {
+                    bearing: bearing.name.clone(),
+                    inner: temperatures.0,
+                    outer: temperatures.1,
+                });
+            }
             model.bearings.push(bearing);
         }
 
@@ -801,13 +830,16 @@ impl<'a> Builder<'a> {
         }
     }
 
+    /// A bearing, and the (inner, outer) film temperatures [K] of the films whose viscosity came
+    /// from the oil.
     fn bearing(
         &self,
         value: &Value,
         path: &str,
         model: &RotorModel,
         stations: &[f64],
-    ) -> Result<Bearing> {
+        oil: Option<&WaltherOil>,
+    ) -> Result<(Bearing, (Option<f64>, Option<f64>))> {
         let Some(map) = value.as_object() else {
             return Err(self.err(
                 ModelErrorKind::Schema,
@@ -889,11 +921,20 @@ impl<'a> Builder<'a> {
                     Quantity::Inertia,
                     Range::Positive,
                 )?;
-                let visc = |k: &str, t: &QText| {
-                    self.quantity(&p(k), t, Quantity::Viscosity, Range::Positive)
-                };
-                let inner_viscosity = visc("inner_viscosity", &raw.inner_viscosity)?;
-                let outer_viscosity = visc("outer_viscosity", &raw.outer_viscosity)?;
+                let (inner_viscosity, inner_temperature) = self.film_viscosity(
+                    path,
+                    "inner_",
+                    &raw.inner_viscosity,
+                    &raw.inner_temperature,
+                    oil,
+                )?;
+                let (outer_viscosity, outer_temperature) = self.film_viscosity(
+                    path,
+                    "outer_",
+                    &raw.outer_viscosity,
+                    &raw.outer_temperature,
+                    oil,
+                )?;
                 let mode = match &raw.ring_speed {
                     Some(t) => Some(self.string(&p("ring_speed"), t)?),
                     None => None,
@@ -941,7 +982,7 @@ impl<'a> Builder<'a> {
                     Some(v) => self.boolean(&p("seized"), v)?,
                     None => false,
                 };
-                Ok(Bearing {
+                let bearing = Bearing {
                     name,
                     z,
                     kind: BearingKind::FloatingBush(FloatingBush {
@@ -958,7 +999,8 @@ impl<'a> Builder<'a> {
                         ring_speed,
                         seized,
                     }),
-                })
+                };
+                Ok((bearing, (inner_temperature, outer_temperature)))
             }
             "plain_journal" => {
                 let raw: RawPlainJournal = self.table(&rest, path)?;
@@ -978,13 +1020,9 @@ impl<'a> Builder<'a> {
                     &raw.clearance_radial,
                     &raw.clearance_diametral,
                 )?;
-                let viscosity = self.quantity(
-                    &p("viscosity"),
-                    &raw.viscosity,
-                    Quantity::Viscosity,
-                    Range::Positive,
-                )?;
-                Ok(Bearing {
+                let (viscosity, temperature) =
+                    self.film_viscosity(path, "", &raw.viscosity, &raw.temperature, oil)?;
+                let bearing = Bearing {
                     name,
                     z,
                     kind: BearingKind::PlainJournal(PlainJournal {
@@ -993,7 +1031,8 @@ impl<'a> Builder<'a> {
                         clearance,
                         viscosity,
                     }),
-                })
+                };
+                Ok((bearing, (temperature, None)))
             }
             "linear" => {
                 let raw: RawLinear = self.table(&rest, path)?;
@@ -1053,11 +1092,12 @@ impl<'a> Builder<'a> {
                         out
                     }
                 };
-                Ok(Bearing {
+                let bearing = Bearing {
                     name,
                     z,
                     kind: BearingKind::Linear(LinearBearing { table }),
-                })
+                };
+                Ok((bearing, (None, None)))
             }
             other => Err(self.err(
                 ModelErrorKind::Reference,
@@ -1105,6 +1145,214 @@ impl<'a> Builder<'a> {
                 [d("cyx", &c.cyx)?, d("cyy", &c.cyy)?],
             ],
         })
+    }
+
+    /// A quantity inside [lo, hi] (SI), with `allowed` the range as shown in the message.
+    fn quantity_in(
+        &self,
+        path: &str,
+        text: &QText,
+        expected: Quantity,
+        (lo, hi): (f64, f64),
+        allowed: &str,
+    ) -> Result<f64> {
+        let x = self.quantity(path, text, expected, Range::Any)?;
+        if (lo..=hi).contains(&x) {
+            Ok(x)
+        } else {
+            Err(self.err(
+                ModelErrorKind::Range,
+                path,
+                format!(
+                    "{} = {} is outside the allowed range {allowed}",
+                    text.shown(),
+                    si_shown(x, expected)
+                ),
+            ))
+        }
+    }
+
+    /// An oil or film temperature [K] inside [`OIL_TEMPERATURE_RANGE_C`].
+    fn oil_temperature(&self, path: &str, text: &QText) -> Result<f64> {
+        let (lo, hi) = OIL_TEMPERATURE_RANGE_C;
+        self.quantity_in(
+            path,
+            text,
+            Quantity::Temperature,
+            (lo + KELVIN, hi + KELVIN),
+            &format!(
+                "{lo} to {hi} degC ({} to {} K)",
+                trim_number(lo + KELVIN),
+                trim_number(hi + KELVIN)
+            ),
+        )
+    }
+
+    /// The `[oil]` table and its fitted viscosity law.
+    fn oil(&self, value: &Value) -> Result<(Oil, WaltherOil)> {
+        let raw: RawOil = self.table(value, "oil")?;
+        let name = self.string("oil.name", &raw.name)?;
+        if name.trim().is_empty() {
+            return Err(self.err(ModelErrorKind::Schema, "oil.name", "name must not be empty"));
+        }
+        let (vlo, vhi) = OIL_VISCOSITY_RANGE_CST;
+        let viscosity = |key: &str, t: &QText| {
+            self.quantity_in(
+                &format!("oil.{key}"),
+                t,
+                Quantity::KinematicViscosity,
+                (vlo * 1e-6, vhi * 1e-6),
+                &format!("{vlo} to {vhi} cSt"),
+            )
+        };
+        let t1 = self.oil_temperature("oil.temperature_1", &raw.temperature_1)?;
+        let nu1 = viscosity("viscosity_1", &raw.viscosity_1)?;
+        let t2 = self.oil_temperature("oil.temperature_2", &raw.temperature_2)?;
+        let nu2 = viscosity("viscosity_2", &raw.viscosity_2)?;
+        let (dlo, dhi) = OIL_DENSITY_RANGE;
+        let density_15c = self.quantity_in(
+            "oil.density_15c",
+            &raw.density_15c,
+            Quantity::Density,
+            OIL_DENSITY_RANGE,
+            &format!("{dlo} to {dhi} kg/m^3"),
+        )?;
+        let density_expansion = match &raw.density_expansion {
+            Some(t) => self.quantity_in(
+                "oil.density_expansion",
+                t,
+                Quantity::ThermalExpansion,
+                (0.0, OIL_DENSITY_EXPANSION_MAX),
+                &format!("0 to {OIL_DENSITY_EXPANSION_MAX} 1/K"),
+            )?,
+            None => DEFAULT_DENSITY_EXPANSION,
+        };
+        // Points closer than 1 K make the fitted slope meaningless (and equal ones have none).
+        if (t1 - t2).abs() < 1.0 {
+            return Err(self.err(
+                ModelErrorKind::Range,
+                "oil.temperature_2",
+                format!(
+                    "{} is within 1 K of temperature_1 = {}; the two catalogue points need \
+                     different temperatures (typically 40 and 100 degC)",
+                    raw.temperature_2.shown(),
+                    raw.temperature_1.shown()
+                ),
+            ));
+        }
+        // Walther's law is monotonic: a viscosity that does not fall with temperature has no fit.
+        if (nu1 - nu2) * (t2 - t1) <= 0.0 {
+            return Err(self.err(
+                ModelErrorKind::Range,
+                "oil.viscosity_2",
+                format!(
+                    "viscosity_1 = {} at temperature_1 = {} and viscosity_2 = {} at \
+                     temperature_2 = {}: the viscosity must fall as the temperature rises",
+                    raw.viscosity_1.shown(),
+                    raw.temperature_1.shown(),
+                    raw.viscosity_2.shown(),
+                    raw.temperature_2.shown()
+                ),
+            ));
+        }
+        let walther = WaltherOil::fit(
+            t1 - KELVIN,
+            nu1 * 1e6,
+            t2 - KELVIN,
+            nu2 * 1e6,
+            density_15c,
+            density_expansion,
+        )
+        .map_err(|e| {
+            self.err(
+                ModelErrorKind::Range,
+                "oil",
+                format!("cannot fit the oil: {e}"),
+            )
+        })?;
+        let oil = Oil {
+            name,
+            points: [
+                ViscosityPoint {
+                    temperature: t1,
+                    kinematic_viscosity: nu1,
+                },
+                ViscosityPoint {
+                    temperature: t2,
+                    kinematic_viscosity: nu2,
+                },
+            ],
+            density_15c,
+            density_expansion,
+        };
+        Ok((oil, walther))
+    }
+
+    /// A film's dynamic viscosity from `{prefix}viscosity` or, with the file's oil,
+    /// `{prefix}temperature` (exactly one); also the temperature [K] when that was given.
+    fn film_viscosity(
+        &self,
+        path: &str,
+        prefix: &str,
+        viscosity: &Option<QText>,
+        temperature: &Option<QText>,
+        oil: Option<&WaltherOil>,
+    ) -> Result<(f64, Option<f64>)> {
+        let vkey = format!("{prefix}viscosity");
+        let tkey = format!("{prefix}temperature");
+        match (viscosity, temperature) {
+            (Some(v), None) => Ok((
+                self.quantity(
+                    &format!("{path}.{vkey}"),
+                    v,
+                    Quantity::Viscosity,
+                    Range::Positive,
+                )?,
+                None,
+            )),
+            (None, Some(t)) => {
+                let tpath = format!("{path}.{tkey}");
+                let Some(oil) = oil else {
+                    return Err(self.err(
+                        ModelErrorKind::Conflict,
+                        &tpath,
+                        format!(
+                            "{} needs an [oil] table to compute the viscosity from (or give \
+                             {vkey} directly)",
+                            t.shown()
+                        ),
+                    ));
+                };
+                let kelvin = self.oil_temperature(&tpath, t)?;
+                let mu = oil.dynamic_viscosity(kelvin - KELVIN);
+                // Cannot fail for a validated oil inside the temperature range; kept as a guard.
+                if !(mu.is_finite() && mu > 0.0) {
+                    return Err(self.err(
+                        ModelErrorKind::Range,
+                        &tpath,
+                        format!(
+                            "{} gives the viscosity {} (must be finite and > 0)",
+                            t.shown(),
+                            si_shown(mu, Quantity::Viscosity)
+                        ),
+                    ));
+                }
+                Ok((mu, Some(kelvin)))
+            }
+            (Some(_), Some(_)) => Err(self.err(
+                ModelErrorKind::Conflict,
+                path,
+                format!("give either {vkey} or {tkey}, not both"),
+            )),
+            (None, None) => Err(self.err(
+                ModelErrorKind::Conflict,
+                path,
+                format!(
+                    "missing {vkey} or {tkey} (give one of them; a temperature needs an [oil] \
+                     table)"
+                ),
+            )),
+        }
     }
 
     /// A radial clearance given as `{base}_radial` or `{base}_diametral` (exactly one).

@@ -93,6 +93,19 @@ pub struct RawHeader {
     pub description: Option<QText>,
 }
 
+/// The `[oil]` table: two catalogue points of the Walther law and the density law.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawOil {
+    pub name: QText,
+    pub viscosity_1: QText,
+    pub temperature_1: QText,
+    pub viscosity_2: QText,
+    pub temperature_2: QText,
+    pub density_15c: QText,
+    pub density_expansion: Option<QText>,
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawMaterial {
@@ -155,8 +168,11 @@ pub struct RawFloatingBush {
     pub outer_clearance_diametral: Option<QText>,
     pub ring_mass: QText,
     pub ring_polar_inertia: QText,
-    pub inner_viscosity: QText,
-    pub outer_viscosity: QText,
+    // Each film takes a viscosity or a temperature (with the file's [oil]), exactly one.
+    pub inner_viscosity: Option<QText>,
+    pub inner_temperature: Option<QText>,
+    pub outer_viscosity: Option<QText>,
+    pub outer_temperature: Option<QText>,
     pub ring_speed: Option<QText>,
     pub ring_speed_ratio: Option<QText>,
     pub seized: Option<QText>,
@@ -171,7 +187,8 @@ pub struct RawPlainJournal {
     pub length: QText,
     pub clearance_radial: Option<QText>,
     pub clearance_diametral: Option<QText>,
-    pub viscosity: QText,
+    pub viscosity: Option<QText>,
+    pub temperature: Option<QText>,
 }
 
 /// The eight linear coefficients, each optional (missing = 0).

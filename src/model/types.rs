@@ -6,7 +6,11 @@
 //!
 //! Frames and signs follow `physics.md` section 0: x horizontal, y up, spin positive from x to y.
 
+use crate::bearing::viscosity::WaltherOil;
+use crate::bearing::BearingError;
 use serde::{Deserialize, Serialize};
+
+const KELVIN: f64 = 273.15;
 
 /// Isotropic linear-elastic shaft material.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -177,6 +181,67 @@ pub struct Probe {
     pub z: f64,
 }
 
+/// One catalogue point of an oil: kinematic viscosity at a temperature.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ViscosityPoint {
+    /// Temperature [K].
+    pub temperature: f64,
+    /// Kinematic viscosity [m^2/s] (1 cSt = 1e-6 m^2/s).
+    pub kinematic_viscosity: f64,
+}
+
+/// Lubricant of the model: Walther (ASTM D341) viscosity law through two catalogue points and a
+/// linear density law rho(T) = rho_15 [1 - alpha (T - 15 degC)] (physics.md E).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Oil {
+    pub name: String,
+    /// The two catalogue points the Walther law is fitted through (typically 40 and 100 degC).
+    pub points: [ViscosityPoint; 2],
+    /// Density at 15 degC [kg/m^3].
+    pub density_15c: f64,
+    /// Density expansion coefficient alpha [1/K]; model files default to
+    /// [`DEFAULT_DENSITY_EXPANSION`].
+    pub density_expansion: f64,
+}
+
+/// Density expansion coefficient used when a model file gives none [1/K] (mineral oils,
+/// physics.md E).
+pub const DEFAULT_DENSITY_EXPANSION: f64 = crate::bearing::viscosity::DEFAULT_DENSITY_EXPANSION;
+
+impl Oil {
+    /// The fitted viscosity law (fails when the points do not give a viscosity falling with
+    /// temperature; the parser has already checked that for models read from files).
+    pub fn walther(&self) -> Result<WaltherOil, BearingError> {
+        let [p1, p2] = self.points;
+        WaltherOil::fit(
+            p1.temperature - KELVIN,
+            p1.kinematic_viscosity * 1e6,
+            p2.temperature - KELVIN,
+            p2.kinematic_viscosity * 1e6,
+            self.density_15c,
+            self.density_expansion,
+        )
+    }
+
+    /// Dynamic viscosity mu = rho(T) nu(T) [Pa s] at `temperature` [K].
+    pub fn dynamic_viscosity(&self, temperature: f64) -> Result<f64, BearingError> {
+        Ok(self.walther()?.dynamic_viscosity(temperature - KELVIN))
+    }
+}
+
+/// Film temperatures of one bearing whose viscosities the parser computed from the model's
+/// [`Oil`] (kept so that a later oil-temperature input can recompute them). `None` means that
+/// film's viscosity was given directly. For a plain journal only `inner` is used (its one film).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FilmTemperatures {
+    /// Name of the bearing in [`RotorModel::bearings`].
+    pub bearing: String,
+    /// Inner film (floating bush) or the film (plain journal) temperature [K].
+    pub inner: Option<f64>,
+    /// Outer film temperature [K] (floating bush only).
+    pub outer: Option<f64>,
+}
+
 /// The complete model, SI units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RotorModel {
@@ -190,6 +255,12 @@ pub struct RotorModel {
     pub alford: Vec<Alford>,
     pub regions: Vec<Region>,
     pub probes: Vec<Probe>,
+    /// The model's lubricant, when the file has an `[oil]` table.
+    #[serde(default)]
+    pub oil: Option<Oil>,
+    /// Which film viscosities were computed from [`RotorModel::oil`] and at what temperatures.
+    #[serde(default)]
+    pub film_temperatures: Vec<FilmTemperatures>,
 }
 
 impl RotorModel {

@@ -305,6 +305,8 @@ fn small_model() -> RotorModel {
         alford: vec![],
         regions: vec![],
         probes: vec![],
+        oil: None,
+        film_temperatures: vec![],
     }
 }
 

@@ -145,6 +145,8 @@ pub fn reference_turbo_refined(refine: usize, k: f64, c: f64) -> RotorModel {
                 z: 4.70 * IN,
             },
         ],
+        oil: None,
+        film_temperatures: vec![],
     }
 }
 
@@ -172,6 +174,8 @@ pub fn uniform_shaft(length: f64, diameter: f64, n: usize, material: Material) -
         alford: vec![],
         regions: vec![],
         probes: vec![],
+        oil: None,
+        film_temperatures: vec![],
     }
 }
 
