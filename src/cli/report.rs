@@ -565,6 +565,8 @@ mod tests {
             alford: vec![],
             regions: vec![],
             probes: vec![],
+            oil: None,
+            film_temperatures: vec![],
         }
     }
 
