@@ -2,7 +2,9 @@
 //!
 //! Layers, top to bottom (data flows one way): `model` (files with units -> SI plain data),
 //! `fe` (Timoshenko rotor), `bearing` (fluid films, floating bushes), `system` (nonlinear
-//! state-space), `analysis` (critical speeds, eigenvalues), `transient` (time integration).
+//! state-space), `analysis` (critical speeds, eigenvalues), `transient` (time integration), `results`
+//! (signal processing of sampled runs: start-up transient, orbit size, whirl spectra, limit
+//! cycles) and `study` (runs of the simulator summarised with `results`).
 //! `fmi` adapts the simulator to FMI 2.0 Co-Simulation and owns no physics.
 
 pub mod analysis;
@@ -12,6 +14,8 @@ pub mod fe;
 pub mod fmi;
 pub mod model;
 pub mod plot;
+pub mod results;
+pub mod study;
 pub mod system;
 pub mod transient;
 pub mod units;

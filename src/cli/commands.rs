@@ -89,7 +89,7 @@ const CAMPBELL_OPTIONS: [OptionSpec; 2] = [
     },
 ];
 
-pub const COMMANDS: [Command; 4] = [
+pub const COMMANDS: [Command; 6] = [
     Command {
         name: "critical-speeds",
         summary: "undamped critical speeds, strain-energy distribution and mode shapes",
@@ -121,6 +121,24 @@ pub const COMMANDS: [Command; 4] = [
                       (red = unstable) and marks where modes cross the synchronous 1x line.",
         options: &CAMPBELL_OPTIONS,
         run: run_campbell,
+    },
+    Command {
+        name: "transient",
+        summary: "nonlinear transient at constant speed: orbits, whirl spectra, bearing loads, limit cycle",
+        description: "Time integration of the rotor in its floating-bush bearings from the centred position at a\n\
+                      constant speed, for one of the source paper's studies. The start-up transient is detected\n\
+                      and excluded; pp is the maximum orbit diameter (widest peak-to-peak over all probe angles).\n\
+                      Whirl frequencies are signed: + forward, - backward. Seized studies run much slower.",
+        options: &super::study::TRANSIENT_OPTIONS,
+        run: super::study::run_transient,
+    },
+    Command {
+        name: "runup",
+        summary: "stepped run-up: short-time whirl spectra over speed (waterfall), 1x and sub-synchronous lines",
+        description: "The shaft speed is stepped through constant-speed blocks; each block's last 75 % gives a\n\
+                      whirl spectrum of the probe nearest the compressor end. The plot is a waterfall.",
+        options: &super::study::RUNUP_OPTIONS,
+        run: super::study::run_runup,
     },
 ];
 

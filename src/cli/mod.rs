@@ -8,6 +8,7 @@ mod args;
 mod commands;
 mod error;
 mod report;
+mod study;
 mod table;
 mod wiring;
 
@@ -20,6 +21,7 @@ pub use report::{
     campbell_report, critical_speeds_report, csmap_report, eigen_report, CampbellRow,
     CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions,
 };
+pub use study::{runup_options, transient_options, RunupOptions, TransientOptions};
 pub use table::{fixed, percent, Align, Table};
 
 /// Options every subcommand accepts.

@@ -354,3 +354,24 @@ fn save_reports_the_path_on_failure() {
         .unwrap_err();
     assert!(err.to_string().contains("no/such/dir/plot.svg"), "{err}");
 }
+
+#[test]
+fn panels_nest_figures_with_distinct_clip_paths() {
+    let figs: Vec<Figure> = (0..3)
+        .map(|i| {
+            let mut f = Figure::new(&format!("panel {i}"), Axis::linear("x", "m"), Axis::linear("y", "m"))
+                .size(300.0, 250.0);
+            f.line(LineSeries::new("a", vec![0.0, 1.0], vec![0.0, i as f64 + 1.0]));
+            f
+        })
+        .collect();
+    let svg = panels_svg("three panels", &figs, 2);
+    check_well_formed(&svg).expect("well-formed");
+    for i in 1..=3 {
+        assert_eq!(count(&svg, &format!("id=\"plot-area-{i}\"")), 1);
+        assert_eq!(count(&svg, &format!("url(#plot-area-{i})")), 1);
+    }
+    assert_eq!(count(&svg, "id=\"plot-area\""), 0);
+    assert!(svg.contains(r#"<svg x="300" y="36""#) && svg.contains(r#"<svg x="0" y="286""#), "{}", &svg[..400]);
+    save_sample("panels.svg", &svg);
+}

@@ -1,0 +1,605 @@
+//! `transient` and `runup`: the nonlinear simulator run through `crate::study`, reported as a
+//! table, JSON (docs/cli.md) and SVG. No physics and no signal processing here.
+
+use serde_json::{json, Value};
+
+use super::args::{quantity, sweep, OptionSpec, ParsedArgs, Spacing};
+use super::commands::{load_model, Report};
+use super::error::CliError;
+use super::table::{fixed, Align, Table};
+use crate::model::RotorModel;
+use crate::plot::{
+    panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall,
+};
+use crate::results::AnalysisOptions;
+use crate::study::{
+    run_constant_speed, run_up, LineSummary, RunSettings, RunSummary, RunupResult, RunupSettings,
+    Study, StudyError, TransientRun, MIN_REVOLUTIONS, M_PER_MIL,
+};
+use crate::transient::{SimSettings, MAX_SHAFT_SPEED};
+use crate::units::Quantity;
+
+const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
+const DURATION_RANGE: (f64, f64) = (1e-3, 5.0);
+const SAMPLE_RANGE: (f64, f64) = (1e-7, 1e-3);
+/// Fewest samples per revolution at the (top) speed.
+const SAMPLES_PER_REV: f64 = 8.0;
+
+pub const TRANSIENT_OPTIONS: [OptionSpec; 5] = [
+    OptionSpec {
+        name: "speed",
+        value: Some("SPEED"),
+        default: "100000rpm",
+        help: "constant shaft speed, above 0 and at most 477000 rpm",
+    },
+    OptionSpec {
+        name: "duration",
+        value: Some("TIME"),
+        default: "0.1s",
+        help: "simulated time from the centred rotor, 1 ms to 5 s (at least 24 revolutions)",
+    },
+    OptionSpec {
+        name: "sample",
+        value: Some("TIME"),
+        default: "10us",
+        help: "sampling interval, 0.1 us to 1 ms and at least 8 samples per revolution",
+    },
+    OptionSpec {
+        name: "study",
+        value: Some("NAME"),
+        default: "baseline",
+        help: "paper study applied to the model: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
+    },
+    OptionSpec {
+        name: "csv",
+        value: Some("FILE"),
+        default: "",
+        help: "also write the sampled time series (probes and bearings, SI units) to FILE",
+    },
+];
+
+pub const RUNUP_OPTIONS: [OptionSpec; 4] = [
+    OptionSpec {
+        name: "speeds",
+        value: Some("START:STOP:BLOCKS"),
+        default: "10000rpm:130000rpm:13",
+        help: "speed steps, one constant-speed block each (BLOCKS 2 to 200)",
+    },
+    OptionSpec {
+        name: "duration",
+        value: Some("TIME"),
+        default: "0.5s",
+        help: "total simulated time, split evenly over the blocks, 1 ms to 5 s",
+    },
+    OptionSpec {
+        name: "sample",
+        value: Some("TIME"),
+        default: "10us",
+        help: "sampling interval, 0.1 us to 1 ms and at least 8 samples per revolution at the top speed",
+    },
+    OptionSpec {
+        name: "study",
+        value: Some("NAME"),
+        default: "baseline",
+        help: "paper study applied to the model: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
+    },
+];
+
+fn invalid(option: &str, value: &str, expected: &str) -> CliError {
+    CliError::Usage(format!(
+        "invalid value '{value}' for '--{option}': {expected}"
+    ))
+}
+
+/// A time within [lo, hi] seconds.
+fn time_option(parsed: &ParsedArgs, option: &str, default: &str, lo: f64, hi: f64) -> Result<f64, CliError> {
+    let text = parsed.value(option).unwrap_or(default);
+    let v = quantity(option, text, Quantity::Time, 0.0, true, default)?;
+    if !(lo..=hi).contains(&v) {
+        return Err(invalid(
+            option,
+            text,
+            &format!("expected a time from {} to {}", seconds(lo), seconds(hi)),
+        ));
+    }
+    Ok(v)
+}
+
+fn seconds(v: f64) -> String {
+    if v >= 1.0 {
+        format!("{v} s")
+    } else if v >= 1e-3 {
+        format!("{} ms", v * 1e3)
+    } else {
+        format!("{} us", (v * 1e6 * 1e6).round() / 1e6)
+    }
+}
+
+fn study_option(parsed: &ParsedArgs) -> Result<Study, CliError> {
+    let name = parsed.value("study").unwrap_or("baseline");
+    Study::from_name(name).ok_or_else(|| {
+        invalid("study", name, &format!("expected one of {}", Study::names()))
+    })
+}
+
+/// The study's model, or a model error naming the study.
+fn study_model(parsed: &ParsedArgs, study: Study) -> Result<RotorModel, CliError> {
+    let model = load_model(parsed)?;
+    study.apply(&model).map_err(|e| CliError::Model(e.to_string()))
+}
+
+fn sample_vs_speed(parsed: &ParsedArgs, sample: f64, top_speed: f64) -> Result<(), CliError> {
+    let longest = 2.0 * std::f64::consts::PI / top_speed / SAMPLES_PER_REV;
+    if sample > longest {
+        return Err(invalid(
+            "sample",
+            parsed.value("sample").unwrap_or("10us"),
+            &format!(
+                "expected at most {} ({SAMPLES_PER_REV} samples per revolution at {:.0} rpm)",
+                seconds(longest),
+                top_speed / RAD_S_PER_RPM
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn study_error(e: StudyError) -> CliError {
+    match e {
+        StudyError::Model(m) => CliError::Model(m),
+        other => CliError::Analysis(other.to_string()),
+    }
+}
+
+/// Options of `transient`, in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransientOptions {
+    pub speed: f64,
+    pub duration: f64,
+    pub sample: f64,
+    pub study: Study,
+    pub csv: Option<String>,
+}
+
+pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliError> {
+    let speed_text = parsed.value("speed").unwrap_or("100000rpm");
+    let speed = quantity("speed", speed_text, Quantity::AngularSpeed, 0.0, true, "100000rpm")?;
+    if speed > MAX_SHAFT_SPEED {
+        return Err(invalid(
+            "speed",
+            speed_text,
+            &format!(
+                "expected a speed above 0 and at most {:.0} rpm",
+                MAX_SHAFT_SPEED / RAD_S_PER_RPM
+            ),
+        ));
+    }
+    let duration = time_option(parsed, "duration", "0.1s", DURATION_RANGE.0, DURATION_RANGE.1)?;
+    let sample = time_option(parsed, "sample", "10us", SAMPLE_RANGE.0, SAMPLE_RANGE.1)?;
+    let revs = duration * speed / (2.0 * std::f64::consts::PI);
+    if revs < MIN_REVOLUTIONS {
+        return Err(invalid(
+            "duration",
+            parsed.value("duration").unwrap_or("0.1s"),
+            &format!(
+                "{revs:.1} revolutions at {:.0} rpm; the start-up analysis needs at least {MIN_REVOLUTIONS} ({:.4} s)",
+                speed / RAD_S_PER_RPM,
+                MIN_REVOLUTIONS * 2.0 * std::f64::consts::PI / speed
+            ),
+        ));
+    }
+    sample_vs_speed(parsed, sample, speed)?;
+    let csv = match parsed.value("csv") {
+        Some("") => return Err(invalid("csv", "", "expected a file name")),
+        other => other.map(str::to_string),
+    };
+    Ok(TransientOptions {
+        speed,
+        duration,
+        sample,
+        study: study_option(parsed)?,
+        csv,
+    })
+}
+
+pub fn run_transient(parsed: &ParsedArgs) -> Result<Report, CliError> {
+    let o = transient_options(parsed)?;
+    let model = study_model(parsed, o.study)?;
+    let run = run_constant_speed(
+        &model,
+        &RunSettings {
+            speed: o.speed,
+            duration: o.duration,
+            sample: o.sample,
+            sim: SimSettings {
+                ..Default::default()
+            },
+            analysis: AnalysisOptions::default(),
+        },
+    )
+    .map_err(study_error)?;
+    if let Some(path) = &o.csv {
+        std::fs::write(path, run.series.to_csv())
+            .map_err(|e| CliError::Output(format!("cannot write the time series to '{path}': {e}")))?;
+    }
+    Ok(transient_report(&run, o.study))
+}
+
+fn line_cell(l: &LineSummary) -> String {
+    format!(
+        "{:.3}x {} {:.3} mil",
+        l.order,
+        if l.order >= 0.0 { "F" } else { "B" },
+        l.amplitude_mil
+    )
+}
+
+pub fn transient_report(run: &TransientRun, study: Study) -> Report {
+    let s: &RunSummary = &run.summary;
+    let mut text = format!(
+        "Transient of '{}', study '{}' ({}), {:.0} rpm from the centred rotor: {} s simulated ({:.1} revolutions), sampled every {}\n\n",
+        s.model,
+        study.name(),
+        study.description(),
+        s.speed_rpm,
+        s.duration_s,
+        s.revolutions,
+        seconds(s.sample_s)
+    );
+    text.push_str("Probes after the start-up transient (pp = maximum orbit diameter, the widest peak-to-peak):\n");
+    let mut t = Table::new(&[
+        ("probe", Align::Left),
+        ("pp mil", Align::Right),
+        ("x pp mil", Align::Right),
+        ("y pp mil", Align::Right),
+        ("settled at rev", Align::Right),
+        ("orbit", Align::Left),
+        ("dominant line", Align::Left),
+        ("sub-synchronous", Align::Left),
+    ]);
+    for p in &s.probes {
+        t.row(vec![
+            p.name.clone(),
+            fixed(p.pp_mil, 3),
+            fixed(p.x_pp_mil, 3),
+            fixed(p.y_pp_mil, 3),
+            if p.settled {
+                fixed(p.settle_revolutions, 1)
+            } else {
+                "not settled".into()
+            },
+            serde_json::to_value(p.limit_cycle.state)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default(),
+            p.dominant_frequencies.first().map(line_cell).unwrap_or("-".into()),
+            p.subsynchronous.as_ref().map(line_cell).unwrap_or("-".into()),
+        ]);
+    }
+    text.push_str(&t.render());
+    text.push_str(&format!(
+        "\nBearings from {:.4} s (the latest settle time of the probes):\n",
+        s.analysed_from_s
+    ));
+    let mut b = Table::new(&[
+        ("bearing", Align::Left),
+        ("ring speed ratio", Align::Right),
+        ("max force lbf", Align::Right),
+        ("max force N", Align::Right),
+        ("friction W", Align::Right),
+        ("min film in/out um", Align::Right),
+        ("max eps in/out", Align::Right),
+    ]);
+    for r in &s.bearings {
+        b.row(vec![
+            r.name.clone(),
+            fixed(r.ring_speed_ratio_mean, 4),
+            fixed(r.max_force_lbf, 2),
+            fixed(r.max_force_n, 1),
+            fixed(r.friction_power_mean_w, 1),
+            format!("{} / {}", fixed(r.min_inner_film_m * 1e6, 2), fixed(r.min_outer_film_m * 1e6, 2)),
+            format!("{} / {}", fixed(r.max_inner_eccentricity, 3), fixed(r.max_outer_eccentricity, 3)),
+        ]);
+    }
+    text.push_str(&b.render());
+    text.push_str(&format!(
+        "total friction power {:.1} W\n",
+        s.total_friction_power_mean_w
+    ));
+    text.push_str(&match s.limit_cycle_revolutions {
+        Some(n) if s.limit_cycle_reached => {
+            format!("Stationary orbit (limit cycle) reached at every probe after {n:.1} revolutions\n")
+        }
+        _ => "Stationary orbit NOT reached at every probe within the run (see the orbit column)\n".into(),
+    });
+    text.push_str(&format!(
+        "\nWhirl lines at {} (+ forward, - backward):\n",
+        s.reference_probe
+    ));
+    let mut l = Table::new(&[
+        ("#", Align::Right),
+        ("Hz", Align::Right),
+        ("cpm", Align::Right),
+        ("order", Align::Right),
+        ("direction", Align::Left),
+        ("amplitude mil", Align::Right),
+    ]);
+    for (i, line) in s.dominant_frequencies.iter().enumerate() {
+        l.row(vec![
+            (i + 1).to_string(),
+            fixed(line.frequency_hz, 1),
+            fixed(line.frequency_cpm, 0),
+            fixed(line.order, 4),
+            line.direction.name().to_string(),
+            fixed(line.amplitude_mil, 4),
+        ]);
+    }
+    text.push_str(&l.render());
+
+    let mut json = serde_json::to_value(s).unwrap_or(Value::Null);
+    if let Some(map) = json.as_object_mut() {
+        map.insert("study".into(), json!(study.name()));
+        map.insert("study_description".into(), json!(study.description()));
+    }
+    Report {
+        text,
+        json,
+        plot: Some(transient_plot(run, study)),
+    }
+}
+
+/// At most `max` evenly spread points of (x, y).
+fn decimate(x: &[f64], y: &[f64], max: usize) -> (Vec<f64>, Vec<f64>) {
+    let n = x.len().min(y.len());
+    let step = n.div_ceil(max.max(1)).max(1);
+    (
+        x[..n].iter().step_by(step).copied().collect(),
+        y[..n].iter().step_by(step).copied().collect(),
+    )
+}
+
+fn transient_plot(run: &TransientRun, study: Study) -> String {
+    let s = &run.summary;
+    let ser = &run.series;
+    let mut figures = Vec::new();
+    for (i, p) in s.probes.iter().enumerate() {
+        let a = &run.analyses[i];
+        let from = a.settling.start_index;
+        let to_mil = |v: &[f64]| v.iter().map(|m| m / M_PER_MIL).collect::<Vec<f64>>();
+        let (x, y) = (to_mil(&ser.probe_x[i]), to_mil(&ser.probe_y[i]));
+        let (lo_x, hi_x) = x[from..].iter().fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+        let (lo_y, hi_y) = y[from..].iter().fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+        // Same span on both axes so the orbit's shape is not distorted.
+        let half = 0.6 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-6);
+        let (cx, cy) = (0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y));
+        let mut f = Figure::new(
+            &format!("Orbit at {}", p.name),
+            Axis::linear("x", "mil").with_range(cx - half, cx + half),
+            Axis::linear("y", "mil").with_range(cy - half, cy + half),
+        )
+        .size(420.0, 400.0)
+        .subtitle(&format!("pp {:.3} mil after {:.0} rev", p.pp_mil, p.settle_revolutions))
+        .legend(LegendPosition::Hidden);
+        let (tx, ty) = decimate(&x[..=from], &y[..=from], 1500);
+        f.line(LineSeries::new("start-up", tx, ty).colour(Colour(200, 200, 200)).width(0.6));
+        let (ox, oy) = decimate(&x[from..], &y[from..], 4000);
+        f.line(LineSeries::new("orbit", ox, oy).colour(Colour(20, 60, 150)).width(0.8));
+        figures.push(f);
+    }
+    let running = s.running_hz;
+    let f_max = 1.5
+        * s.probes
+            .iter()
+            .flat_map(|p| p.dominant_frequencies.iter().map(|l| l.frequency_hz.abs()))
+            .fold(running, f64::max);
+    let mut spec = Figure::new(
+        "Whirl spectrum (z = x + iy)",
+        Axis::linear("Frequency (+ forward, - backward)", "Hz").with_range(-f_max, f_max),
+        Axis::linear("Amplitude", "mil"),
+    )
+    .size(420.0, 400.0)
+    .subtitle("after the start-up transient, Hann window")
+    .legend(LegendPosition::TopLeft);
+    for (i, p) in s.probes.iter().enumerate() {
+        let from = run.analyses[i].settling.start_index;
+        if let Ok(sp) = crate::results::whirl_spectrum(&ser.probe_x[i][from..], &ser.probe_y[i][from..], s.sample_s) {
+            let (f, a): (Vec<f64>, Vec<f64>) = sp
+                .frequency_hz
+                .iter()
+                .zip(&sp.amplitude)
+                .filter(|(f, _)| f.abs() <= f_max)
+                .map(|(f, a)| (*f, a / M_PER_MIL))
+                .unzip();
+            spec.line(LineSeries::new(&p.name, f, a).width(1.0));
+        }
+    }
+    spec.vline(running, "1x", Colour::DARK_GREY, Dash::Dashed);
+    spec.vline(-running, "-1x", Colour::DARK_GREY, Dash::Dotted);
+    figures.push(spec);
+    panels_svg(
+        &format!(
+            "{}: study {}, {:.0} rpm, {} s",
+            s.model,
+            study.name(),
+            s.speed_rpm,
+            s.duration_s
+        ),
+        &figures,
+        3,
+    )
+}
+
+/// Options of `runup`, in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunupOptions {
+    pub speeds: Vec<f64>,
+    pub duration: f64,
+    pub sample: f64,
+    pub study: Study,
+}
+
+pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
+    let text = parsed.value("speeds").unwrap_or("10000rpm:130000rpm:13");
+    let speeds = sweep(
+        "speeds",
+        text,
+        Quantity::AngularSpeed,
+        Spacing::Linear,
+        "10000rpm:130000rpm:13",
+        200,
+    )?;
+    let (lo, hi) = (speeds[0], speeds[speeds.len() - 1]);
+    if lo <= 0.0 || hi > MAX_SHAFT_SPEED {
+        return Err(invalid(
+            "speeds",
+            text,
+            &format!(
+                "expected speeds above 0 and at most {:.0} rpm",
+                MAX_SHAFT_SPEED / RAD_S_PER_RPM
+            ),
+        ));
+    }
+    let duration = time_option(parsed, "duration", "0.5s", DURATION_RANGE.0, DURATION_RANGE.1)?;
+    let sample = time_option(parsed, "sample", "10us", SAMPLE_RANGE.0, SAMPLE_RANGE.1)?;
+    sample_vs_speed(parsed, sample, hi)?;
+    let block = duration / speeds.len() as f64;
+    let revs = block * 0.75 * lo / (2.0 * std::f64::consts::PI);
+    if revs < crate::study::MIN_BLOCK_REVOLUTIONS {
+        let need = crate::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo / 0.75
+            * speeds.len() as f64;
+        return Err(invalid(
+            "duration",
+            parsed.value("duration").unwrap_or("0.5s"),
+            &format!(
+                "{revs:.1} analysed revolutions per block at {:.0} rpm; at least {} are needed ({need:.3} s with {} blocks)",
+                lo / RAD_S_PER_RPM,
+                crate::study::MIN_BLOCK_REVOLUTIONS,
+                speeds.len()
+            ),
+        ));
+    }
+    Ok(RunupOptions {
+        speeds,
+        duration,
+        sample,
+        study: study_option(parsed)?,
+    })
+}
+
+pub fn run_runup(parsed: &ParsedArgs) -> Result<Report, CliError> {
+    let o = runup_options(parsed)?;
+    let model = study_model(parsed, o.study)?;
+    let result = run_up(
+        &model,
+        &RunupSettings {
+            start_speed: o.speeds[0],
+            end_speed: o.speeds[o.speeds.len() - 1],
+            duration: o.duration,
+            blocks: o.speeds.len(),
+            sample: o.sample,
+            skip_fraction: 0.25,
+            sim: SimSettings {
+                ..Default::default()
+            },
+            lines: Default::default(),
+        },
+    )
+    .map_err(study_error)?;
+    Ok(runup_report(&result, o.study))
+}
+
+pub fn runup_report(r: &RunupResult, study: Study) -> Report {
+    let mut text = format!(
+        "Run-up of '{}', study '{}': {} constant-speed blocks over {} s, spectra at {} (last 75 % of each block)\n\n",
+        r.model,
+        study.name(),
+        r.blocks.len(),
+        r.duration_s,
+        r.probe
+    );
+    let mut t = Table::new(&[
+        ("speed rpm", Align::Right),
+        ("1x mil", Align::Right),
+        ("sub-sync order", Align::Right),
+        ("sub-sync cpm", Align::Right),
+        ("direction", Align::Left),
+        ("sub-sync mil", Align::Right),
+        ("lines", Align::Right),
+    ]);
+    for b in &r.blocks {
+        let (order, cpm, dir, amp) = match &b.subsynchronous {
+            Some(l) => (
+                fixed(l.order, 3),
+                fixed(l.frequency_cpm.abs(), 0),
+                l.direction.name().to_string(),
+                fixed(l.amplitude_mil, 3),
+            ),
+            None => ("-".into(), "-".into(), "-".into(), "-".into()),
+        };
+        t.row(vec![
+            fixed(b.speed_rpm, 0),
+            b.synchronous.map_or("-".into(), |l| fixed(l.amplitude_mil, 3)),
+            order,
+            cpm,
+            dir,
+            amp,
+            b.lines.len().to_string(),
+        ]);
+    }
+    text.push_str(&t.render());
+    let mut json = serde_json::to_value(r).unwrap_or(Value::Null);
+    if let Some(map) = json.as_object_mut() {
+        map.insert("study".into(), json!(study.name()));
+    }
+    Report {
+        text,
+        json,
+        plot: Some(runup_plot(r, study)),
+    }
+}
+
+fn runup_plot(r: &RunupResult, study: Study) -> String {
+    let top_hz = r.blocks.iter().map(|b| b.speed_rad_s).fold(0.0, f64::max) / (2.0 * std::f64::consts::PI);
+    let f_max = 1.3 * top_hz;
+    let keep: Vec<usize> = (0..r.frequency_hz.len())
+        .filter(|&k| r.frequency_hz[k].abs() <= f_max)
+        .collect();
+    let x: Vec<f64> = keep.iter().map(|&k| r.frequency_hz[k]).collect();
+    let rows: Vec<(f64, Vec<f64>)> = r
+        .blocks
+        .iter()
+        .map(|b| {
+            (
+                b.speed_rpm,
+                keep.iter()
+                    .map(|&k| b.amplitude.get(k).map_or(f64::NAN, |a| a / M_PER_MIL))
+                    .collect(),
+            )
+        })
+        .collect();
+    let mut fig = Figure::new(
+        &format!("Run-up waterfall at {}", r.probe),
+        Axis::linear("Whirl frequency (+ forward, - backward)", "Hz").with_range(-f_max, f_max),
+        Axis::linear("Shaft speed (trace baseline); trace height = amplitude", "rpm"),
+    )
+    .subtitle(&format!(
+        "{}, study {}; dashed: 1x and 0.5x",
+        r.model,
+        study.name()
+    ))
+    .legend(LegendPosition::TopLeft);
+    fig.waterfall(Waterfall::new(x, rows, 2.5));
+    let speeds: Vec<f64> = r.blocks.iter().map(|b| b.speed_rpm).collect();
+    let hz: Vec<f64> = r.blocks.iter().map(|b| b.speed_rad_s / (2.0 * std::f64::consts::PI)).collect();
+    fig.line(
+        LineSeries::new("1x", hz.clone(), speeds.clone())
+            .colour(Colour(200, 40, 40))
+            .dash(Dash::Dashed),
+    );
+    fig.line(
+        LineSeries::new("0.5x", hz.iter().map(|h| 0.5 * h).collect(), speeds)
+            .colour(Colour(40, 140, 40))
+            .dash(Dash::Dashed),
+    );
+    fig.to_svg()
+}

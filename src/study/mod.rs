@@ -1,0 +1,69 @@
+//! Runs of the nonlinear simulator summarised with the results layer: a constant-speed transient
+//! (`run`), the source paper's study presets (`presets`) and a stepped run-up with short-time
+//! spectra (`runup`). Physics comes from `transient`; signal processing from `results`.
+
+mod presets;
+mod run;
+mod runup;
+mod series;
+
+pub use presets::{Study, PAPER_UNBALANCE};
+pub use run::{
+    run_constant_speed, BearingSummary, LineSummary, ProbeSummary, RunSettings, RunSummary,
+    TransientRun, MIN_REVOLUTIONS,
+};
+pub use runup::{run_up, RunupBlock, RunupResult, RunupSettings, MIN_BLOCK_REVOLUTIONS};
+pub use series::{BearingSeries, TimeSeries};
+
+use crate::results::ResultsError;
+use crate::transient::SimError;
+
+/// Metres per mil.
+pub const M_PER_MIL: f64 = 25.4e-6;
+/// N per lbf.
+pub const N_PER_LBF: f64 = 4.448_221_615_260_5;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum StudyError {
+    /// A run setting is out of range: (field, value, allowed range).
+    InvalidInput {
+        field: String,
+        value: f64,
+        expected: String,
+    },
+    /// The model does not suit the study.
+    Model(String),
+    /// The simulator failed.
+    Simulation(SimError),
+    /// The results layer rejected the record.
+    Results(ResultsError),
+}
+
+impl std::fmt::Display for StudyError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StudyError::InvalidInput {
+                field,
+                value,
+                expected,
+            } => write!(f, "{field} = {value} is out of range: expected {expected}"),
+            StudyError::Model(m) => f.write_str(m),
+            StudyError::Simulation(e) => write!(f, "simulation: {e}"),
+            StudyError::Results(e) => write!(f, "results: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for StudyError {}
+
+impl From<SimError> for StudyError {
+    fn from(e: SimError) -> Self {
+        StudyError::Simulation(e)
+    }
+}
+
+impl From<ResultsError> for StudyError {
+    fn from(e: ResultsError) -> Self {
+        StudyError::Results(e)
+    }
+}

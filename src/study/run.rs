@@ -1,0 +1,340 @@
+//! Constant-speed transient: run the simulator from the centred rotor at rest-position with the
+//! shaft at a fixed speed, sample every probe and bearing on a uniform grid, and summarise with
+//! the results layer (start-up transient excluded, orbit sizes, whirl lines, limit cycle).
+
+use super::series::TimeSeries;
+use super::{StudyError, M_PER_MIL, N_PER_LBF};
+use crate::model::RotorModel;
+use crate::results::{analyse_orbit, AnalysisOptions, LimitCycle, OrbitAnalysis, Whirl, WhirlLine};
+use crate::transient::{SimSettings, Simulator, MAX_SHAFT_SPEED};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Fewest revolutions a run must cover for the start-up analysis (6 windows of 4 revolutions).
+pub const MIN_REVOLUTIONS: f64 = 24.0;
+/// Most samples one run may record.
+pub const MAX_SAMPLES: usize = 5_000_000;
+/// Fewest samples per revolution (resolves 1x and its harmonics up to 4x).
+pub const MIN_SAMPLES_PER_REVOLUTION: f64 = 8.0;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSettings {
+    /// Shaft speed [rad/s].
+    pub speed: f64,
+    /// Simulated time [s].
+    pub duration: f64,
+    /// Sampling interval [s].
+    pub sample: f64,
+    pub sim: SimSettings,
+    pub analysis: AnalysisOptions,
+}
+
+/// One whirl line as reported.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LineSummary {
+    /// Signed: > 0 forward, < 0 backward [Hz].
+    pub frequency_hz: f64,
+    /// Signed, cycles per minute.
+    pub frequency_cpm: f64,
+    /// Frequency / running speed, signed (1x forward = 1).
+    pub order: f64,
+    pub direction: Whirl,
+    /// Radius of the circular component [m].
+    pub amplitude_m: f64,
+    pub amplitude_mil: f64,
+}
+
+impl LineSummary {
+    pub fn new(l: &WhirlLine, running_hz: f64) -> LineSummary {
+        LineSummary {
+            frequency_hz: l.frequency_hz,
+            frequency_cpm: l.frequency_hz * 60.0,
+            order: l.order(running_hz),
+            direction: l.direction,
+            amplitude_m: l.amplitude,
+            amplitude_mil: l.amplitude / M_PER_MIL,
+        }
+    }
+}
+
+/// Orbit results at one probe, after the start-up transient.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ProbeSummary {
+    pub name: String,
+    pub z_m: f64,
+    /// Maximum orbit diameter [m] (largest distance between two orbit points, the widest
+    /// peak-to-peak over all probe angles).
+    pub pp_m: f64,
+    pub pp_mil: f64,
+    pub x_pp_m: f64,
+    pub x_pp_mil: f64,
+    pub y_pp_m: f64,
+    pub y_pp_mil: f64,
+    pub settled: bool,
+    /// End of the start-up transient [s] and in revolutions from the start.
+    pub settle_time_s: f64,
+    pub settle_revolutions: f64,
+    pub window_revolutions: usize,
+    /// Strongest whirl lines, strongest first.
+    pub dominant_frequencies: Vec<LineSummary>,
+    /// Strongest line below 0.95x running speed.
+    pub subsynchronous: Option<LineSummary>,
+    pub limit_cycle: LimitCycle,
+}
+
+/// Bearing results after the start-up transient of all probes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BearingSummary {
+    pub name: String,
+    pub ring_speed_ratio_mean: f64,
+    /// Largest magnitude of the force transmitted to the housing.
+    pub max_force_n: f64,
+    pub max_force_lbf: f64,
+    pub friction_power_mean_w: f64,
+    pub min_inner_film_m: f64,
+    pub min_outer_film_m: f64,
+    pub max_inner_eccentricity: f64,
+    pub max_outer_eccentricity: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunSummary {
+    pub model: String,
+    pub speed_rpm: f64,
+    pub speed_rad_s: f64,
+    pub running_hz: f64,
+    pub duration_s: f64,
+    pub sample_s: f64,
+    pub samples: usize,
+    pub revolutions: f64,
+    /// Bearing statistics start here: the latest settle time over the probes [s].
+    pub analysed_from_s: f64,
+    pub probes: Vec<ProbeSummary>,
+    pub bearings: Vec<BearingSummary>,
+    pub total_friction_power_mean_w: f64,
+    /// All probes reached a bounded stationary orbit.
+    pub limit_cycle_reached: bool,
+    /// Revolutions until the last probe settled (when reached).
+    pub limit_cycle_revolutions: Option<f64>,
+    /// Name of the probe nearest the compressor end (smallest z), whose lines are repeated in
+    /// `dominant_frequencies`.
+    pub reference_probe: String,
+    pub dominant_frequencies: Vec<LineSummary>,
+    pub subsynchronous: Option<LineSummary>,
+}
+
+/// A run: the sampled series, the per-probe analyses and the summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransientRun {
+    pub series: TimeSeries,
+    pub analyses: Vec<OrbitAnalysis>,
+    pub summary: RunSummary,
+}
+
+fn invalid(field: &str, value: f64, expected: String) -> StudyError {
+    StudyError::InvalidInput {
+        field: field.into(),
+        value,
+        expected,
+    }
+}
+
+/// Check speed, duration and sampling of a constant-speed run; returns the sample count.
+pub(crate) fn check_run(speed: f64, duration: f64, sample: f64) -> Result<usize, StudyError> {
+    if !(speed.is_finite() && speed > 0.0 && speed <= MAX_SHAFT_SPEED) {
+        return Err(invalid(
+            "speed",
+            speed,
+            format!("a speed in (0, {MAX_SHAFT_SPEED}] rad/s"),
+        ));
+    }
+    if !(duration.is_finite() && duration > 0.0 && duration <= 100.0) {
+        return Err(invalid("duration", duration, "a time in (0, 100] s".into()));
+    }
+    let period = 2.0 * PI / speed;
+    let longest = period / MIN_SAMPLES_PER_REVOLUTION;
+    if !(sample.is_finite() && sample > 0.0 && sample <= longest) {
+        return Err(invalid(
+            "sample",
+            sample,
+            format!(
+                "an interval in (0, {longest:.3e}] s ({MIN_SAMPLES_PER_REVOLUTION} samples per revolution at this speed)"
+            ),
+        ));
+    }
+    let n = (duration / sample).round();
+    if n > MAX_SAMPLES as f64 {
+        return Err(invalid(
+            "sample",
+            sample,
+            format!("at most {MAX_SAMPLES} samples over the duration"),
+        ));
+    }
+    Ok(n as usize)
+}
+
+/// Run `model` at constant speed and summarise it.
+pub fn run_constant_speed(
+    model: &RotorModel,
+    settings: &RunSettings,
+) -> Result<TransientRun, StudyError> {
+    let n = check_run(settings.speed, settings.duration, settings.sample)?;
+    let revolutions = settings.duration * settings.speed / (2.0 * PI);
+    if revolutions < MIN_REVOLUTIONS {
+        return Err(invalid(
+            "duration",
+            settings.duration,
+            format!(
+                "at least {MIN_REVOLUTIONS} revolutions ({:.4} s at this speed) for the start-up analysis",
+                MIN_REVOLUTIONS * 2.0 * PI / settings.speed
+            ),
+        ));
+    }
+    if model.probes.is_empty() {
+        return Err(StudyError::Model(format!(
+            "model '{}' has no probes: nothing to report",
+            model.name
+        )));
+    }
+    let mut sim = Simulator::new(model, &settings.sim, 0.0)?;
+    sim.set_shaft_speed(settings.speed)?;
+    let mut series = TimeSeries::new(
+        model.probes.iter().map(|p| p.name.clone()).collect(),
+        model.bearings.iter().map(|b| b.name.clone()).collect(),
+        n + 1,
+    );
+    series.push(0.0, settings.speed, sim.outputs());
+    for k in 1..=n {
+        // Times from the index, not by accumulation, so the grid stays uniform.
+        let t = k as f64 * settings.sample;
+        sim.advance_to(t)?;
+        series.push(t, settings.speed, sim.outputs());
+    }
+    let analyses = model
+        .probes
+        .iter()
+        .enumerate()
+        .map(|(i, _)| {
+            analyse_orbit(
+                &series.time,
+                &series.probe_x[i],
+                &series.probe_y[i],
+                settings.speed / (2.0 * PI),
+                &settings.analysis,
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let summary = summarise(model, settings, &series, &analyses);
+    Ok(TransientRun {
+        series,
+        analyses,
+        summary,
+    })
+}
+
+fn summarise(
+    model: &RotorModel,
+    settings: &RunSettings,
+    series: &TimeSeries,
+    analyses: &[OrbitAnalysis],
+) -> RunSummary {
+    let running_hz = settings.speed / (2.0 * PI);
+    let probes: Vec<ProbeSummary> = model
+        .probes
+        .iter()
+        .zip(analyses)
+        .map(|(p, a)| ProbeSummary {
+            name: p.name.clone(),
+            z_m: p.z,
+            pp_m: a.orbit.max_diameter,
+            pp_mil: a.orbit.max_diameter / M_PER_MIL,
+            x_pp_m: a.orbit.x_pp,
+            x_pp_mil: a.orbit.x_pp / M_PER_MIL,
+            y_pp_m: a.orbit.y_pp,
+            y_pp_mil: a.orbit.y_pp / M_PER_MIL,
+            settled: a.settling.settled,
+            settle_time_s: a.settling.settle_time,
+            settle_revolutions: a.settle_revolutions,
+            window_revolutions: a.window_revolutions,
+            dominant_frequencies: a.lines.iter().map(|l| LineSummary::new(l, running_hz)).collect(),
+            subsynchronous: a.subsynchronous.map(|l| LineSummary::new(&l, running_hz)),
+            limit_cycle: a.limit_cycle,
+        })
+        .collect();
+    let from = analyses
+        .iter()
+        .map(|a| a.settling.start_index)
+        .max()
+        .unwrap_or(0)
+        .min(series.len().saturating_sub(1));
+    let mean = |v: &[f64]| {
+        let s = &v[from.min(v.len())..];
+        if s.is_empty() {
+            f64::NAN
+        } else {
+            s.iter().sum::<f64>() / s.len() as f64
+        }
+    };
+    let fold = |v: &[f64], init: f64, f: fn(f64, f64) -> f64| {
+        v[from.min(v.len())..].iter().copied().fold(init, f)
+    };
+    let bearings: Vec<BearingSummary> = series
+        .bearing_names
+        .iter()
+        .zip(&series.bearings)
+        .map(|(name, b)| {
+            let force = b.force_x[from.min(b.force_x.len())..]
+                .iter()
+                .zip(&b.force_y[from.min(b.force_y.len())..])
+                .map(|(x, y)| x.hypot(*y))
+                .fold(0.0, f64::max);
+            BearingSummary {
+                name: name.clone(),
+                ring_speed_ratio_mean: mean(&b.ring_speed_ratio),
+                max_force_n: force,
+                max_force_lbf: force / N_PER_LBF,
+                friction_power_mean_w: mean(&b.friction_power),
+                min_inner_film_m: fold(&b.inner_min_film, f64::INFINITY, f64::min),
+                min_outer_film_m: fold(&b.outer_min_film, f64::INFINITY, f64::min),
+                max_inner_eccentricity: fold(&b.inner_eccentricity, 0.0, f64::max),
+                max_outer_eccentricity: fold(&b.outer_eccentricity, 0.0, f64::max),
+            }
+        })
+        .collect();
+    let reached = analyses.iter().all(|a| a.limit_cycle.reached);
+    let reference = probes
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.z_m.total_cmp(&b.1.z_m))
+        .map(|(i, _)| i)
+        .unwrap_or(0);
+    RunSummary {
+        model: model.name.clone(),
+        speed_rpm: settings.speed * 30.0 / PI,
+        speed_rad_s: settings.speed,
+        running_hz,
+        duration_s: settings.duration,
+        sample_s: settings.sample,
+        samples: series.len(),
+        revolutions: settings.duration * running_hz,
+        analysed_from_s: series.time.get(from).copied().unwrap_or(0.0),
+        bearings,
+        total_friction_power_mean_w: mean(&series.total_friction_power),
+        limit_cycle_reached: reached,
+        limit_cycle_revolutions: if reached {
+            analyses
+                .iter()
+                .filter_map(|a| a.limit_cycle.after_revolutions)
+                .reduce(f64::max)
+        } else {
+            None
+        },
+        reference_probe: probes.get(reference).map(|p| p.name.clone()).unwrap_or_default(),
+        dominant_frequencies: probes
+            .get(reference)
+            .map(|p| p.dominant_frequencies.clone())
+            .unwrap_or_default(),
+        subsynchronous: probes.get(reference).and_then(|p| p.subsynchronous),
+        probes,
+    }
+}
