@@ -99,7 +99,8 @@ pub fn analyse_orbit(
         .map(|l| l.frequency_hz.abs())
         .fold(f64::INFINITY, f64::min);
     let wanted = if slowest.is_finite() && slowest > 0.0 {
-        (options.whirl_periods_per_window * running_hz / slowest).ceil() as usize
+        // Rounded up, but a refined 0.4x line at 0.39999x still gives 5, not 6, revolutions.
+        (options.whirl_periods_per_window * running_hz / slowest - 1e-3).ceil() as usize
     } else {
         0
     };

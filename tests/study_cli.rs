@@ -1,0 +1,205 @@
+//! The paper studies on the nonlinear transient of the reference turbocharger, through the library
+//! and through the `turborotor transient` / `runup` commands: structural properties that wrong
+//! code cannot pass, JSON consistent with the table, and bad input named with its range.
+
+use std::process::Command;
+use turborotor::model::reference_model;
+use turborotor::results::Whirl;
+use turborotor::study::{run_constant_speed, RunSettings, Study, M_PER_MIL};
+use turborotor::transient::SimSettings;
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+fn run(study: Study, duration: f64) -> turborotor::study::TransientRun {
+    let model = study.apply(&reference_model()).unwrap();
+    run_constant_speed(
+        &model,
+        &RunSettings {
+            speed: 100_000.0 * RPM,
+            duration,
+            sample: 1e-5,
+            sim: SimSettings {
+                ..Default::default()
+            },
+            analysis: Default::default(),
+        },
+    )
+    .unwrap()
+}
+
+fn turborotor(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_turborotor"))
+        .args(args)
+        .output()
+        .expect("run turborotor");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Without unbalance nothing forces a 1x line: what remains is self-excited film whirl. A film's
+/// destabilising tangential force drives forward whirl only while the whirl is slower than the
+/// mean angular velocity of its fluid (physics.md 0: w_e = w_bar - phi_dot > 0); the fastest
+/// film is the inner one, w_bar = (1 + RSR)/2 = 0.6 of running speed with the prescribed ring
+/// speed ratio 0.2. So each probe's dominant line must be forward with 0 < order < 0.6; the
+/// lower bound 0.05 keeps it clear of drift (it is above 8 resolution bins of the 0.1 s run).
+#[test]
+fn balanced_rotor_whirls_forward_below_the_inner_film_fluid_speed() {
+    let r = run(Study::Balanced, 0.1);
+    for p in &r.summary.probes {
+        let top = p.dominant_frequencies.first().expect("a whirl line");
+        assert_eq!(top.direction, Whirl::Forward, "{}: {top:?}", p.name);
+        assert!(top.order > 0.05 && top.order < 0.6, "{}: {top:?}", p.name);
+        assert!(
+            p.dominant_frequencies.iter().all(|l| (l.order - 1.0).abs() > 0.03),
+            "{}: no 1x line without unbalance: {:?}",
+            p.name,
+            p.dominant_frequencies
+        );
+        let sub = p.subsynchronous.expect("sub-synchronous line");
+        assert_eq!(sub.frequency_hz, top.frequency_hz);
+        // A whirling orbit, bounded well inside the bearing clearances (2 mil radial outer film).
+        assert!(p.pp_mil > 0.1 && p.pp_mil < 20.0, "{}: {}", p.name, p.pp_mil);
+    }
+    for b in &r.summary.bearings {
+        assert!((b.ring_speed_ratio_mean - 0.2).abs() < 1e-9, "prescribed RSR: {b:?}");
+        assert!(b.max_inner_eccentricity < 1.0 && b.max_outer_eccentricity < 1.0);
+    }
+}
+
+/// The unbalance forces a forward 1x line: with 0.005 oz*in at each wheel it dominates every
+/// probe, within 1 % of the running speed; the orbit settles to it.
+#[test]
+fn baseline_has_a_forward_1x_line_at_every_probe() {
+    let r = run(Study::Baseline, 0.1);
+    let s = &r.summary;
+    for p in &s.probes {
+        let top = p.dominant_frequencies.first().expect("a whirl line");
+        assert_eq!(top.direction, Whirl::Forward, "{}: {top:?}", p.name);
+        assert!((top.frequency_hz / s.running_hz - 1.0).abs() < 0.01, "{}: {top:?}", p.name);
+        // A forward circle of radius a has a diameter of 2a; the orbit's pp is at least that
+        // of its dominant line less what the other (weaker) lines can take away.
+        let others: f64 = p.dominant_frequencies[1..].iter().map(|l| l.amplitude_m).sum();
+        assert!(p.pp_m >= 2.0 * (top.amplitude_m - others) * 0.99, "{}", p.name);
+        assert!(p.pp_m <= 2.0 * (top.amplitude_m + others) * 1.06, "{}: {} vs {top:?}", p.name, p.pp_m);
+        assert!((p.pp_mil * M_PER_MIL - p.pp_m).abs() < 1e-15);
+        assert!(p.settled && p.limit_cycle.reached, "{}: {:?}", p.name, p.limit_cycle);
+    }
+    assert!(s.limit_cycle_reached);
+    let total: f64 = s.bearings.iter().map(|b| b.friction_power_mean_w).sum();
+    assert!((total / s.total_friction_power_mean_w - 1.0).abs() < 1e-9);
+    // The unbalance loads the bearings: more transmitted force than the balanced rotor's.
+    let balanced = run(Study::Balanced, 0.05);
+    for (b, c) in s.bearings.iter().zip(&balanced.summary.bearings) {
+        assert!(b.max_force_n > c.max_force_n, "{b:?} vs {c:?}");
+    }
+}
+
+#[test]
+fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
+    let dir = std::env::temp_dir().join(format!("turborotor-study-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (svg, csv) = (dir.join("t.svg"), dir.join("t.csv"));
+    let args = ["transient", "--duration", "0.03s", "--speed", "100000rpm"];
+    let mut with_json: Vec<&str> = args.to_vec();
+    let (svg_s, csv_s) = (svg.to_str().unwrap(), csv.to_str().unwrap());
+    with_json.extend(["--json", "--plot", svg_s, "--csv", csv_s]);
+    let (code, out, err) = turborotor(&with_json);
+    assert_eq!(code, 0, "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).expect("JSON on stdout");
+    assert_eq!(j["study"], "baseline");
+    let probes = j["probes"].as_array().unwrap();
+    assert_eq!(probes.len(), 5);
+    for p in probes {
+        for key in ["pp_mil", "pp_m", "x_pp_mil", "y_pp_mil", "settle_time_s", "settle_revolutions"] {
+            assert!(p[key].is_number(), "{key} in {p}");
+        }
+        let (mil, m) = (p["pp_mil"].as_f64().unwrap(), p["pp_m"].as_f64().unwrap());
+        assert!((mil * 25.4e-6 - m).abs() < 1e-12 * m.max(1e-9));
+        for l in p["dominant_frequencies"].as_array().unwrap() {
+            let d = l["direction"].as_str().unwrap();
+            let f = l["frequency_hz"].as_f64().unwrap();
+            assert!((d == "forward") == (f > 0.0) && (d == "backward") == (f < 0.0), "{l}");
+            assert!((l["frequency_cpm"].as_f64().unwrap() - 60.0 * f).abs() < 1e-9 * f.abs());
+        }
+    }
+    for b in j["bearings"].as_array().unwrap() {
+        for key in ["ring_speed_ratio_mean", "max_force_n", "max_force_lbf", "friction_power_mean_w"] {
+            assert!(b[key].is_number(), "{key} in {b}");
+        }
+    }
+    assert!(j["total_friction_power_mean_w"].is_number() && j["dominant_frequencies"].is_array());
+    // The table prints the same numbers.
+    let (code, text, _) = turborotor(&args);
+    assert_eq!(code, 0);
+    for p in probes {
+        let name = p["name"].as_str().unwrap();
+        let row = text.lines().find(|l| l.starts_with(name)).expect("probe row");
+        assert!(row.contains(&format!("{:.3}", p["pp_mil"].as_f64().unwrap())), "{row}");
+    }
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg_text.starts_with("<svg") && svg_text.matches("Orbit at").count() == 5);
+    let csv_text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = csv_text.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("time_s,speed_rpm,compressor_nut.x_m"));
+    assert_eq!(lines.count(), 3001, "0.03 s at 10 us plus t = 0");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn runup_json_has_a_1x_line_per_block() {
+    let (code, out, err) = turborotor(&[
+        "runup", "--speeds", "60000rpm:100000rpm:3", "--duration", "0.06s", "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let blocks = j["blocks"].as_array().unwrap();
+    assert_eq!(blocks.len(), 3);
+    for (b, rpm) in blocks.iter().zip([60000.0, 80000.0, 100000.0]) {
+        assert!((b["speed_rpm"].as_f64().unwrap() - rpm).abs() < 1e-6);
+        let sync = &b["synchronous"];
+        assert!((sync["order"].as_f64().unwrap() - 1.0).abs() < 0.01, "{b}");
+        assert_eq!(sync["direction"], "forward");
+    }
+}
+
+/// Runs `args`, expects exit code 2, empty stdout and every fragment in stderr.
+fn expect_usage_error(args: &[&str], fragments: &[&str]) {
+    let (code, out, err) = turborotor(args);
+    assert_eq!(code, 2, "{args:?}: exit {code}, stderr: {err}");
+    assert!(out.is_empty(), "{args:?} wrote to stdout: {out}");
+    assert!(err.starts_with("error: "), "{args:?}: {err}");
+    for f in fragments {
+        assert!(err.contains(f), "{args:?}: stderr lacks {f:?}: {err}");
+    }
+}
+
+#[test]
+fn bad_transient_and_runup_input_names_option_value_and_range() {
+    expect_usage_error(&["transient", "--duration", "10s"], &["'--duration'", "'10s'", "from 1 ms to 5 s"]);
+    expect_usage_error(&["transient", "--duration", "0.1"], &["'--duration'", "unit"]);
+    expect_usage_error(&["transient", "--duration", "2ms"], &["'--duration'", "'2ms'", "at least 24"]);
+    expect_usage_error(&["transient", "--speed", "0rpm"], &["'--speed'", "'0rpm'", "greater than 0"]);
+    expect_usage_error(&["transient", "--speed", "600000rpm"], &["'--speed'", "at most 477465 rpm"]);
+    expect_usage_error(&["transient", "--sample", "100us"], &["'--sample'", "'100us'", "8 samples per revolution"]);
+    expect_usage_error(&["transient", "--sample", "0.01us"], &["'--sample'", "from 0.1 us to 1 ms"]);
+    expect_usage_error(&["transient", "--study", "frozen"], &["'--study'", "'frozen'", "baseline, clearance-3-6"]);
+    expect_usage_error(&["transient", "--csv"], &["'--csv' needs a value"]);
+    expect_usage_error(&["runup", "--speeds", "100000rpm:50000rpm:3"], &["'--speeds'", "greater than the start"]);
+    expect_usage_error(&["runup", "--speeds", "0rpm:50000rpm:3"], &["'--speeds'", "above 0"]);
+    expect_usage_error(&["runup", "--speeds", "10000rpm:50000rpm:500"], &["'--speeds'", "2 to 200"]);
+    expect_usage_error(&["runup", "--duration", "20ms"], &["'--duration'", "'20ms'", "analysed revolutions per block"]);
+    // A model that does not suit the paper's studies is a model error (exit 2), named.
+    let dir = std::env::temp_dir().join(format!("turborotor-study-model-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/reference-turbo.toml")).unwrap();
+    let cut = text.find("[[bearing]]\nname = \"turbine_bearing\"").unwrap();
+    let one_bearing = format!("{}", &text[..cut]) + &text[text.find("# Two-plane unbalance").unwrap()..];
+    let path = dir.join("one.toml");
+    std::fs::write(&path, one_bearing).unwrap();
+    expect_usage_error(&["transient", "--model", path.to_str().unwrap()], &["study 'baseline'", "two floating-bush"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
