@@ -3,9 +3,7 @@
 //! the limit-cycle state.
 
 use std::f64::consts::PI;
-use turborotor::results::{
-    analyse_orbit, orbit_size, AnalysisOptions, OrbitState, Whirl,
-};
+use turborotor::results::{analyse_orbit, orbit_size, AnalysisOptions, OrbitState, Whirl};
 
 const RUNNING_HZ: f64 = 1000.0;
 const DT: f64 = 1.0 / 40_000.0; // 40 samples per revolution
@@ -33,16 +31,28 @@ fn pure_circle_pp_is_exact_and_settled_from_the_start() {
     });
     let a = analyse_orbit(&t, &x, &y, RUNNING_HZ, &AnalysisOptions::default()).unwrap();
     assert!(a.settling.settled);
-    assert_eq!(a.settling.start_index, t.len() % ((a.window_revolutions * 40) as usize));
-    assert!((a.orbit.max_diameter - 2.0 * r).abs() < 1e-12 * r, "{:?}", a.orbit);
+    assert_eq!(
+        a.settling.start_index,
+        t.len() % ((a.window_revolutions * 40) as usize)
+    );
+    assert!(
+        (a.orbit.max_diameter - 2.0 * r).abs() < 1e-12 * r,
+        "{:?}",
+        a.orbit
+    );
     // x and y pp need samples at the extremes, which a phase of 0.4 rad misses by at most half
     // a sample: 2r cos(pi/40) <= pp <= 2r. The diameter above needs only opposite samples.
     for pp in [a.orbit.x_pp, a.orbit.y_pp] {
-        assert!(pp <= 2.0 * r * (1.0 + 1e-12) && pp >= 2.0 * r * (PI / 40.0).cos(), "{pp}");
+        assert!(
+            pp <= 2.0 * r * (1.0 + 1e-12) && pp >= 2.0 * r * (PI / 40.0).cos(),
+            "{pp}"
+        );
     }
     let (t0, x0, y0) = record(0.05, |t| phasor(r, RUNNING_HZ, 0.0, t));
     let b = analyse_orbit(&t0, &x0, &y0, RUNNING_HZ, &AnalysisOptions::default()).unwrap();
-    assert!((b.orbit.x_pp - 2.0 * r).abs() < 1e-12 * r && (b.orbit.y_pp - 2.0 * r).abs() < 1e-12 * r);
+    assert!(
+        (b.orbit.x_pp - 2.0 * r).abs() < 1e-12 * r && (b.orbit.y_pp - 2.0 * r).abs() < 1e-12 * r
+    );
     assert_eq!(a.lines.len(), 1);
     assert_eq!(a.lines[0].direction, Whirl::Forward);
     assert!((a.lines[0].frequency_hz - RUNNING_HZ).abs() < 1e-6 * RUNNING_HZ);
@@ -61,20 +71,25 @@ fn decaying_spiral_settles_where_the_excess_diameter_meets_the_tolerance() {
     // point half a revolution later), so the diameter test |D - 2r| <= tol 2r first holds for
     // the window starting just after t* = tau ln(B / (tol r)).
     let (r, b, tau) = (1.0e-5, 3.0e-5, 0.02);
-    let (t, x, y) = record(0.4, |t| phasor(r + b * (-t / tau).exp(), RUNNING_HZ, 0.0, t));
+    let (t, x, y) = record(0.4, |t| {
+        phasor(r + b * (-t / tau).exp(), RUNNING_HZ, 0.0, t)
+    });
     let opts = AnalysisOptions::default();
     let a = analyse_orbit(&t, &x, &y, RUNNING_HZ, &opts).unwrap();
     let t_star = tau * (b / (opts.tolerance * r)).ln();
     let window = a.window_revolutions as f64 / RUNNING_HZ;
     assert!(a.settling.settled);
     assert!(
-        a.settling.settle_time >= t_star - window * 0.05 && a.settling.settle_time <= t_star + window + DT,
+        a.settling.settle_time >= t_star - window * 0.05
+            && a.settling.settle_time <= t_star + window + DT,
         "settle {} s vs analytic {t_star} s (window {window} s)",
         a.settling.settle_time
     );
     assert!((a.settle_revolutions - a.settling.settle_time * RUNNING_HZ).abs() < 1e-9);
     // After the transient the orbit is within the tolerance of the final circle.
-    assert!(a.orbit.max_diameter >= 2.0 * r && a.orbit.max_diameter <= 2.0 * r * (1.0 + opts.tolerance));
+    assert!(
+        a.orbit.max_diameter >= 2.0 * r && a.orbit.max_diameter <= 2.0 * r * (1.0 + opts.tolerance)
+    );
     assert_eq!(a.limit_cycle.state, OrbitState::Stationary);
     assert!(a.limit_cycle.reached);
 }
@@ -92,7 +107,12 @@ fn forward_1x_and_backward_04x_with_a_start_transient() {
     });
     let opts = AnalysisOptions::default();
     let a = analyse_orbit(&t, &x, &y, RUNNING_HZ, &opts).unwrap();
-    assert_eq!(a.lines.len(), 2, "the transient's 0.7x line is excluded: {:?}", a.lines);
+    assert_eq!(
+        a.lines.len(),
+        2,
+        "the transient's 0.7x line is excluded: {:?}",
+        a.lines
+    );
     let (l1, l2) = (a.lines[0], a.lines[1]);
     assert_eq!(l1.direction, Whirl::Forward);
     assert!((l1.order(RUNNING_HZ) - 1.0).abs() < 1e-4, "{l1:?}");
@@ -114,11 +134,17 @@ fn forward_1x_and_backward_04x_with_a_start_transient() {
     let t_hi = tau * (2.0 * b / (opts.tolerance * d)).ln() + w;
     let t_lo = tau * (b / (big_r * ((1.0 + opts.tolerance).powi(2) - 1.0).sqrt())).ln() - 2.0 * w;
     let ts = a.settling.settle_time;
-    assert!(ts >= t_lo && ts <= t_hi, "settle {ts} s outside [{t_lo}, {t_hi}] s");
+    assert!(
+        ts >= t_lo && ts <= t_hi,
+        "settle {ts} s outside [{t_lo}, {t_hi}] s"
+    );
     // pp after the transient: close to the rosette's widest span, never more than 2 (r1 + r2)
     // plus what the tolerance lets through.
     let pp = a.orbit.max_diameter;
-    assert!(pp <= 2.0 * (r1 + r2) * (1.0 + opts.tolerance) && pp >= 2.0 * (r1 + r2) * 0.95, "pp {pp}");
+    assert!(
+        pp <= 2.0 * (r1 + r2) * (1.0 + opts.tolerance) && pp >= 2.0 * (r1 + r2) * 0.95,
+        "pp {pp}"
+    );
     assert!(a.limit_cycle.reached);
     assert!((a.limit_cycle.after_revolutions.unwrap() - ts * RUNNING_HZ).abs() < 1e-9);
 }
@@ -126,12 +152,18 @@ fn forward_1x_and_backward_04x_with_a_start_transient() {
 #[test]
 fn growing_and_decaying_orbits_are_not_limit_cycles() {
     for (rate, state) in [(8.0, OrbitState::Growing), (-8.0, OrbitState::Decaying)] {
-        let (t, x, y) = record(0.2, |t| phasor(1e-5 * (rate * t).exp(), 0.3 * RUNNING_HZ, 0.0, t));
+        let (t, x, y) = record(0.2, |t| {
+            phasor(1e-5 * (rate * t).exp(), 0.3 * RUNNING_HZ, 0.0, t)
+        });
         let a = analyse_orbit(&t, &x, &y, RUNNING_HZ, &AnalysisOptions::default()).unwrap();
         assert_eq!(a.limit_cycle.state, state, "rate {rate}");
         assert!(!a.limit_cycle.reached && a.limit_cycle.after_revolutions.is_none());
         // ln growth `rate` per second = rate / 1000 per revolution.
-        assert!((a.limit_cycle.growth_per_revolution - rate / RUNNING_HZ).abs() < 1e-3, "{:?}", a.limit_cycle);
+        assert!(
+            (a.limit_cycle.growth_per_revolution - rate / RUNNING_HZ).abs() < 1e-3,
+            "{:?}",
+            a.limit_cycle
+        );
     }
     // Too short a record is an error, not a guess.
     let (t, x, y) = record(0.004, |t| phasor(1e-5, RUNNING_HZ, 0.0, t));

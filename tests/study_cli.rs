@@ -53,7 +53,9 @@ fn balanced_rotor_whirls_forward_below_the_inner_film_fluid_speed() {
         assert_eq!(top.direction, Whirl::Forward, "{}: {top:?}", p.name);
         assert!(top.order > 0.05 && top.order < 0.6, "{}: {top:?}", p.name);
         assert!(
-            p.dominant_frequencies.iter().all(|l| (l.order - 1.0).abs() > 0.03),
+            p.dominant_frequencies
+                .iter()
+                .all(|l| (l.order - 1.0).abs() > 0.03),
             "{}: no 1x line without unbalance: {:?}",
             p.name,
             p.dominant_frequencies
@@ -61,10 +63,18 @@ fn balanced_rotor_whirls_forward_below_the_inner_film_fluid_speed() {
         let sub = p.subsynchronous.expect("sub-synchronous line");
         assert_eq!(sub.frequency_hz, top.frequency_hz);
         // A whirling orbit, bounded well inside the bearing clearances (2 mil radial outer film).
-        assert!(p.pp_mil > 0.1 && p.pp_mil < 20.0, "{}: {}", p.name, p.pp_mil);
+        assert!(
+            p.pp_mil > 0.1 && p.pp_mil < 20.0,
+            "{}: {}",
+            p.name,
+            p.pp_mil
+        );
     }
     for b in &r.summary.bearings {
-        assert!((b.ring_speed_ratio_mean - 0.2).abs() < 1e-9, "prescribed RSR: {b:?}");
+        assert!(
+            (b.ring_speed_ratio_mean - 0.2).abs() < 1e-9,
+            "prescribed RSR: {b:?}"
+        );
         assert!(b.max_inner_eccentricity < 1.0 && b.max_outer_eccentricity < 1.0);
     }
 }
@@ -78,14 +88,35 @@ fn baseline_has_a_forward_1x_line_at_every_probe() {
     for p in &s.probes {
         let top = p.dominant_frequencies.first().expect("a whirl line");
         assert_eq!(top.direction, Whirl::Forward, "{}: {top:?}", p.name);
-        assert!((top.frequency_hz / s.running_hz - 1.0).abs() < 0.01, "{}: {top:?}", p.name);
+        assert!(
+            (top.frequency_hz / s.running_hz - 1.0).abs() < 0.01,
+            "{}: {top:?}",
+            p.name
+        );
         // A forward circle of radius a has a diameter of 2a; the orbit's pp is at least that
         // of its dominant line less what the other (weaker) lines can take away.
-        let others: f64 = p.dominant_frequencies[1..].iter().map(|l| l.amplitude_m).sum();
-        assert!(p.pp_m >= 2.0 * (top.amplitude_m - others) * 0.99, "{}", p.name);
-        assert!(p.pp_m <= 2.0 * (top.amplitude_m + others) * 1.06, "{}: {} vs {top:?}", p.name, p.pp_m);
+        let others: f64 = p.dominant_frequencies[1..]
+            .iter()
+            .map(|l| l.amplitude_m)
+            .sum();
+        assert!(
+            p.pp_m >= 2.0 * (top.amplitude_m - others) * 0.99,
+            "{}",
+            p.name
+        );
+        assert!(
+            p.pp_m <= 2.0 * (top.amplitude_m + others) * 1.06,
+            "{}: {} vs {top:?}",
+            p.name,
+            p.pp_m
+        );
         assert!((p.pp_mil * M_PER_MIL - p.pp_m).abs() < 1e-15);
-        assert!(p.settled && p.limit_cycle.reached, "{}: {:?}", p.name, p.limit_cycle);
+        assert!(
+            p.settled && p.limit_cycle.reached,
+            "{}: {:?}",
+            p.name,
+            p.limit_cycle
+        );
     }
     assert!(s.limit_cycle_reached);
     let total: f64 = s.bearings.iter().map(|b| b.friction_power_mean_w).sum();
@@ -113,7 +144,14 @@ fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
     let probes = j["probes"].as_array().unwrap();
     assert_eq!(probes.len(), 5);
     for p in probes {
-        for key in ["pp_mil", "pp_m", "x_pp_mil", "y_pp_mil", "settle_time_s", "settle_revolutions"] {
+        for key in [
+            "pp_mil",
+            "pp_m",
+            "x_pp_mil",
+            "y_pp_mil",
+            "settle_time_s",
+            "settle_revolutions",
+        ] {
             assert!(p[key].is_number(), "{key} in {p}");
         }
         let (mil, m) = (p["pp_mil"].as_f64().unwrap(), p["pp_m"].as_f64().unwrap());
@@ -121,12 +159,20 @@ fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
         for l in p["dominant_frequencies"].as_array().unwrap() {
             let d = l["direction"].as_str().unwrap();
             let f = l["frequency_hz"].as_f64().unwrap();
-            assert!((d == "forward") == (f > 0.0) && (d == "backward") == (f < 0.0), "{l}");
+            assert!(
+                (d == "forward") == (f > 0.0) && (d == "backward") == (f < 0.0),
+                "{l}"
+            );
             assert!((l["frequency_cpm"].as_f64().unwrap() - 60.0 * f).abs() < 1e-9 * f.abs());
         }
     }
     for b in j["bearings"].as_array().unwrap() {
-        for key in ["ring_speed_ratio_mean", "max_force_n", "max_force_lbf", "friction_power_mean_w"] {
+        for key in [
+            "ring_speed_ratio_mean",
+            "max_force_n",
+            "max_force_lbf",
+            "friction_power_mean_w",
+        ] {
             assert!(b[key].is_number(), "{key} in {b}");
         }
     }
@@ -136,8 +182,14 @@ fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
     assert_eq!(code, 0);
     for p in probes {
         let name = p["name"].as_str().unwrap();
-        let row = text.lines().find(|l| l.starts_with(name)).expect("probe row");
-        assert!(row.contains(&format!("{:.3}", p["pp_mil"].as_f64().unwrap())), "{row}");
+        let row = text
+            .lines()
+            .find(|l| l.starts_with(name))
+            .expect("probe row");
+        assert!(
+            row.contains(&format!("{:.3}", p["pp_mil"].as_f64().unwrap())),
+            "{row}"
+        );
     }
     let svg_text = std::fs::read_to_string(&svg).unwrap();
     assert!(svg_text.starts_with("<svg") && svg_text.matches("Orbit at").count() == 5);
@@ -152,7 +204,12 @@ fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
 #[test]
 fn runup_json_has_a_1x_line_per_block() {
     let (code, out, err) = turborotor(&[
-        "runup", "--speeds", "60000rpm:100000rpm:3", "--duration", "0.06s", "--json",
+        "runup",
+        "--speeds",
+        "60000rpm:100000rpm:3",
+        "--duration",
+        "0.06s",
+        "--json",
     ]);
     assert_eq!(code, 0, "{err}");
     let j: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -179,27 +236,73 @@ fn expect_usage_error(args: &[&str], fragments: &[&str]) {
 
 #[test]
 fn bad_transient_and_runup_input_names_option_value_and_range() {
-    expect_usage_error(&["transient", "--duration", "10s"], &["'--duration'", "'10s'", "from 1 ms to 5 s"]);
-    expect_usage_error(&["transient", "--duration", "0.1"], &["'--duration'", "unit"]);
-    expect_usage_error(&["transient", "--duration", "2ms"], &["'--duration'", "'2ms'", "at least 24"]);
-    expect_usage_error(&["transient", "--speed", "0rpm"], &["'--speed'", "'0rpm'", "greater than 0"]);
-    expect_usage_error(&["transient", "--speed", "600000rpm"], &["'--speed'", "at most 477465 rpm"]);
-    expect_usage_error(&["transient", "--sample", "100us"], &["'--sample'", "'100us'", "8 samples per revolution"]);
-    expect_usage_error(&["transient", "--sample", "0.01us"], &["'--sample'", "from 0.1 us to 1 ms"]);
-    expect_usage_error(&["transient", "--study", "frozen"], &["'--study'", "'frozen'", "baseline, clearance-3-6"]);
+    expect_usage_error(
+        &["transient", "--duration", "10s"],
+        &["'--duration'", "'10s'", "from 1 ms to 5 s"],
+    );
+    expect_usage_error(
+        &["transient", "--duration", "0.1"],
+        &["'--duration'", "unit"],
+    );
+    expect_usage_error(
+        &["transient", "--duration", "2ms"],
+        &["'--duration'", "'2ms'", "at least 24"],
+    );
+    expect_usage_error(
+        &["transient", "--speed", "0rpm"],
+        &["'--speed'", "'0rpm'", "greater than 0"],
+    );
+    expect_usage_error(
+        &["transient", "--speed", "600000rpm"],
+        &["'--speed'", "at most 477465 rpm"],
+    );
+    expect_usage_error(
+        &["transient", "--sample", "100us"],
+        &["'--sample'", "'100us'", "8 samples per revolution"],
+    );
+    expect_usage_error(
+        &["transient", "--sample", "0.01us"],
+        &["'--sample'", "from 0.1 us to 1 ms"],
+    );
+    expect_usage_error(
+        &["transient", "--study", "frozen"],
+        &["'--study'", "'frozen'", "baseline, clearance-3-6"],
+    );
     expect_usage_error(&["transient", "--csv"], &["'--csv' needs a value"]);
-    expect_usage_error(&["runup", "--speeds", "100000rpm:50000rpm:3"], &["'--speeds'", "greater than the start"]);
-    expect_usage_error(&["runup", "--speeds", "0rpm:50000rpm:3"], &["'--speeds'", "above 0"]);
-    expect_usage_error(&["runup", "--speeds", "10000rpm:50000rpm:500"], &["'--speeds'", "2 to 200"]);
-    expect_usage_error(&["runup", "--duration", "20ms"], &["'--duration'", "'20ms'", "analysed revolutions per block"]);
+    expect_usage_error(
+        &["runup", "--speeds", "100000rpm:50000rpm:3"],
+        &["'--speeds'", "greater than the start"],
+    );
+    expect_usage_error(
+        &["runup", "--speeds", "0rpm:50000rpm:3"],
+        &["'--speeds'", "above 0"],
+    );
+    expect_usage_error(
+        &["runup", "--speeds", "10000rpm:50000rpm:500"],
+        &["'--speeds'", "2 to 200"],
+    );
+    expect_usage_error(
+        &["runup", "--duration", "20ms"],
+        &["'--duration'", "'20ms'", "analysed revolutions per block"],
+    );
     // A model that does not suit the paper's studies is a model error (exit 2), named.
     let dir = std::env::temp_dir().join(format!("turborotor-study-model-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/reference-turbo.toml")).unwrap();
-    let cut = text.find("[[bearing]]\nname = \"turbine_bearing\"").unwrap();
-    let one_bearing = format!("{}", &text[..cut]) + &text[text.find("# Two-plane unbalance").unwrap()..];
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/resources/reference-turbo.toml"
+    ))
+    .unwrap();
+    let cut = text
+        .find("[[bearing]]\nname = \"turbine_bearing\"")
+        .unwrap();
+    let one_bearing =
+        format!("{}", &text[..cut]) + &text[text.find("# Two-plane unbalance").unwrap()..];
     let path = dir.join("one.toml");
     std::fs::write(&path, one_bearing).unwrap();
-    expect_usage_error(&["transient", "--model", path.to_str().unwrap()], &["study 'baseline'", "two floating-bush"]);
+    expect_usage_error(
+        &["transient", "--model", path.to_str().unwrap()],
+        &["study 'baseline'", "two floating-bush"],
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -8,9 +8,7 @@ use super::commands::{load_model, Report};
 use super::error::CliError;
 use super::table::{fixed, Align, Table};
 use crate::model::RotorModel;
-use crate::plot::{
-    panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall,
-};
+use crate::plot::{panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall};
 use crate::results::AnalysisOptions;
 use crate::study::{
     run_constant_speed, run_up, LineSummary, RunSettings, RunSummary, RunupResult, RunupSettings,
@@ -92,7 +90,13 @@ fn invalid(option: &str, value: &str, expected: &str) -> CliError {
 }
 
 /// A time within [lo, hi] seconds.
-fn time_option(parsed: &ParsedArgs, option: &str, default: &str, lo: f64, hi: f64) -> Result<f64, CliError> {
+fn time_option(
+    parsed: &ParsedArgs,
+    option: &str,
+    default: &str,
+    lo: f64,
+    hi: f64,
+) -> Result<f64, CliError> {
     let text = parsed.value(option).unwrap_or(default);
     let v = quantity(option, text, Quantity::Time, 0.0, true, default)?;
     if !(lo..=hi).contains(&v) {
@@ -118,14 +122,20 @@ fn seconds(v: f64) -> String {
 fn study_option(parsed: &ParsedArgs) -> Result<Study, CliError> {
     let name = parsed.value("study").unwrap_or("baseline");
     Study::from_name(name).ok_or_else(|| {
-        invalid("study", name, &format!("expected one of {}", Study::names()))
+        invalid(
+            "study",
+            name,
+            &format!("expected one of {}", Study::names()),
+        )
     })
 }
 
 /// The study's model, or a model error naming the study.
 fn study_model(parsed: &ParsedArgs, study: Study) -> Result<RotorModel, CliError> {
     let model = load_model(parsed)?;
-    study.apply(&model).map_err(|e| CliError::Model(e.to_string()))
+    study
+        .apply(&model)
+        .map_err(|e| CliError::Model(e.to_string()))
 }
 
 fn sample_vs_speed(parsed: &ParsedArgs, sample: f64, top_speed: f64) -> Result<(), CliError> {
@@ -163,7 +173,14 @@ pub struct TransientOptions {
 
 pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliError> {
     let speed_text = parsed.value("speed").unwrap_or("100000rpm");
-    let speed = quantity("speed", speed_text, Quantity::AngularSpeed, 0.0, true, "100000rpm")?;
+    let speed = quantity(
+        "speed",
+        speed_text,
+        Quantity::AngularSpeed,
+        0.0,
+        true,
+        "100000rpm",
+    )?;
     if speed > MAX_SHAFT_SPEED {
         return Err(invalid(
             "speed",
@@ -174,7 +191,13 @@ pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliErr
             ),
         ));
     }
-    let duration = time_option(parsed, "duration", "0.1s", DURATION_RANGE.0, DURATION_RANGE.1)?;
+    let duration = time_option(
+        parsed,
+        "duration",
+        "0.1s",
+        DURATION_RANGE.0,
+        DURATION_RANGE.1,
+    )?;
     let sample = time_option(parsed, "sample", "10us", SAMPLE_RANGE.0, SAMPLE_RANGE.1)?;
     let revs = duration * speed / (2.0 * std::f64::consts::PI);
     if revs < MIN_REVOLUTIONS {
@@ -219,8 +242,9 @@ pub fn run_transient(parsed: &ParsedArgs) -> Result<Report, CliError> {
     )
     .map_err(study_error)?;
     if let Some(path) = &o.csv {
-        std::fs::write(path, run.series.to_csv())
-            .map_err(|e| CliError::Output(format!("cannot write the time series to '{path}': {e}")))?;
+        std::fs::write(path, run.series.to_csv()).map_err(|e| {
+            CliError::Output(format!("cannot write the time series to '{path}': {e}"))
+        })?;
     }
     Ok(transient_report(&run, o.study))
 }
@@ -272,8 +296,14 @@ pub fn transient_report(run: &TransientRun, study: Study) -> Report {
                 .ok()
                 .and_then(|v| v.as_str().map(str::to_string))
                 .unwrap_or_default(),
-            p.dominant_frequencies.first().map(line_cell).unwrap_or("-".into()),
-            p.subsynchronous.as_ref().map(line_cell).unwrap_or("-".into()),
+            p.dominant_frequencies
+                .first()
+                .map(line_cell)
+                .unwrap_or("-".into()),
+            p.subsynchronous
+                .as_ref()
+                .map(line_cell)
+                .unwrap_or("-".into()),
         ]);
     }
     text.push_str(&t.render());
@@ -297,8 +327,16 @@ pub fn transient_report(run: &TransientRun, study: Study) -> Report {
             fixed(r.max_force_lbf, 2),
             fixed(r.max_force_n, 1),
             fixed(r.friction_power_mean_w, 1),
-            format!("{} / {}", fixed(r.min_inner_film_m * 1e6, 2), fixed(r.min_outer_film_m * 1e6, 2)),
-            format!("{} / {}", fixed(r.max_inner_eccentricity, 3), fixed(r.max_outer_eccentricity, 3)),
+            format!(
+                "{} / {}",
+                fixed(r.min_inner_film_m * 1e6, 2),
+                fixed(r.min_outer_film_m * 1e6, 2)
+            ),
+            format!(
+                "{} / {}",
+                fixed(r.max_inner_eccentricity, 3),
+                fixed(r.max_outer_eccentricity, 3)
+            ),
         ]);
     }
     text.push_str(&b.render());
@@ -308,9 +346,12 @@ pub fn transient_report(run: &TransientRun, study: Study) -> Report {
     ));
     text.push_str(&match s.limit_cycle_revolutions {
         Some(n) if s.limit_cycle_reached => {
-            format!("Stationary orbit (limit cycle) reached at every probe after {n:.1} revolutions\n")
+            format!(
+                "Stationary orbit (limit cycle) reached at every probe after {n:.1} revolutions\n"
+            )
         }
-        _ => "Stationary orbit NOT reached at every probe within the run (see the orbit column)\n".into(),
+        _ => "Stationary orbit NOT reached at every probe within the run (see the orbit column)\n"
+            .into(),
     });
     text.push_str(&format!(
         "\nWhirl lines at {} (+ forward, - backward):\n",
@@ -367,8 +408,12 @@ fn transient_plot(run: &TransientRun, study: Study) -> String {
         let from = a.settling.start_index;
         let to_mil = |v: &[f64]| v.iter().map(|m| m / M_PER_MIL).collect::<Vec<f64>>();
         let (x, y) = (to_mil(&ser.probe_x[i]), to_mil(&ser.probe_y[i]));
-        let (lo_x, hi_x) = x[from..].iter().fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
-        let (lo_y, hi_y) = y[from..].iter().fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+        let (lo_x, hi_x) = x[from..]
+            .iter()
+            .fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
+        let (lo_y, hi_y) = y[from..]
+            .iter()
+            .fold((f64::MAX, f64::MIN), |a, &v| (a.0.min(v), a.1.max(v)));
         // Same span on both axes so the orbit's shape is not distorted.
         let half = 0.6 * (hi_x - lo_x).max(hi_y - lo_y).max(1e-6);
         let (cx, cy) = (0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y));
@@ -378,12 +423,23 @@ fn transient_plot(run: &TransientRun, study: Study) -> String {
             Axis::linear("y", "mil").with_range(cy - half, cy + half),
         )
         .size(420.0, 400.0)
-        .subtitle(&format!("pp {:.3} mil after {:.0} rev", p.pp_mil, p.settle_revolutions))
+        .subtitle(&format!(
+            "pp {:.3} mil after {:.0} rev",
+            p.pp_mil, p.settle_revolutions
+        ))
         .legend(LegendPosition::Hidden);
         let (tx, ty) = decimate(&x[..=from], &y[..=from], 1500);
-        f.line(LineSeries::new("start-up", tx, ty).colour(Colour(200, 200, 200)).width(0.6));
+        f.line(
+            LineSeries::new("start-up", tx, ty)
+                .colour(Colour(200, 200, 200))
+                .width(0.6),
+        );
         let (ox, oy) = decimate(&x[from..], &y[from..], 4000);
-        f.line(LineSeries::new("orbit", ox, oy).colour(Colour(20, 60, 150)).width(0.8));
+        f.line(
+            LineSeries::new("orbit", ox, oy)
+                .colour(Colour(20, 60, 150))
+                .width(0.8),
+        );
         figures.push(f);
     }
     let running = s.running_hz;
@@ -402,7 +458,11 @@ fn transient_plot(run: &TransientRun, study: Study) -> String {
     .legend(LegendPosition::TopLeft);
     for (i, p) in s.probes.iter().enumerate() {
         let from = run.analyses[i].settling.start_index;
-        if let Ok(sp) = crate::results::whirl_spectrum(&ser.probe_x[i][from..], &ser.probe_y[i][from..], s.sample_s) {
+        if let Ok(sp) = crate::results::whirl_spectrum(
+            &ser.probe_x[i][from..],
+            &ser.probe_y[i][from..],
+            s.sample_s,
+        ) {
             let (f, a): (Vec<f64>, Vec<f64>) = sp
                 .frequency_hz
                 .iter()
@@ -459,7 +519,13 @@ pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
             ),
         ));
     }
-    let duration = time_option(parsed, "duration", "0.5s", DURATION_RANGE.0, DURATION_RANGE.1)?;
+    let duration = time_option(
+        parsed,
+        "duration",
+        "0.5s",
+        DURATION_RANGE.0,
+        DURATION_RANGE.1,
+    )?;
     let sample = time_option(parsed, "sample", "10us", SAMPLE_RANGE.0, SAMPLE_RANGE.1)?;
     sample_vs_speed(parsed, sample, hi)?;
     let block = duration / speeds.len() as f64;
@@ -538,7 +604,8 @@ pub fn runup_report(r: &RunupResult, study: Study) -> Report {
         };
         t.row(vec![
             fixed(b.speed_rpm, 0),
-            b.synchronous.map_or("-".into(), |l| fixed(l.amplitude_mil, 3)),
+            b.synchronous
+                .map_or("-".into(), |l| fixed(l.amplitude_mil, 3)),
             order,
             cpm,
             dir,
@@ -559,7 +626,8 @@ pub fn runup_report(r: &RunupResult, study: Study) -> Report {
 }
 
 fn runup_plot(r: &RunupResult, study: Study) -> String {
-    let top_hz = r.blocks.iter().map(|b| b.speed_rad_s).fold(0.0, f64::max) / (2.0 * std::f64::consts::PI);
+    let top_hz =
+        r.blocks.iter().map(|b| b.speed_rad_s).fold(0.0, f64::max) / (2.0 * std::f64::consts::PI);
     let f_max = 1.3 * top_hz;
     let keep: Vec<usize> = (0..r.frequency_hz.len())
         .filter(|&k| r.frequency_hz[k].abs() <= f_max)
@@ -580,7 +648,10 @@ fn runup_plot(r: &RunupResult, study: Study) -> String {
     let mut fig = Figure::new(
         &format!("Run-up waterfall at {}", r.probe),
         Axis::linear("Whirl frequency (+ forward, - backward)", "Hz").with_range(-f_max, f_max),
-        Axis::linear("Shaft speed (trace baseline); trace height = amplitude", "rpm"),
+        Axis::linear(
+            "Shaft speed (trace baseline); trace height = amplitude",
+            "rpm",
+        ),
     )
     .subtitle(&format!(
         "{}, study {}; dashed: 1x and 0.5x",
@@ -590,7 +661,11 @@ fn runup_plot(r: &RunupResult, study: Study) -> String {
     .legend(LegendPosition::TopLeft);
     fig.waterfall(Waterfall::new(x, rows, 2.5));
     let speeds: Vec<f64> = r.blocks.iter().map(|b| b.speed_rpm).collect();
-    let hz: Vec<f64> = r.blocks.iter().map(|b| b.speed_rad_s / (2.0 * std::f64::consts::PI)).collect();
+    let hz: Vec<f64> = r
+        .blocks
+        .iter()
+        .map(|b| b.speed_rad_s / (2.0 * std::f64::consts::PI))
+        .collect();
     fig.line(
         LineSeries::new("1x", hz.clone(), speeds.clone())
             .colour(Colour(200, 40, 40))

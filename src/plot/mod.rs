@@ -21,7 +21,7 @@ pub use figure::{
     Anchor, Annotation, Axis, ColourBar, ColourScatter, Dash, Figure, HeatMap, LegendPosition,
     LineSeries, Marker, Orientation, PlotError, RefLine, Scale, Shape, Waterfall,
 };
-pub use panels::panels_svg;
 pub use mode_shape::{LengthUnit, ModeShape, ModeShapePlot, RotorOutline, SectionOutline};
+pub use panels::panels_svg;
 pub use svg::{escape, palette, Colour, PALETTE};
 pub use ticks::{format_linear, log_ticks, loose_linear, nice_step, LinearTicks, LogTicks};

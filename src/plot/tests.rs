@@ -359,9 +359,17 @@ fn save_reports_the_path_on_failure() {
 fn panels_nest_figures_with_distinct_clip_paths() {
     let figs: Vec<Figure> = (0..3)
         .map(|i| {
-            let mut f = Figure::new(&format!("panel {i}"), Axis::linear("x", "m"), Axis::linear("y", "m"))
-                .size(300.0, 250.0);
-            f.line(LineSeries::new("a", vec![0.0, 1.0], vec![0.0, i as f64 + 1.0]));
+            let mut f = Figure::new(
+                &format!("panel {i}"),
+                Axis::linear("x", "m"),
+                Axis::linear("y", "m"),
+            )
+            .size(300.0, 250.0);
+            f.line(LineSeries::new(
+                "a",
+                vec![0.0, 1.0],
+                vec![0.0, i as f64 + 1.0],
+            ));
             f
         })
         .collect();
@@ -372,6 +380,10 @@ fn panels_nest_figures_with_distinct_clip_paths() {
         assert_eq!(count(&svg, &format!("url(#plot-area-{i})")), 1);
     }
     assert_eq!(count(&svg, "id=\"plot-area\""), 0);
-    assert!(svg.contains(r#"<svg x="300" y="36""#) && svg.contains(r#"<svg x="0" y="286""#), "{}", &svg[..400]);
+    assert!(
+        svg.contains(r#"<svg x="300" y="36""#) && svg.contains(r#"<svg x="0" y="286""#),
+        "{}",
+        &svg[..400]
+    );
     save_sample("panels.svg", &svg);
 }

@@ -102,12 +102,20 @@ mod tests {
     fn fft_matches_naive_dft() {
         for n in [1usize, 2, 4, 8, 64, 256] {
             let x: Vec<Complex> = (0..n)
-                .map(|i| ((i as f64 * 0.37).sin() + 0.1 * i as f64, (i as f64 * 1.3).cos()))
+                .map(|i| {
+                    (
+                        (i as f64 * 0.37).sin() + 0.1 * i as f64,
+                        (i as f64 * 1.3).cos(),
+                    )
+                })
                 .collect();
             let mut y = x.clone();
             assert!(fft_in_place(&mut y));
             for (a, b) in y.iter().zip(naive_dft(&x)) {
-                assert!((a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9, "n={n}");
+                assert!(
+                    (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9,
+                    "n={n}"
+                );
             }
         }
         let mut odd = vec![(0.0, 0.0); 6];
@@ -127,7 +135,10 @@ mod tests {
         for k in [0usize, 3, 100, 4000] {
             let f = k as f64 / (n as f64 * dt);
             let d = dtft_at(&x, &ones, dt, f);
-            assert!((d.0 - y[k].0).abs() < 1e-8 && (d.1 - y[k].1).abs() < 1e-8, "bin {k}");
+            assert!(
+                (d.0 - y[k].0).abs() < 1e-8 && (d.1 - y[k].1).abs() < 1e-8,
+                "bin {k}"
+            );
         }
         assert!((hann(8).iter().sum::<f64>() - 4.0).abs() < 1e-12);
     }

@@ -39,7 +39,10 @@ pub fn classify(settling: &Settling, revolution_period: f64, record_start: f64) 
     let w = &settling.windows;
     // Trend over the stationary part when there is one (at least two windows), else over the
     // second half of the record.
-    let settled_from = w.iter().position(|s| s.start >= settling.settle_time).unwrap_or(w.len());
+    let settled_from = w
+        .iter()
+        .position(|s| s.start >= settling.settle_time)
+        .unwrap_or(w.len());
     let from = if settling.settled && w.len() - settled_from >= 2 {
         settled_from
     } else {
@@ -104,8 +107,14 @@ mod tests {
     fn run(rate: f64) -> LimitCycle {
         let dt = 1e-4;
         let t: Vec<f64> = (0..3000).map(|i| i as f64 * dt).collect();
-        let x: Vec<f64> = t.iter().map(|&t| (rate * t).exp() * (2.0 * PI * 100.0 * t).cos()).collect();
-        let y: Vec<f64> = t.iter().map(|&t| (rate * t).exp() * (2.0 * PI * 100.0 * t).sin()).collect();
+        let x: Vec<f64> = t
+            .iter()
+            .map(|&t| (rate * t).exp() * (2.0 * PI * 100.0 * t).cos())
+            .collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| (rate * t).exp() * (2.0 * PI * 100.0 * t).sin())
+            .collect();
         let s = detect_settling(
             &t,
             &x,

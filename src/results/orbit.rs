@@ -80,7 +80,8 @@ fn convex_hull(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
             Box::new(pts.iter().rev())
         };
         for &p in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
             {
                 hull.pop();
             }
@@ -110,7 +111,9 @@ pub fn max_diameter(x: &[f64], y: &[f64]) -> f64 {
                 {
                     j = (j + 1) % m;
                 }
-                best = best.max(dist(hull[i], hull[j])).max(dist(hull[ni], hull[j]));
+                best = best
+                    .max(dist(hull[i], hull[j]))
+                    .max(dist(hull[ni], hull[j]));
             }
             best
         }

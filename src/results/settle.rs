@@ -131,8 +131,7 @@ pub fn detect_settling(
     let reference = windows[m - r..].iter().map(|w| w.rms_radius).sum::<f64>() / r as f64;
     let ref_diameter = windows[m - r..].iter().map(|w| w.diameter).sum::<f64>() / r as f64;
     let close = |v: f64, reference: f64| (v - reference).abs() <= options.tolerance * reference;
-    let within =
-        |w: &WindowSize| close(w.rms_radius, reference) && close(w.diameter, ref_diameter);
+    let within = |w: &WindowSize| close(w.rms_radius, reference) && close(w.diameter, ref_diameter);
     let mut first = m;
     for i in (0..m).rev() {
         if within(&windows[i]) {
@@ -187,8 +186,14 @@ mod tests {
         let dt = 1e-4;
         let t: Vec<f64> = (0..2000).map(|i| i as f64 * dt).collect();
         let r = |t: f64| (t / 0.05).exp();
-        let x: Vec<f64> = t.iter().map(|&t| r(t) * (2.0 * PI * 100.0 * t).cos()).collect();
-        let y: Vec<f64> = t.iter().map(|&t| r(t) * (2.0 * PI * 100.0 * t).sin()).collect();
+        let x: Vec<f64> = t
+            .iter()
+            .map(|&t| r(t) * (2.0 * PI * 100.0 * t).cos())
+            .collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| r(t) * (2.0 * PI * 100.0 * t).sin())
+            .collect();
         let opts = SettleOptions {
             window_samples: 200,
             tolerance: 0.02,

@@ -139,7 +139,11 @@ impl Prepared {
         let half = nfft / 2;
         let (mut f, mut a) = (Vec::with_capacity(nfft), Vec::with_capacity(nfft));
         for k in (half..nfft).chain(0..half) {
-            let signed = if k >= half { k as f64 - nfft as f64 } else { k as f64 };
+            let signed = if k >= half {
+                k as f64 - nfft as f64
+            } else {
+                k as f64
+            };
             f.push(signed * df);
             a.push(buf[k].0.hypot(buf[k].1) / self.window_sum);
         }
@@ -198,7 +202,10 @@ pub fn whirl_lines(
     let p = prepare(x, y, dt)?;
     let s = p.spectrum();
     let a = &s.amplitude;
-    let df = s.frequency_hz.get(1).map_or(0.0, |f1| f1 - s.frequency_hz[0]);
+    let df = s
+        .frequency_hz
+        .get(1)
+        .map_or(0.0, |f1| f1 - s.frequency_hz[0]);
     let min_f = 2.0 * s.resolution_hz;
     let mut candidates: Vec<usize> = (1..a.len().saturating_sub(1))
         .filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1] && s.frequency_hz[k].abs() >= min_f)
@@ -304,8 +311,10 @@ mod tests {
         x[3] = f64::NAN;
         assert!(whirl_spectrum(&x, &[0.0; 10], 1e-3).is_err());
         // A still orbit has no lines.
-        assert!(whirl_lines(&[1.0; 64], &[2.0; 64], 1e-3, &LineOptions::default())
-            .unwrap()
-            .is_empty());
+        assert!(
+            whirl_lines(&[1.0; 64], &[2.0; 64], 1e-3, &LineOptions::default())
+                .unwrap()
+                .is_empty()
+        );
     }
 }

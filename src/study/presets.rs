@@ -111,7 +111,8 @@ fn baseline(m: &mut RotorModel, study: Study) -> Result<(), StudyError> {
     if first == last {
         return Err(bad(
             study,
-            "the paper's studies need two floating-bush bearings (compressor and turbine end)".into(),
+            "the paper's studies need two floating-bush bearings (compressor and turbine end)"
+                .into(),
         ));
     }
     set_clearances(m, 1.0 * MIL, 2.0 * MIL);
@@ -123,8 +124,12 @@ fn baseline(m: &mut RotorModel, study: Study) -> Result<(), StudyError> {
             .max_by(|a, b| a.mass.total_cmp(&b.mass))
             .map(|d| d.z)
     };
-    let wheel_c = heaviest(&|z| z < z_c)
-        .ok_or_else(|| bad(study, "no disk outboard of the compressor-end bearing".into()))?;
+    let wheel_c = heaviest(&|z| z < z_c).ok_or_else(|| {
+        bad(
+            study,
+            "no disk outboard of the compressor-end bearing".into(),
+        )
+    })?;
     let wheel_t = heaviest(&|z| z > z_t)
         .ok_or_else(|| bad(study, "no disk outboard of the turbine-end bearing".into()))?;
     m.unbalances = vec![
@@ -169,7 +174,10 @@ mod tests {
         assert_eq!(b.unbalances.len(), 2);
         for (u, v) in b.unbalances.iter().zip(&r.unbalances) {
             assert!((u.z - v.z).abs() < 1e-12 && (u.phase - v.phase).abs() < 1e-12);
-            assert!((u.magnitude / v.magnitude - 1.0).abs() < 1e-6, "{u:?} vs {v:?}");
+            assert!(
+                (u.magnitude / v.magnitude - 1.0).abs() < 1e-6,
+                "{u:?} vs {v:?}"
+            );
         }
     }
 
@@ -178,7 +186,9 @@ mod tests {
         let r = reference_model();
         let c = Study::Clearance3x6.apply(&r).unwrap();
         for b in &c.bearings {
-            let BearingKind::FloatingBush(fb) = &b.kind else { panic!() };
+            let BearingKind::FloatingBush(fb) = &b.kind else {
+                panic!()
+            };
             assert!((fb.inner_clearance - 1.5 * MIL).abs() < 1e-12);
             assert!((fb.outer_clearance - 3.0 * MIL).abs() < 1e-12);
         }
@@ -188,8 +198,14 @@ mod tests {
                 .map(|b| matches!(&b.kind, BearingKind::FloatingBush(fb) if fb.seized))
                 .collect()
         };
-        assert_eq!(seized(&Study::SeizedCompressor.apply(&r).unwrap()), [true, false]);
-        assert_eq!(seized(&Study::SeizedTurbine.apply(&r).unwrap()), [false, true]);
+        assert_eq!(
+            seized(&Study::SeizedCompressor.apply(&r).unwrap()),
+            [true, false]
+        );
+        assert_eq!(
+            seized(&Study::SeizedTurbine.apply(&r).unwrap()),
+            [false, true]
+        );
         assert!(Study::Balanced.apply(&r).unwrap().unbalances.is_empty());
         for s in Study::ALL {
             assert_eq!(Study::from_name(s.name()), Some(s));
@@ -197,6 +213,10 @@ mod tests {
         assert_eq!(Study::from_name("nope"), None);
         let mut one = r.clone();
         one.bearings.truncate(1);
-        assert!(Study::Baseline.apply(&one).unwrap_err().to_string().contains("two floating-bush"));
+        assert!(Study::Baseline
+            .apply(&one)
+            .unwrap_err()
+            .to_string()
+            .contains("two floating-bush"));
     }
 }

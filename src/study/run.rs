@@ -256,7 +256,11 @@ fn summarise(
             settle_time_s: a.settling.settle_time,
             settle_revolutions: a.settle_revolutions,
             window_revolutions: a.window_revolutions,
-            dominant_frequencies: a.lines.iter().map(|l| LineSummary::new(l, running_hz)).collect(),
+            dominant_frequencies: a
+                .lines
+                .iter()
+                .map(|l| LineSummary::new(l, running_hz))
+                .collect(),
             subsynchronous: a.subsynchronous.map(|l| LineSummary::new(&l, running_hz)),
             limit_cycle: a.limit_cycle,
         })
@@ -329,7 +333,10 @@ fn summarise(
         } else {
             None
         },
-        reference_probe: probes.get(reference).map(|p| p.name.clone()).unwrap_or_default(),
+        reference_probe: probes
+            .get(reference)
+            .map(|p| p.name.clone())
+            .unwrap_or_default(),
         dominant_frequencies: probes
             .get(reference)
             .map(|p| p.dominant_frequencies.clone())

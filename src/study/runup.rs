@@ -6,9 +6,7 @@
 use super::run::{check_run, LineSummary};
 use super::StudyError;
 use crate::model::RotorModel;
-use crate::results::{
-    dominant_subsynchronous, whirl_lines, whirl_spectrum, LineOptions, Whirl,
-};
+use crate::results::{dominant_subsynchronous, whirl_lines, whirl_spectrum, LineOptions, Whirl};
 use crate::transient::{SimSettings, Simulator};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -118,7 +116,8 @@ pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, Stud
     let mut frequency_hz = Vec::new();
     let mut k_total = 0usize;
     for b in 0..s.blocks {
-        let speed = s.start_speed + (s.end_speed - s.start_speed) * b as f64 / (s.blocks - 1) as f64;
+        let speed =
+            s.start_speed + (s.end_speed - s.start_speed) * b as f64 / (s.blocks - 1) as f64;
         sim.set_shaft_speed(speed)?;
         let start = sim.time();
         let (mut x, mut y) = (Vec::with_capacity(per_block), Vec::with_capacity(per_block));
@@ -134,15 +133,17 @@ pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, Stud
         let running_hz = speed / (2.0 * PI);
         let spectrum = whirl_spectrum(&x, &y, s.sample)?;
         let lines = whirl_lines(&x, &y, s.sample, &s.lines)?;
-        let summaries: Vec<LineSummary> =
-            lines.iter().map(|l| LineSummary::new(l, running_hz)).collect();
+        let summaries: Vec<LineSummary> = lines
+            .iter()
+            .map(|l| LineSummary::new(l, running_hz))
+            .collect();
         let synchronous = summaries
             .iter()
             .filter(|l| l.direction == Whirl::Forward && (l.order - 1.0).abs() < 0.03)
             .max_by(|a, b| a.amplitude_m.total_cmp(&b.amplitude_m))
             .copied();
-        let subsynchronous =
-            dominant_subsynchronous(&lines, running_hz, 0.95).map(|l| LineSummary::new(&l, running_hz));
+        let subsynchronous = dominant_subsynchronous(&lines, running_hz, 0.95)
+            .map(|l| LineSummary::new(&l, running_hz));
         if frequency_hz.is_empty() {
             frequency_hz = spectrum.frequency_hz.clone();
         }

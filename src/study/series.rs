@@ -88,7 +88,12 @@ impl TimeSeries {
         }
         s.push_str(",total_friction_power_w\n");
         for i in 0..self.len() {
-            let _ = write!(s, "{:e},{}", self.time[i], self.speed[i] * 30.0 / std::f64::consts::PI);
+            let _ = write!(
+                s,
+                "{:e},{}",
+                self.time[i],
+                self.speed[i] * 30.0 / std::f64::consts::PI
+            );
             for (x, y) in self.probe_x.iter().zip(&self.probe_y) {
                 let _ = write!(s, ",{:e},{:e}", x[i], y[i]);
             }
