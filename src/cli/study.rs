@@ -28,7 +28,7 @@ pub const TRANSIENT_OPTIONS: [OptionSpec; 5] = [
         name: "speed",
         value: Some("SPEED"),
         default: "100000rpm",
-        help: "constant shaft speed, above 0 and at most 477000 rpm",
+        help: "constant shaft speed, above 0 and at most 477465 rpm (50000 rad/s)",
     },
     OptionSpec {
         name: "duration",
