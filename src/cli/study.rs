@@ -110,12 +110,14 @@ fn time_option(
 }
 
 fn seconds(v: f64) -> String {
+    // Three decimals of the unit shown: enough to act on, without float noise.
+    let r = |x: f64| (x * 1e3).round() / 1e3;
     if v >= 1.0 {
-        format!("{v} s")
+        format!("{} s", r(v))
     } else if v >= 1e-3 {
-        format!("{} ms", v * 1e3)
+        format!("{} ms", r(v * 1e3))
     } else {
-        format!("{} us", (v * 1e6 * 1e6).round() / 1e6)
+        format!("{} us", r(v * 1e6))
     }
 }
 

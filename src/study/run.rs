@@ -70,8 +70,11 @@ pub struct ProbeSummary {
     pub x_pp_mil: f64,
     pub y_pp_m: f64,
     pub y_pp_mil: f64,
+    /// The orbit is stationary after `settle_time_s` (window sizes within the tolerance and no
+    /// drift beyond it to the end of the run).
     pub settled: bool,
-    /// End of the start-up transient [s] and in revolutions from the start.
+    /// End of the start-up transient [s] and in revolutions from the start (for an unsettled
+    /// orbit: the start of the last windows, which the results then describe).
     pub settle_time_s: f64,
     pub settle_revolutions: f64,
     pub window_revolutions: usize,
@@ -252,7 +255,8 @@ fn summarise(
             x_pp_mil: a.orbit.x_pp / M_PER_MIL,
             y_pp_m: a.orbit.y_pp,
             y_pp_mil: a.orbit.y_pp / M_PER_MIL,
-            settled: a.settling.settled,
+            // Settled in the reported sense: stationary to the end, not drifting (see limit_cycle).
+            settled: a.limit_cycle.reached,
             settle_time_s: a.settling.settle_time,
             settle_revolutions: a.settle_revolutions,
             window_revolutions: a.window_revolutions,
