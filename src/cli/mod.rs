@@ -10,6 +10,7 @@ mod error;
 mod overrides;
 mod report;
 mod stability_report;
+mod study;
 mod table;
 mod wiring;
 
@@ -22,6 +23,7 @@ pub use report::{
     campbell_report, critical_speeds_report, csmap_report, eigen_report, CampbellRow,
     CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions, WheelMotion,
 };
+pub use study::{runup_options, transient_options, RunupOptions, TransientOptions};
 pub use table::{fixed, percent, Align, Table};
 
 /// Options every subcommand accepts.
