@@ -2,13 +2,14 @@
 //! unbalance + Alford cross-coupling + gravity, as a first-order ODE y' = f(t, y).
 //!
 //! State layout: [q_r (n_r), q_r' (n_r), per floating bush: ring x, y, x', y' (and ring spin in
-//! torque-balance mode), rotor angle theta]. The shaft speed Omega(t) = omega + omega_dot (t - t0)
+//! torque-balance mode), rotor angle theta]. With `quasi_static_ring` the ring velocity is solved
+//! from the film force balance at every evaluation and the x', y' slots stay zero. The shaft speed Omega(t) = omega + omega_dot (t - t0)
 //! is an input set by the caller.
 
 pub mod reduction;
 
-use crate::bearing::film::{Film, FilmKinematics, FilmOptions, FilmResponse};
-use crate::bearing::floating_bush::{BodyState, FloatingBushBearing};
+use crate::bearing::film::{Film, FilmKinematics, FilmOptions};
+use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing};
 use crate::bearing::linear::LinearTable;
 use crate::fe::{Dof, Rotor};
 use crate::model::{BearingKind, RingSpeed, RotorModel};
@@ -22,6 +23,10 @@ pub struct SystemOptions {
     /// Fixed-interface modes kept by the Craig-Bampton reduction; None = full-order FE model.
     pub modes: Option<usize>,
     pub film: FilmOptions,
+    /// Massless floating rings: the ring velocity solves the inner/outer film force balance (plus
+    /// the ring weight) instead of following Newton's law, which removes the stiff ring mode.
+    /// Ring positions (and spins) stay states; the ring velocity slots of the state stay zero.
+    pub quasi_static_ring: bool,
 }
 
 impl Default for SystemOptions {
@@ -30,6 +35,7 @@ impl Default for SystemOptions {
             gravity: 9.80665,
             modes: Some(DEFAULT_MODES),
             film: FilmOptions::default(),
+            quasi_static_ring: false,
         }
     }
 }
@@ -129,8 +135,18 @@ pub struct RotorBearingSystem {
     omega_dot: f64,
     t0: f64,
     acc: Vec<f64>,
+    quasi_static_ring: bool,
+    /// Quasi-static ring: last ring velocity (x, y) per bearing, the Newton warm start.
+    ring_guess: Vec<[f64; 2]>,
     pub mode_frequencies: Vec<f64>,
 }
+
+/// Newton iterations allowed for the quasi-static ring force balance.
+const RING_NEWTON_MAX: usize = 30;
+/// Residual of the ring force balance accepted, relative to the film force magnitudes.
+const RING_NEWTON_RTOL: f64 = 1e-10;
+/// Absolute floor of that residual [N] (centred rings carry almost no force).
+const RING_NEWTON_ATOL: f64 = 1e-12;
 
 fn row_major(m: &Mat<f64>) -> Vec<f64> {
     let mut v = Vec::with_capacity(m.nrows() * m.ncols());
@@ -341,6 +357,8 @@ impl RotorBearingSystem {
             omega_dot: 0.0,
             t0: 0.0,
             acc: vec![0.0; nr],
+            quasi_static_ring: opts.quasi_static_ring,
+            ring_guess: vec![[0.0; 2]; model.bearings.len()],
             mode_frequencies: red.mode_frequencies.clone(),
         })
     }
@@ -428,18 +446,19 @@ impl RotorBearingSystem {
         }
     }
 
-    /// Evaluate one bearing; returns the journal force and writes ring derivatives into `dy`.
+    /// Evaluate one bearing; returns its report (journal force included) and writes the ring
+    /// derivatives into `dy`. `guess` is the quasi-static ring's Newton warm start (updated).
     fn bearing_forces(
         &self,
         b: &BearingSlot,
         y: &[f64],
         dy: Option<&mut [f64]>,
         omega: f64,
-    ) -> (BearingReport, [FilmResponse; 2]) {
+        guess: &mut [f64; 2],
+    ) -> Result<BearingReport, String> {
         let nr = self.nr;
         let (xj, yj, vxj, vyj) = (y[b.jx], y[b.jy], y[nr + b.jx], y[nr + b.jy]);
         let mut rep = BearingReport::default();
-        let mut films = [FilmResponse::default(); 2];
         match &b.element {
             BearingElement::FloatingBush { bush, ring, spin } => {
                 let r = *ring;
@@ -449,19 +468,33 @@ impl RotorBearingSystem {
                     vx: vxj,
                     vy: vyj,
                 };
-                let ring_body = BodyState {
+                let mut ring_body = BodyState {
                     x: y[r],
                     y: y[r + 1],
                     vx: y[r + 2],
                     vy: y[r + 3],
                 };
                 let wr = self.ring_speed(*spin, y, omega);
-                let res = bush.response(&journal, &ring_body, omega, wr, &self.film_options);
+                let res = if self.quasi_static_ring {
+                    let (v, res) = self.quasi_static_ring_velocity(
+                        bush, &journal, &ring_body, omega, wr, *guess,
+                    )?;
+                    *guess = v;
+                    (ring_body.vx, ring_body.vy) = (v[0], v[1]);
+                    res
+                } else {
+                    bush.response(&journal, &ring_body, omega, wr, &self.film_options)
+                };
                 if let Some(dy) = dy {
                     dy[r] = ring_body.vx;
                     dy[r + 1] = ring_body.vy;
-                    dy[r + 2] = res.ring_force[0] / bush.ring_mass;
-                    dy[r + 3] = res.ring_force[1] / bush.ring_mass - self.gravity;
+                    if self.quasi_static_ring {
+                        dy[r + 2] = 0.0;
+                        dy[r + 3] = 0.0;
+                    } else {
+                        dy[r + 2] = res.ring_force[0] / bush.ring_mass;
+                        dy[r + 3] = res.ring_force[1] / bush.ring_mass - self.gravity;
+                    }
                     if let RingSpin::State(i) = spin {
                         dy[*i] = res.ring_torque / bush.ring_polar_inertia;
                     }
@@ -477,7 +510,6 @@ impl RotorBearingSystem {
                 rep.friction_power = res.power_loss;
                 rep.shaft_torque = res.journal_torque;
                 rep.in_contact = fi.in_contact || fo.in_contact;
-                films = [fi, fo];
             }
             BearingElement::Plain { film } => {
                 let f = film.response(
@@ -499,7 +531,6 @@ impl RotorBearingSystem {
                 rep.friction_power = f.power_loss;
                 rep.shaft_torque = f.torque_inner;
                 rep.in_contact = f.in_contact;
-                films = [FilmResponse::default(), f];
             }
             BearingElement::Linear { k, c, .. } => {
                 let fx = -(k[0][0] * xj + k[0][1] * yj + c[0][0] * vxj + c[0][1] * vyj);
@@ -511,30 +542,108 @@ impl RotorBearingSystem {
                     c[0][0] * vxj * vxj + (c[0][1] + c[1][0]) * vxj * vyj + c[1][1] * vyj * vyj;
             }
         }
-        (rep, films)
+        Ok(rep)
+    }
+
+    /// Massless ring: the ring velocity v_r with F_outer(x_r, v_r) - F_inner(x_j - x_r, v_j - v_r)
+    /// - m_r g e_y = 0, by Newton on the analytic 2x2 Jacobian (the film damping blocks, so it is
+    /// never singular while the films carry load), from `guess`. The residual is tested before
+    /// each update, so a converged guess is returned unchanged: evaluation from a restored warm
+    /// start reproduces the original bit for bit.
+    fn quasi_static_ring_velocity(
+        &self,
+        bush: &FloatingBushBearing,
+        journal: &BodyState,
+        ring: &BodyState,
+        omega: f64,
+        ring_speed: f64,
+        guess: [f64; 2],
+    ) -> Result<([f64; 2], BushResponse), String> {
+        let opts = &self.film_options;
+        let weight = bush.ring_mass * self.gravity;
+        let mut body = *ring;
+        let mut v = guess;
+        for _ in 0..RING_NEWTON_MAX {
+            (body.vx, body.vy) = (v[0], v[1]);
+            let res = bush.response(journal, &body, omega, ring_speed, opts);
+            let (rx, ry) = (res.ring_force[0], res.ring_force[1] - weight);
+            let size = res.inner.fx.abs()
+                + res.inner.fy.abs()
+                + res.outer.fx.abs()
+                + res.outer.fy.abs()
+                + weight;
+            if rx.abs() + ry.abs() <= RING_NEWTON_RTOL * size + RING_NEWTON_ATOL {
+                return Ok((v, res));
+            }
+            let j = bush.force_jacobian(journal, &body, omega, ring_speed, opts);
+            let (a, b, c, d) = (j[2][6], j[2][7], j[3][6], j[3][7]);
+            let det = a * d - b * c;
+            if !(det.is_finite() && det != 0.0) {
+                break;
+            }
+            v[0] -= (d * rx - b * ry) / det;
+            v[1] -= (a * ry - c * rx) / det;
+            if !(v[0].is_finite() && v[1].is_finite()) {
+                break;
+            }
+        }
+        Err("the quasi-static ring force balance did not converge".into())
+    }
+
+    /// Report of bearing `i` at state y and time t.
+    pub fn bearing_report(&self, i: usize, t: f64, y: &[f64]) -> Result<BearingReport, String> {
+        let (omega, _) = self.speed_at(t);
+        let mut guess = self.ring_guess[i];
+        self.bearing_forces(&self.bearings[i], y, None, omega, &mut guess)
+    }
+
+    pub fn bearing_count(&self) -> usize {
+        self.bearings.len()
     }
 
     /// Bearing reports at state y and time t.
-    pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Vec<BearingReport> {
-        let (omega, _) = self.speed_at(t);
-        self.bearings
-            .iter()
-            .map(|b| self.bearing_forces(b, y, None, omega).0)
+    pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Result<Vec<BearingReport>, String> {
+        (0..self.bearings.len())
+            .map(|i| self.bearing_report(i, t, y))
             .collect()
+    }
+
+    /// Quasi-static ring warm starts, flat (vx, vy) per bearing (part of the simulation state).
+    pub fn ring_guess(&self) -> impl Iterator<Item = f64> + '_ {
+        self.ring_guess.iter().flat_map(|g| g.iter().copied())
+    }
+
+    /// Restore the warm starts from `ring_guess` output; a wrong length resets them to zero.
+    pub fn set_ring_guess(&mut self, flat: &[f64]) {
+        let ok = flat.len() == 2 * self.ring_guess.len();
+        for (i, g) in self.ring_guess.iter_mut().enumerate() {
+            *g = if ok {
+                [flat[2 * i], flat[2 * i + 1]]
+            } else {
+                [0.0; 2]
+            };
+        }
+    }
+
+    pub fn probe_count(&self) -> usize {
+        self.probe_rows.len()
+    }
+
+    /// Physical (x, y) of probe `i`.
+    pub fn probe_position(&self, i: usize, y: &[f64]) -> (f64, f64) {
+        let (rx, ry) = &self.probe_rows[i];
+        let (mut px, mut py) = (0.0, 0.0);
+        for c in 0..self.nr {
+            px += rx[c] * y[c];
+            py += ry[c] * y[c];
+        }
+        (px, py)
     }
 
     /// Physical (x, y) of every probe.
     pub fn probe_positions(&self, y: &[f64]) -> Vec<(f64, f64)> {
-        self.probe_rows
-            .iter()
-            .map(|(rx, ry)| {
-                let (mut px, mut py) = (0.0, 0.0);
-                for c in 0..self.nr {
-                    px += rx[c] * y[c];
-                    py += ry[c] * y[c];
-                }
-                (px, py)
-            })
+        (0..self.probe_rows.len())
+            .map(|i| self.probe_position(i, y))
             .collect()
     }
 
@@ -567,7 +676,16 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         }
         for ib in 0..self.bearings.len() {
             let b = &self.bearings[ib];
-            let (rep, _) = self.bearing_forces(b, y, Some(&mut *dy), omega);
+            let mut guess = self.ring_guess[ib];
+            let rep = self.bearing_forces(b, y, Some(&mut *dy), omega, &mut guess);
+            let rep = match rep {
+                Ok(rep) => rep,
+                Err(e) => {
+                    self.acc = acc;
+                    return Err(e);
+                }
+            };
+            self.ring_guess[ib] = guess;
             let [fx, fy] = rep.journal_force;
             let (cx, cy) = (&self.boundary_cols[2 * ib], &self.boundary_cols[2 * ib + 1]);
             for r in 0..nr {

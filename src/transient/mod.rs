@@ -9,5 +9,5 @@ mod simulator;
 
 pub use simulator::{
     BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,
-    MAX_SHAFT_SPEED,
+    SolverKind, FIXED_COST_STEP, MAX_SHAFT_SPEED,
 };

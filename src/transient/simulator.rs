@@ -16,6 +16,24 @@ pub struct SimSettings {
     pub modes: Option<usize>,
     /// Longest interval one `advance_to` call may cover [s] (guards against a hang).
     pub max_advance: f64,
+    /// Massless floating rings (see `SystemOptions::quasi_static_ring`): removes the stiff ring
+    /// mode, the main cost of the explicit integrator.
+    pub quasi_static_ring: bool,
+    /// How the integrator chooses its steps.
+    pub solver: SolverKind,
+}
+
+/// Step selection of the Dormand-Prince 5(4) integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum SolverKind {
+    /// Error-controlled steps (PI controller, rejected steps retried): accuracy set by
+    /// `relative_tolerance`, work varies.
+    Adaptive,
+    /// Fixed cost for real-time masters: every `advance_to` interval is split into the fewest
+    /// equal steps no longer than `max_step` [s]; no error control, no rejection, so the work per
+    /// communication step is bounded. Stable only where the explicit method is (use with the
+    /// quasi-static ring).
+    FixedStep { max_step: f64 },
 }
 
 impl Default for SimSettings {
@@ -25,6 +43,23 @@ impl Default for SimSettings {
             relative_tolerance: 1e-6,
             modes: Some(crate::system::DEFAULT_MODES),
             max_advance: 10.0,
+            quasi_static_ring: true,
+            solver: SolverKind::Adaptive,
+        }
+    }
+}
+
+/// Internal step of `SimSettings::fixed_cost` [s].
+pub const FIXED_COST_STEP: f64 = 1e-5;
+
+impl SimSettings {
+    /// The default model with bounded work per communication step (see `SolverKind::FixedStep`).
+    pub fn fixed_cost() -> Self {
+        SimSettings {
+            solver: SolverKind::FixedStep {
+                max_step: FIXED_COST_STEP,
+            },
+            ..SimSettings::default()
         }
     }
 }
@@ -113,6 +148,10 @@ pub struct SimState {
     /// Integrator controller memory.
     pub control: StepControl,
     pub outputs: SimOutputs,
+    /// Quasi-static ring Newton warm starts, (vx, vy) per bearing: kept so that a restored
+    /// snapshot continues bit for bit.
+    #[serde(default)]
+    pub ring_guess: Vec<f64>,
 }
 
 pub struct Simulator {
@@ -144,12 +183,14 @@ impl Simulator {
         let opts = SystemOptions {
             gravity: settings.gravity,
             modes: settings.modes,
+            quasi_static_ring: settings.quasi_static_ring,
             ..SystemOptions::default()
         };
         let mut system =
             RotorBearingSystem::new(model, &opts).map_err(|e| SimError::Model(e.to_string()))?;
         system.set_speed(0.0, 0.0, start_time);
         let y = system.initial_state();
+        let ring_guess = system.ring_guess().collect();
         let integrator = Self::make_integrator(&system, settings, 0.0);
         let mut sim = Simulator {
             system,
@@ -161,6 +202,7 @@ impl Simulator {
                 y,
                 control: StepControl::default(),
                 outputs: SimOutputs::default(),
+                ring_guess,
             },
         };
         sim.update_outputs();
@@ -239,36 +281,58 @@ impl Simulator {
         self.system.set_speed(self.state.shaft_speed, 0.0, t0);
         let st = &mut self.state;
         let mut t = st.time;
-        let res =
-            self.integrator
-                .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control);
+        let res = match self.settings.solver {
+            SolverKind::Adaptive => {
+                self.integrator
+                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+            }
+            SolverKind::FixedStep { max_step } => self.integrator.advance_fixed(
+                &mut self.system,
+                &mut t,
+                &mut st.y,
+                t_end,
+                max_step,
+                &mut st.control,
+            ),
+        };
         st.time = t;
+        for (g, v) in st.ring_guess.iter_mut().zip(self.system.ring_guess()) {
+            *g = v;
+        }
         self.update_outputs();
         res.map_err(|e| SimError::Solver(e.to_string()))
     }
 
+    /// Refresh the outputs in place (no allocation once the vectors have their length).
     fn update_outputs(&mut self) {
         let st = &mut self.state;
         let w = st.shaft_speed;
-        let reports = self.system.bearing_reports(st.time, &st.y);
-        let probes = self.system.probe_positions(&st.y);
         let out = &mut st.outputs;
-        out.probes.clear();
-        out.probes
-            .extend(probes.iter().map(|&(x, y)| ProbeOutput { x, y }));
-        out.bearings.clear();
-        out.bearings.extend(reports.iter().map(|r| BearingOutput {
-            ring_speed: r.ring_speed,
-            ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
-            inner_eccentricity: r.inner_eccentricity,
-            outer_eccentricity: r.outer_eccentricity,
-            inner_min_film: r.inner_min_film,
-            outer_min_film: r.outer_min_film,
-            force_x: r.housing_force[0],
-            force_y: r.housing_force[1],
-            friction_power: r.friction_power,
-        }));
-        out.total_friction_power = reports.iter().map(|r| r.friction_power).sum();
+        let sys = &self.system;
+        out.probes.resize(sys.probe_count(), ProbeOutput::default());
+        for (i, p) in out.probes.iter_mut().enumerate() {
+            let (x, y) = sys.probe_position(i, &st.y);
+            *p = ProbeOutput { x, y };
+        }
+        out.bearings
+            .resize(sys.bearing_count(), BearingOutput::default());
+        out.total_friction_power = 0.0;
+        for (i, b) in out.bearings.iter_mut().enumerate() {
+            // The integrator has already evaluated this state; a failure here only blanks outputs.
+            let r = sys.bearing_report(i, st.time, &st.y).unwrap_or_default();
+            *b = BearingOutput {
+                ring_speed: r.ring_speed,
+                ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
+                inner_eccentricity: r.inner_eccentricity,
+                outer_eccentricity: r.outer_eccentricity,
+                inner_min_film: r.inner_min_film,
+                outer_min_film: r.outer_min_film,
+                force_x: r.housing_force[0],
+                force_y: r.housing_force[1],
+                friction_power: r.friction_power,
+            };
+            out.total_friction_power += r.friction_power;
+        }
     }
 
     pub fn outputs(&self) -> &SimOutputs {
@@ -293,6 +357,9 @@ impl Simulator {
             )));
         }
         self.state = state.clone();
+        self.system.set_ring_guess(&state.ring_guess);
+        self.state.ring_guess.clear();
+        self.state.ring_guess.extend(self.system.ring_guess());
         self.apply_speed();
         Ok(())
     }
@@ -322,6 +389,11 @@ fn check_settings(s: &SimSettings) -> Result<(), SimError> {
     }
     if !(s.max_advance > 0.0 && s.max_advance.is_finite()) {
         return bad("max_advance", s.max_advance, "a finite positive time in s");
+    }
+    if let SolverKind::FixedStep { max_step } = s.solver {
+        if !(max_step > 0.0 && max_step <= 1e-3) {
+            return bad("solver max_step", max_step, "a step in (0, 1e-3] s");
+        }
     }
     if let Some(m) = s.modes {
         if m > 400 {

@@ -1,0 +1,252 @@
+//! Real-time benchmark of FMU-style stepping on the reference turbo at 100,000 rpm, both bushes
+//! nonlinear with the ring spin from the torque balance, gravity, two-plane unbalance and Alford.
+//!
+//! Every case runs the same experiment: start at rest-centred, step with a fixed communication
+//! interval (like an FMU master) through a warm-up that lets the start-up transient settle into
+//! the limit cycle, then a measured window. Reported per case: real-time factor over the window
+//! (simulated / wall), and the errors against the tight reference (24 modes, explicit DP5,
+//! rtol 1e-8, dynamic ring) of
+//!   * peak-to-peak x at the compressor-nut probe over the window,
+//!   * dominant subsynchronous whirl frequency (complex spectrum of x + i y at the nut),
+//!   * mean ring speed ratio of each bearing,
+//!   * mean total friction power.
+//!
+//! cargo run --release --example bench_realtime [-- warmup_s window_s]
+//! (defaults 0.1 s warm-up, 0.2 s window; the reference takes about a minute on a loaded 2-core
+//! machine). Cases are run twice and the faster wall time is kept.
+
+use std::time::Instant;
+use turborotor::model::{reference_model, BearingKind, RingSpeed, RotorModel};
+use turborotor::transient::{SimSettings, Simulator, SolverKind};
+
+/// Communication interval of the master [s].
+const COMM_STEP: f64 = 5e-5;
+
+fn model() -> RotorModel {
+    let mut m = reference_model();
+    for b in &mut m.bearings {
+        if let BearingKind::FloatingBush(fb) = &mut b.kind {
+            fb.ring_speed = RingSpeed::TorqueBalance;
+        }
+    }
+    m
+}
+
+struct Run {
+    wall: f64,
+    steps: u64,
+    /// Nut probe x, y at every communication point of the window.
+    nut: Vec<(f64, f64)>,
+    rsr: Vec<f64>,
+    power: f64,
+}
+
+fn run(settings: &SimSettings, warmup: f64, window: f64, omega: f64) -> Result<Run, String> {
+    let model = model();
+    let mut sim = Simulator::new(&model, settings, 0.0).map_err(|e| e.to_string())?;
+    sim.set_shaft_speed(omega).map_err(|e| e.to_string())?;
+    let n_warm = (warmup / COMM_STEP).round() as usize;
+    let n_win = (window / COMM_STEP).round() as usize;
+    for k in 1..=n_warm {
+        sim.advance_to(k as f64 * COMM_STEP)
+            .map_err(|e| e.to_string())?;
+    }
+    let steps0 = sim.state().control.accepted + sim.state().control.rejected;
+    let nb = sim.outputs().bearings.len();
+    let (mut nut, mut rsr, mut power) = (Vec::with_capacity(n_win), vec![0.0; nb], 0.0);
+    let start = Instant::now();
+    for k in 1..=n_win {
+        sim.advance_to((n_warm + k) as f64 * COMM_STEP)
+            .map_err(|e| e.to_string())?;
+        let out = sim.outputs();
+        nut.push((out.probes[0].x, out.probes[0].y));
+        for (s, b) in rsr.iter_mut().zip(&out.bearings) {
+            *s += b.ring_speed_ratio;
+        }
+        power += out.total_friction_power;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let steps = sim.state().control.accepted + sim.state().control.rejected - steps0;
+    Ok(Run {
+        wall,
+        steps,
+        nut,
+        rsr: rsr.iter().map(|s| s / n_win as f64).collect(),
+        power: power / n_win as f64,
+    })
+}
+
+fn peak_to_peak(nut: &[(f64, f64)]) -> f64 {
+    let hi = nut.iter().map(|p| p.0).fold(f64::MIN, f64::max);
+    let lo = nut.iter().map(|p| p.0).fold(f64::MAX, f64::min);
+    hi - lo
+}
+
+/// Hann-windowed spectral magnitude of x + i y at frequency f [Hz].
+fn spectrum(nut: &[(f64, f64)], f: f64) -> f64 {
+    let n = nut.len();
+    let (mut re, mut im) = (0.0, 0.0);
+    for (k, &(x, y)) in nut.iter().enumerate() {
+        let w = 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / n as f64).cos();
+        let (s, c) = (-2.0 * std::f64::consts::PI * f * k as f64 * COMM_STEP).sin_cos();
+        re += w * (x * c - y * s);
+        im += w * (x * s + y * c);
+    }
+    (re * re + im * im).sqrt()
+}
+
+/// Frequency of the largest spectral line with 0.05 f_sync < |f| < 0.9 f_sync (signed: > 0 forward).
+fn subsynchronous_frequency(nut: &[(f64, f64)], f_sync: f64) -> f64 {
+    let df = 1.0;
+    let (mut best, mut best_f) = (0.0, 0.0);
+    let mut f = 0.05 * f_sync;
+    while f < 0.9 * f_sync {
+        for sf in [f, -f] {
+            let a = spectrum(nut, sf);
+            if a > best {
+                (best, best_f) = (a, sf);
+            }
+        }
+        f += df;
+    }
+    // Golden-section refinement inside the bin.
+    let (mut a, mut b) = (best_f - df, best_f + df);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..30 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if spectrum(nut, c) > spectrum(nut, d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    0.5 * (a + b)
+}
+
+struct Metrics {
+    pp: f64,
+    whirl: f64,
+    rsr: Vec<f64>,
+    power: f64,
+}
+
+fn metrics(r: &Run, f_sync: f64) -> Metrics {
+    Metrics {
+        pp: peak_to_peak(&r.nut),
+        whirl: subsynchronous_frequency(&r.nut, f_sync),
+        rsr: r.rsr.clone(),
+        power: r.power,
+    }
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    100.0 * (a / b - 1.0).abs()
+}
+
+fn main() {
+    let arg = |i: usize, d: f64| -> f64 {
+        std::env::args()
+            .nth(i)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(d)
+    };
+    let (warmup, window) = (arg(1, 0.1), arg(2, 0.2));
+    let rpm = 100_000.0;
+    let omega = rpm * std::f64::consts::PI / 30.0;
+    let f_sync = rpm / 60.0;
+    println!("reference turbo, {rpm} rpm, torque-balance ring spin, comm step {COMM_STEP} s, warm-up {warmup} s, window {window} s");
+
+    let reference = SimSettings {
+        modes: Some(24),
+        relative_tolerance: 1e-8,
+        solver: SolverKind::Adaptive,
+        quasi_static_ring: false,
+        ..SimSettings::default()
+    };
+    let t = Instant::now();
+    let r = run(&reference, warmup, window, omega).expect("reference integrates");
+    let m_ref = metrics(&r, f_sync);
+    println!(
+        "reference (24 modes, DP5, rtol 1e-8, dynamic ring): total {:.1} s wall, window RTF {:.4}; p-p {:.4} mil, whirl {:.2} Hz, RSR {:.4}/{:.4}, friction {:.2} W",
+        t.elapsed().as_secs_f64(),
+        window / r.wall,
+        m_ref.pp / 25.4e-6,
+        m_ref.whirl,
+        m_ref.rsr[0],
+        m_ref.rsr[1],
+        m_ref.power
+    );
+
+    let explicit = SimSettings {
+        solver: SolverKind::Adaptive,
+        quasi_static_ring: false,
+        ..SimSettings::default()
+    };
+    let cases: Vec<(&str, SimSettings)> = vec![
+        ("old default (12 modes, DP5, rtol 1e-6, dynamic ring)", explicit.clone()),
+        ("new default", SimSettings::default()),
+        (
+            "accurate (new default, rtol 1e-7)",
+            SimSettings {
+                relative_tolerance: 1e-7,
+                ..SimSettings::default()
+            },
+        ),
+        ("fixed cost (new default, fixed steps)", SimSettings::fixed_cost()),
+    ];
+    let mut cases = cases;
+    if std::env::var_os("BENCH_EXPLORE").is_some() {
+        for (modes, rtol) in [(8, 1e-6), (6, 1e-6), (12, 1e-5), (8, 1e-5), (6, 1e-5), (12, 1e-4)] {
+            cases.push((
+                Box::leak(format!("explore: qs ring, {modes} modes, rtol {rtol:e}").into_boxed_str()),
+                SimSettings {
+                    modes: Some(modes),
+                    relative_tolerance: rtol,
+                    ..SimSettings::default()
+                },
+            ));
+        }
+        for h in [2e-5, 4e-5] {
+            cases.push((
+                Box::leak(format!("explore: fixed step {h:e}").into_boxed_str()),
+                SimSettings {
+                    solver: SolverKind::FixedStep { max_step: h },
+                    ..SimSettings::default()
+                },
+            ));
+        }
+    }
+    let mut baseline_wall = None;
+    for (label, s) in &cases {
+        // Best of two: the machine is shared.
+        let mut best: Option<Run> = None;
+        for _ in 0..2 {
+            match run(s, warmup, window, omega) {
+                Ok(r) => {
+                    if best.as_ref().is_none_or(|b| r.wall < b.wall) {
+                        best = Some(r);
+                    }
+                }
+                Err(e) => {
+                    println!("{label}: failed: {e}");
+                    break;
+                }
+            }
+        }
+        let Some(r) = best else { continue };
+        let m = metrics(&r, f_sync);
+        let base = *baseline_wall.get_or_insert(r.wall);
+        println!(
+            "{label}: RTF {:.3} (x{:.1} vs old default), {} steps in window; errors vs reference: p-p {:.2} %, whirl {:.2} % ({:.2} Hz), RSR {:.2} % / {:.2} %, friction {:.2} %",
+            window / r.wall,
+            base / r.wall,
+            r.steps,
+            rel(m.pp, m_ref.pp),
+            rel(m.whirl, m_ref.whirl),
+            m.whirl,
+            rel(m.rsr[0], m_ref.rsr[0]),
+            rel(m.rsr[1], m_ref.rsr[1]),
+            rel(m.power, m_ref.power)
+        );
+    }
+}
