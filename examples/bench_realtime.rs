@@ -159,7 +159,7 @@ fn main() {
     let reference = SimSettings {
         modes: Some(24),
         relative_tolerance: 1e-8,
-        solver: SolverKind::Adaptive,
+        solver: SolverKind::Explicit,
         quasi_static_ring: false,
         ..SimSettings::default()
     };
@@ -178,7 +178,7 @@ fn main() {
     );
 
     let explicit = SimSettings {
-        solver: SolverKind::Adaptive,
+        solver: SolverKind::Explicit,
         quasi_static_ring: false,
         ..SimSettings::default()
     };
@@ -196,17 +196,18 @@ fn main() {
     ];
     let mut cases = cases;
     if std::env::var_os("BENCH_EXPLORE").is_some() {
-        for (modes, rtol) in [(8, 1e-6), (6, 1e-6), (12, 1e-5), (8, 1e-5), (6, 1e-5), (12, 1e-4)] {
+        for (modes, rtol, qs) in [(12, 1e-5, false), (12, 1e-4, false), (12, 1e-5, true), (8, 1e-5, false)] {
             cases.push((
-                Box::leak(format!("explore: qs ring, {modes} modes, rtol {rtol:e}").into_boxed_str()),
+                Box::leak(format!("explore: rosenbrock, {modes} modes, rtol {rtol:e}, qs {qs}").into_boxed_str()),
                 SimSettings {
                     modes: Some(modes),
                     relative_tolerance: rtol,
+                    quasi_static_ring: qs,
                     ..SimSettings::default()
                 },
             ));
         }
-        for h in [2e-5, 4e-5] {
+        for h in [5e-6, 2e-5] {
             cases.push((
                 Box::leak(format!("explore: fixed step {h:e}").into_boxed_str()),
                 SimSettings {

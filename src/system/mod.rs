@@ -6,6 +6,7 @@
 //! from the film force balance at every evaluation and the x', y' slots stay zero. The shaft speed Omega(t) = omega + omega_dot (t - t0)
 //! is an input set by the caller.
 
+mod jacobian;
 pub mod reduction;
 
 use crate::bearing::film::{Film, FilmKinematics, FilmOptions};
@@ -655,6 +656,11 @@ impl RotorBearingSystem {
 impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
     fn dim(&self) -> usize {
         self.n_state
+    }
+
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+        self.assemble_jacobian(t, y, jac)?;
+        Ok(true)
     }
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {

@@ -13,6 +13,11 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// Evaluate f(t, y) into `dy`. An error aborts the integration (non-finite state, contact...).
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String>;
+    /// Write the Jacobian df/dy at (t, y) row-major into `jac` (dim x dim) and return true, or
+    /// return false to let an implicit integrator use finite differences.
+    fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut [f64]) -> Result<bool, String> {
+        Ok(false)
+    }
 }
 
 /// Controller memory that must survive a snapshot for an identical continuation.
@@ -239,54 +244,6 @@ impl DormandPrince {
                 };
                 ctl.h = h * fac;
             }
-        }
-        Ok(())
-    }
-
-    /// Integrate from `*t` to `t_end` in the fewest equal steps no longer than `max_step`, without
-    /// error control: bounded work per call (the step count depends only on the interval).
-    /// `ctl.accepted` counts the steps; the controller memory is otherwise untouched.
-    pub fn advance_fixed<S: OdeSystem>(
-        &mut self,
-        sys: &mut S,
-        t: &mut f64,
-        y: &mut [f64],
-        t_end: f64,
-        max_step: f64,
-        ctl: &mut StepControl,
-    ) -> Result<(), IntegrationError> {
-        let n = y.len();
-        let span = t_end - *t;
-        if span <= 0.0 {
-            return Ok(());
-        }
-        // A relative slack so that an interval equal to a multiple of max_step is not split once more.
-        let steps = ((span / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
-        if steps > self.max_steps as f64 {
-            return Err(IntegrationError::TooManySteps {
-                t: *t,
-                steps: self.max_steps,
-            });
-        }
-        let steps = steps as u64;
-        let h = span / steps as f64;
-        if !self.fsal_valid {
-            sys.rhs(*t, y, &mut self.k[0])
-                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
-            self.fsal_valid = true;
-        }
-        let t0 = *t;
-        for i in 1..=steps {
-            self.stages(sys, *t, y, h)
-                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
-            y.copy_from_slice(&self.y_new[..n]);
-            self.k.swap(0, 6);
-            *t = if i == steps {
-                t_end
-            } else {
-                t0 + h * i as f64
-            };
-            ctl.accepted += 1;
         }
         Ok(())
     }

@@ -5,6 +5,7 @@
 //! `SimState`, so a snapshot is a clone and serialization is serde.
 
 pub mod integrator;
+pub mod rosenbrock;
 mod simulator;
 
 pub use simulator::{

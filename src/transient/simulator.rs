@@ -2,6 +2,7 @@
 //! integrated with error control, landing exactly on the requested times.
 
 use super::integrator::{DormandPrince, StepControl};
+use super::rosenbrock::Rosenbrock;
 use crate::model::RotorModel;
 use crate::system::{RotorBearingSystem, SystemOptions};
 use serde::{Deserialize, Serialize};
@@ -23,16 +24,18 @@ pub struct SimSettings {
     pub solver: SolverKind,
 }
 
-/// Step selection of the Dormand-Prince 5(4) integrator.
+/// Time integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum SolverKind {
-    /// Error-controlled steps (PI controller, rejected steps retried): accuracy set by
-    /// `relative_tolerance`, work varies.
-    Adaptive,
-    /// Fixed cost for real-time masters: every `advance_to` interval is split into the fewest
-    /// equal steps no longer than `max_step` [s]; no error control, no rejection, so the work per
-    /// communication step is bounded. Stable only where the explicit method is (use with the
-    /// quasi-static ring).
+    /// Explicit Dormand-Prince 5(4), error-controlled: accurate, but the stiff ring limits its
+    /// steps to about 1 us at 100,000 rpm.
+    Explicit,
+    /// Linearly implicit Rosenbrock-W 2(3), error-controlled, Jacobian reused within a
+    /// communication interval: steps limited by accuracy only.
+    Rosenbrock,
+    /// Fixed cost for real-time masters: the Rosenbrock-W method with every `advance_to` interval
+    /// split into the fewest equal steps no longer than `max_step` [s], one Jacobian per interval,
+    /// no error control and no rejection, so the work per communication step is bounded.
     FixedStep { max_step: f64 },
 }
 
@@ -43,8 +46,8 @@ impl Default for SimSettings {
             relative_tolerance: 1e-6,
             modes: Some(crate::system::DEFAULT_MODES),
             max_advance: 10.0,
-            quasi_static_ring: true,
-            solver: SolverKind::Adaptive,
+            quasi_static_ring: false,
+            solver: SolverKind::Rosenbrock,
         }
     }
 }
@@ -157,6 +160,7 @@ pub struct SimState {
 pub struct Simulator {
     system: RotorBearingSystem,
     integrator: DormandPrince,
+    rosenbrock: Rosenbrock,
     settings: SimSettings,
     state: SimState,
 }
@@ -192,9 +196,16 @@ impl Simulator {
         let y = system.initial_state();
         let ring_guess = system.ring_guess().collect();
         let integrator = Self::make_integrator(&system, settings, 0.0);
+        let rosenbrock = Rosenbrock::new(
+            system.state_len(),
+            integrator.rtol,
+            integrator.atol.clone(),
+            integrator.h_max,
+        );
         let mut sim = Simulator {
             system,
             integrator,
+            rosenbrock,
             settings: settings.clone(),
             state: SimState {
                 time: start_time,
@@ -259,7 +270,9 @@ impl Simulator {
         {
             *a = s * rtol;
         }
+        self.rosenbrock.atol.copy_from_slice(&self.integrator.atol);
         self.integrator.invalidate();
+        self.rosenbrock.invalidate();
         self.update_outputs();
     }
 
@@ -282,11 +295,15 @@ impl Simulator {
         let st = &mut self.state;
         let mut t = st.time;
         let res = match self.settings.solver {
-            SolverKind::Adaptive => {
+            SolverKind::Explicit => {
                 self.integrator
                     .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
             }
-            SolverKind::FixedStep { max_step } => self.integrator.advance_fixed(
+            SolverKind::Rosenbrock => {
+                self.rosenbrock
+                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+            }
+            SolverKind::FixedStep { max_step } => self.rosenbrock.advance_fixed(
                 &mut self.system,
                 &mut t,
                 &mut st.y,
