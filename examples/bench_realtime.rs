@@ -35,6 +35,7 @@ fn model() -> RotorModel {
 struct Run {
     wall: f64,
     steps: u64,
+    rejected: u64,
     /// Nut probe x, y at every communication point of the window.
     nut: Vec<(f64, f64)>,
     rsr: Vec<f64>,
@@ -51,7 +52,7 @@ fn run(settings: &SimSettings, warmup: f64, window: f64, omega: f64) -> Result<R
         sim.advance_to(k as f64 * COMM_STEP)
             .map_err(|e| e.to_string())?;
     }
-    let steps0 = sim.state().control.accepted + sim.state().control.rejected;
+    let (acc0, rej0) = (sim.state().control.accepted, sim.state().control.rejected);
     let nb = sim.outputs().bearings.len();
     let (mut nut, mut rsr, mut power) = (Vec::with_capacity(n_win), vec![0.0; nb], 0.0);
     let start = Instant::now();
@@ -66,10 +67,12 @@ fn run(settings: &SimSettings, warmup: f64, window: f64, omega: f64) -> Result<R
         power += out.total_friction_power;
     }
     let wall = start.elapsed().as_secs_f64();
-    let steps = sim.state().control.accepted + sim.state().control.rejected - steps0;
+    let steps = sim.state().control.accepted - acc0;
+    let rejected = sim.state().control.rejected - rej0;
     Ok(Run {
         wall,
         steps,
+        rejected,
         nut,
         rsr: rsr.iter().map(|s| s / n_win as f64).collect(),
         power: power / n_win as f64,
@@ -183,35 +186,48 @@ fn main() {
         ..SimSettings::default()
     };
     let cases: Vec<(&str, SimSettings)> = vec![
-        ("old default (12 modes, DP5, rtol 1e-6, dynamic ring)", explicit.clone()),
-        ("new default", SimSettings::default()),
         (
-            "accurate (new default, rtol 1e-7)",
+            "old default (12 modes, DP5, rtol 1e-6, dynamic ring)",
+            explicit.clone(),
+        ),
+        (
+            "quasi-static ring (explicit DP5, rtol 1e-6)",
             SimSettings {
-                relative_tolerance: 1e-7,
+                quasi_static_ring: true,
+                ..explicit.clone()
+            },
+        ),
+        ("new default (12 modes, Rosenbrock-W, rtol 3e-3, dynamic ring)", SimSettings::default()),
+        (
+            "accurate (Rosenbrock, rtol 1e-3)",
+            SimSettings {
+                relative_tolerance: 1e-3,
                 ..SimSettings::default()
             },
         ),
-        ("fixed cost (new default, fixed steps)", SimSettings::fixed_cost()),
+        (
+            "fixed cost (new default, fixed steps)",
+            SimSettings::fixed_cost(),
+        ),
     ];
     let mut cases = cases;
     if std::env::var_os("BENCH_EXPLORE").is_some() {
-        for (modes, rtol, qs) in [(12, 1e-5, false), (12, 1e-4, false), (12, 1e-5, true), (8, 1e-5, false)] {
+        for (reuse, rtol) in [(1, 1e-3), (2, 1e-3), (1, 3e-3), (1, 1e-2)] {
             cases.push((
-                Box::leak(format!("explore: rosenbrock, {modes} modes, rtol {rtol:e}, qs {qs}").into_boxed_str()),
+                Box::leak(format!("explore: rosenbrock, reuse {reuse}, rtol {rtol:e}").into_boxed_str()),
                 SimSettings {
-                    modes: Some(modes),
                     relative_tolerance: rtol,
-                    quasi_static_ring: qs,
+                    jacobian_reuse: reuse,
                     ..SimSettings::default()
                 },
             ));
         }
-        for h in [5e-6, 2e-5] {
+        for (h, reuse) in [(1e-5, 1), (1e-5, 2), (1.6667e-5, 1), (1.6667e-5, 2)] {
             cases.push((
-                Box::leak(format!("explore: fixed step {h:e}").into_boxed_str()),
+                Box::leak(format!("explore: fixed step {h:e}, reuse {reuse}").into_boxed_str()),
                 SimSettings {
                     solver: SolverKind::FixedStep { max_step: h },
+                    jacobian_reuse: reuse,
                     ..SimSettings::default()
                 },
             ));
@@ -238,10 +254,11 @@ fn main() {
         let m = metrics(&r, f_sync);
         let base = *baseline_wall.get_or_insert(r.wall);
         println!(
-            "{label}: RTF {:.3} (x{:.1} vs old default), {} steps in window; errors vs reference: p-p {:.2} %, whirl {:.2} % ({:.2} Hz), RSR {:.2} % / {:.2} %, friction {:.2} %",
+            "{label}: RTF {:.3} (x{:.1} vs old default), {} steps ({} rejected) in window; errors vs reference: p-p {:.2} %, whirl {:.2} % ({:.2} Hz), RSR {:.2} % / {:.2} %, friction {:.2} %",
             window / r.wall,
             base / r.wall,
             r.steps,
+            r.rejected,
             rel(m.pp, m_ref.pp),
             rel(m.whirl, m_ref.whirl),
             m.whirl,

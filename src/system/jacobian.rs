@@ -7,8 +7,8 @@
 //! derivative -(dR/dv_r)^-1 dR/dz (R = the ring force balance) is folded in by the chain rule.
 
 use super::{BearingElement, BearingSlot, RingSpin, RotorBearingSystem};
-use crate::bearing::floating_bush::BodyState;
 use crate::bearing::film::FilmKinematics;
+use crate::bearing::floating_bush::BodyState;
 
 impl RotorBearingSystem {
     /// Row-major n x n Jacobian at (t, y) into `jac`.
@@ -96,8 +96,7 @@ impl RotorBearingSystem {
                     )?;
                     (ring_body.vx, ring_body.vy) = (v[0], v[1]);
                 }
-                let j =
-                    bush.full_jacobian(&journal, &ring_body, omega, wr, &self.film_options);
+                let j = bush.full_jacobian(&journal, &ring_body, omega, wr, &self.film_options);
                 let spin_col = match spin {
                     RingSpin::State(i) => Some(*i),
                     RingSpin::Ratio(_) => None,
@@ -130,8 +129,8 @@ impl RotorBearingSystem {
                         jac[r * n + col] += dvx;
                         jac[(r + 1) * n + col] += dvy;
                         if let Some(i) = spin_col {
-                            jac[i * n + col] += (j[4][k] + j[4][6] * dvx + j[4][7] * dvy)
-                                / bush.ring_polar_inertia;
+                            jac[i * n + col] +=
+                                (j[4][k] + j[4][6] * dvx + j[4][7] * dvy) / bush.ring_polar_inertia;
                         }
                     }
                 } else {

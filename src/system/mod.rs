@@ -663,6 +663,10 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         Ok(true)
     }
 
+    fn second_order_states(&self) -> usize {
+        self.nr
+    }
+
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         let nr = self.nr;
         let (omega, omega_dot) = self.speed_at(t);

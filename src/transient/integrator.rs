@@ -18,6 +18,12 @@ pub trait OdeSystem {
     fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut [f64]) -> Result<bool, String> {
         Ok(false)
     }
+    /// Number nq of leading states q whose derivative is exactly the next nq states (q' = v), as
+    /// in every mechanical system; lets an implicit integrator eliminate q from its linear
+    /// systems. Only used together with an analytic `jacobian`.
+    fn second_order_states(&self) -> usize {
+        0
+    }
 }
 
 /// Controller memory that must survive a snapshot for an identical continuation.

@@ -9,6 +9,6 @@ pub mod rosenbrock;
 mod simulator;
 
 pub use simulator::{
-    BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,
-    SolverKind, FIXED_COST_STEP, MAX_SHAFT_SPEED,
+    BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator, SolverKind,
+    FIXED_COST_STEP, MAX_SHAFT_SPEED,
 };

@@ -19,6 +19,11 @@ const E32: f64 = 7.414_213_562_373_095;
 
 pub struct Rosenbrock {
     n: usize,
+    /// Leading states q with q' = v, v the next `nq` states (`OdeSystem::second_order_states`):
+    /// W is factored on the reduced [v, rest] block, (n - nq)^3 rather than n^3 work.
+    nq: usize,
+    /// h d of the current factorisation.
+    hd: f64,
     /// Row-major Jacobian and LU factors of W.
     jac: Vec<f64>,
     lu: Vec<f64>,
@@ -60,6 +65,8 @@ impl Rosenbrock {
         let v = || vec![0.0; dim];
         Rosenbrock {
             n: dim,
+            nq: 0,
+            hd: 0.0,
             jac: vec![0.0; dim * dim],
             lu: vec![0.0; dim * dim],
             piv: vec![0; dim],
@@ -88,8 +95,11 @@ impl Rosenbrock {
 
     fn jacobian<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), String> {
         if sys.jacobian(t, y, &mut self.jac)? {
+            let nq = sys.second_order_states();
+            self.nq = if 2 * nq <= self.n { nq } else { 0 };
             return Ok(());
         }
+        self.nq = 0;
         // Forward differences around (t, y) with f(t, y) = f0.
         let n = self.n;
         self.y_stage.copy_from_slice(y);
@@ -106,21 +116,31 @@ impl Rosenbrock {
         Ok(())
     }
 
-    /// LU with partial pivoting of W = I - h d J into `lu`/`piv`. False when singular.
+    /// LU with partial pivoting of the (reduced) iteration matrix W = I - h d J into `lu`/`piv`.
+    /// With q' = v for the first nq states, x_q = b_q + h d x_v eliminates q: the reduced matrix
+    /// on [v, rest] is W_ij + h d W_i,q(j) for v columns j. False when singular.
     fn factor(&mut self, h: f64) -> bool {
-        let n = self.n;
-        let a = &mut self.lu;
-        for (i, (w, j)) in a.iter_mut().zip(&self.jac).enumerate() {
-            *w = -h * D * j;
-            if i % (n + 1) == 0 {
-                *w += 1.0;
+        let (n, nq) = (self.n, self.nq);
+        let m = n - nq;
+        let hd = h * D;
+        self.hd = hd;
+        let a = &mut self.lu[..m * m];
+        for i in 0..m {
+            let jrow = &self.jac[(nq + i) * n..(nq + i + 1) * n];
+            let row = &mut a[i * m..(i + 1) * m];
+            for j in 0..m {
+                row[j] = -hd * jrow[nq + j];
+            }
+            row[i] += 1.0;
+            for j in 0..nq {
+                row[j] -= hd * hd * jrow[j];
             }
         }
-        for k in 0..n {
+        for k in 0..m {
             let mut p = k;
-            let mut best = a[k * n + k].abs();
-            for r in k + 1..n {
-                let v = a[r * n + k].abs();
+            let mut best = a[k * m + k].abs();
+            for r in k + 1..m {
+                let v = a[r * m + k].abs();
                 if v > best {
                     (best, p) = (v, r);
                 }
@@ -130,17 +150,19 @@ impl Rosenbrock {
             }
             self.piv[k] = p;
             if p != k {
-                for c in 0..n {
-                    a.swap(k * n + c, p * n + c);
+                for c in 0..m {
+                    a.swap(k * m + c, p * m + c);
                 }
             }
-            let inv = 1.0 / a[k * n + k];
-            for r in k + 1..n {
-                let l = a[r * n + k] * inv;
-                a[r * n + k] = l;
+            let inv = 1.0 / a[k * m + k];
+            for r in k + 1..m {
+                let l = a[r * m + k] * inv;
+                a[r * m + k] = l;
                 if l != 0.0 {
-                    for c in k + 1..n {
-                        a[r * n + c] -= l * a[k * n + c];
+                    let (top, bottom) = a.split_at_mut(r * m);
+                    let src = &top[k * m + k + 1..k * m + m];
+                    for (x, s) in bottom[k + 1..m].iter_mut().zip(src) {
+                        *x -= l * s;
                     }
                 }
             }
@@ -149,26 +171,46 @@ impl Rosenbrock {
     }
 
     /// Solve W x = b in place.
-    fn solve(lu: &[f64], piv: &[usize], b: &mut [f64]) {
-        let n = b.len();
-        for k in 0..n {
-            b.swap(k, piv[k]);
-        }
-        for r in 1..n {
-            let row = &lu[r * n..r * n + r];
-            let mut s = b[r];
-            for (l, x) in row.iter().zip(&b[..r]) {
-                s -= l * x;
+    fn solve(&self, b: &mut [f64]) {
+        let (n, nq) = (self.n, self.nq);
+        let m = n - nq;
+        let hd = self.hd;
+        // Right-hand side of the reduced system: b_i + h d sum_k J_ik b_q,k.
+        if nq > 0 {
+            let (bq, rest) = b.split_at_mut(nq);
+            for (i, x) in rest.iter_mut().enumerate() {
+                let jrow = &self.jac[(nq + i) * n..(nq + i) * n + nq];
+                let mut s = 0.0;
+                for (j, q) in jrow.iter().zip(bq.iter()) {
+                    s += j * q;
+                }
+                *x += hd * s;
             }
-            b[r] = s;
         }
-        for r in (0..n).rev() {
-            let row = &lu[r * n..(r + 1) * n];
-            let mut s = b[r];
-            for c in r + 1..n {
-                s -= row[c] * b[c];
+        let (lu, piv) = (&self.lu[..m * m], &self.piv[..m]);
+        let x = &mut b[nq..];
+        for k in 0..m {
+            x.swap(k, piv[k]);
+        }
+        for r in 1..m {
+            let row = &lu[r * m..r * m + r];
+            let mut s = x[r];
+            for (l, v) in row.iter().zip(&x[..r]) {
+                s -= l * v;
             }
-            b[r] = s / row[r];
+            x[r] = s;
+        }
+        for r in (0..m).rev() {
+            let row = &lu[r * m..(r + 1) * m];
+            let mut s = x[r];
+            for c in r + 1..m {
+                s -= row[c] * x[c];
+            }
+            x[r] = s / row[r];
+        }
+        // Back-substitute the eliminated positions: x_q = b_q + h d x_v.
+        for k in 0..nq {
+            b[k] += hd * b[nq + k];
         }
     }
 
@@ -183,7 +225,9 @@ impl Rosenbrock {
     ) -> Result<f64, String> {
         let n = self.n;
         self.k1.copy_from_slice(&self.f0);
-        Self::solve(&self.lu, &self.piv, &mut self.k1);
+        let mut k = std::mem::take(&mut self.k1);
+        self.solve(&mut k);
+        self.k1 = k;
         for i in 0..n {
             self.y_stage[i] = y[i] + 0.5 * h * self.k1[i];
         }
@@ -191,18 +235,21 @@ impl Rosenbrock {
         for i in 0..n {
             self.k2[i] = self.f1[i] - self.k1[i];
         }
-        Self::solve(&self.lu, &self.piv, &mut self.k2);
+        let mut k = std::mem::take(&mut self.k2);
+        self.solve(&mut k);
+        self.k2 = k;
         for i in 0..n {
             self.k2[i] += self.k1[i];
             self.y_new[i] = y[i] + h * self.k2[i];
         }
         sys.rhs(t + h, &self.y_new, &mut self.f2)?;
         for i in 0..n {
-            self.k3[i] = self.f2[i]
-                - E32 * (self.k2[i] - self.f1[i])
-                - 2.0 * (self.k1[i] - self.f0[i]);
+            self.k3[i] =
+                self.f2[i] - E32 * (self.k2[i] - self.f1[i]) - 2.0 * (self.k1[i] - self.f0[i]);
         }
-        Self::solve(&self.lu, &self.piv, &mut self.k3);
+        let mut k = std::mem::take(&mut self.k3);
+        self.solve(&mut k);
+        self.k3 = k;
         let mut sum = 0.0;
         for i in 0..n {
             let e = h / 6.0 * (self.k1[i] - 2.0 * self.k2[i] + self.k3[i]);
@@ -339,8 +386,9 @@ impl Rosenbrock {
         Ok(())
     }
 
-    /// Fixed cost: the fewest equal steps no longer than `max_step`, one Jacobian and one
-    /// factorisation per call, no error control and no rejection. `ctl.accepted` counts steps.
+    /// Fixed cost: the fewest equal steps no longer than `max_step`, a Jacobian and a
+    /// factorisation every `jacobian_reuse` steps, no error control and no rejection.
+    /// `ctl.accepted` counts steps.
     pub fn advance_fixed<S: OdeSystem>(
         &mut self,
         sys: &mut S,
@@ -369,9 +417,6 @@ impl Rosenbrock {
             jac_age: 0,
             h: 0.0,
         };
-        // One Jacobian for the whole interval, however many steps it takes.
-        let reuse = self.jacobian_reuse;
-        self.jacobian_reuse = u32::MAX;
         let t0 = *t;
         let mut result = Ok(());
         for i in 1..=count {
@@ -385,14 +430,10 @@ impl Rosenbrock {
             }
             y.copy_from_slice(&self.y_new);
             std::mem::swap(&mut self.f0, &mut self.f2);
-            *t = if i == count {
-                t_end
-            } else {
-                t0 + h * i as f64
-            };
+            *t = if i == count { t_end } else { t0 + h * i as f64 };
             ctl.accepted += 1;
+            w.jac_age += 1;
         }
-        self.jacobian_reuse = reuse;
         result
     }
 }
@@ -406,10 +447,20 @@ mod tests {
         w: f64,
         zeta: f64,
         lambda: f64,
+        /// Provide the analytic Jacobian and the q' = v structure (else finite differences).
+        analytic: bool,
     }
     impl OdeSystem for Stiff {
         fn dim(&self) -> usize {
             3
+        }
+        fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+            let (w, z, l) = (self.w, self.zeta, self.lambda);
+            jac.copy_from_slice(&[0.0, 1.0, 0.0, -w * w, -2.0 * z * w, 0.0, l, 0.0, -l]);
+            Ok(self.analytic)
+        }
+        fn second_order_states(&self) -> usize {
+            1
         }
         fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
             dy[0] = y[1];
@@ -427,29 +478,32 @@ mod tests {
 
     #[test]
     fn stiff_oscillator_converges_with_tolerance_and_large_steps() {
-        let mut errors = vec![];
-        for rtol in [1e-4, 1e-6, 1e-8] {
-            let mut sys = Stiff {
-                w: 50.0,
-                zeta: 0.05,
-                lambda: 1e7,
-            };
-            let mut ros = Rosenbrock::new(3, rtol, vec![rtol * 1e-3; 3], 1.0);
-            let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
-            for k in 1..=37 {
-                ros.advance(&mut sys, &mut t, &mut y, k as f64 * 0.027, &mut ctl)
-                    .unwrap();
-                assert_eq!(t, k as f64 * 0.027);
+        for analytic in [false, true] {
+            let mut errors = vec![];
+            for rtol in [1e-4, 1e-6, 1e-8] {
+                let mut sys = Stiff {
+                    w: 50.0,
+                    zeta: 0.05,
+                    lambda: 1e7,
+                    analytic,
+                };
+                let mut ros = Rosenbrock::new(3, rtol, vec![rtol * 1e-3; 3], 1.0);
+                let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
+                for k in 1..=37 {
+                    ros.advance(&mut sys, &mut t, &mut y, k as f64 * 0.027, &mut ctl)
+                        .unwrap();
+                    assert_eq!(t, k as f64 * 0.027);
+                }
+                errors.push((y[0] - exact(50.0, 0.05, t)).abs());
+                // Far fewer steps than the explicit stability limit 3 / lambda would need.
+                assert!(ctl.accepted < 100_000, "{ctl:?}");
             }
-            errors.push((y[0] - exact(50.0, 0.05, t)).abs());
-            // Far fewer steps than the explicit stability limit 3 / lambda would need.
-            assert!(ctl.accepted < 100_000, "{ctl:?}");
+            assert!(errors[0] < 1e-2, "{errors:?}");
+            assert!(
+                errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0,
+                "{errors:?}"
+            );
         }
-        assert!(errors[0] < 1e-2, "{errors:?}");
-        assert!(
-            errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0,
-            "{errors:?}"
-        );
     }
 
     #[test]
@@ -460,6 +514,7 @@ mod tests {
                 w: 50.0,
                 zeta: 0.05,
                 lambda: 1e7,
+                analytic: true,
             };
             let mut ros = Rosenbrock::new(3, 1e-6, vec![1e-9; 3], 1.0);
             let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());

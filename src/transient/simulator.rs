@@ -11,7 +11,9 @@ use serde::{Deserialize, Serialize};
 pub struct SimSettings {
     /// Gravitational acceleration along -y [m/s^2].
     pub gravity: f64,
-    /// Relative tolerance of the error-controlled integrator.
+    /// Relative tolerance of the error-controlled integrator. The default 3e-3 with the
+    /// Rosenbrock method keeps p-p amplitude, whirl frequency, ring speeds and friction power
+    /// within 1 % of a tight reference on the reference turbo (docs/performance.md).
     pub relative_tolerance: f64,
     /// Fixed-interface modes of the reduced rotor; None = full-order FE rotor.
     pub modes: Option<usize>,
@@ -20,13 +22,20 @@ pub struct SimSettings {
     /// Massless floating rings (see `SystemOptions::quasi_static_ring`): removes the stiff ring
     /// mode, the main cost of the explicit integrator.
     pub quasi_static_ring: bool,
-    /// How the integrator chooses its steps.
+    /// Time integration method.
     pub solver: SolverKind,
+    /// Steps one Jacobian serves in the Rosenbrock solvers (>= 1; a new communication interval
+    /// and a rejected step always start a fresh one).
+    pub jacobian_reuse: u32,
 }
 
 /// Time integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum SolverKind {
+    /// `Rosenbrock` when `relative_tolerance >= AUTO_IMPLICIT_RTOL`, else `Explicit`: the
+    /// second-order implicit method is the fast choice at engineering accuracy, the fifth-order
+    /// explicit one at tight tolerances.
+    Auto,
     /// Explicit Dormand-Prince 5(4), error-controlled: accurate, but the stiff ring limits its
     /// steps to about 1 us at 100,000 rpm.
     Explicit,
@@ -34,8 +43,9 @@ pub enum SolverKind {
     /// communication interval: steps limited by accuracy only.
     Rosenbrock,
     /// Fixed cost for real-time masters: the Rosenbrock-W method with every `advance_to` interval
-    /// split into the fewest equal steps no longer than `max_step` [s], one Jacobian per interval,
-    /// no error control and no rejection, so the work per communication step is bounded.
+    /// split into the fewest equal steps no longer than `max_step` [s], a Jacobian every
+    /// `jacobian_reuse` steps, no error control and no rejection, so the work per communication
+    /// step is bounded (and proportional to the interval).
     FixedStep { max_step: f64 },
 }
 
@@ -43,19 +53,39 @@ impl Default for SimSettings {
     fn default() -> Self {
         SimSettings {
             gravity: 9.80665,
-            relative_tolerance: 1e-6,
+            relative_tolerance: DEFAULT_RELATIVE_TOLERANCE,
             modes: Some(crate::system::DEFAULT_MODES),
             max_advance: 10.0,
             quasi_static_ring: false,
-            solver: SolverKind::Rosenbrock,
+            solver: SolverKind::Auto,
+            // A fresh Jacobian every step: the film damping turns with the whirl, and a stale
+            // one costs more in rejected steps than the (cheap, analytic) Jacobian itself.
+            jacobian_reuse: 1,
         }
     }
 }
 
+/// Default relative tolerance (see `SimSettings::relative_tolerance`).
+pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 3e-3;
+
+/// `SolverKind::Auto` takes the Rosenbrock method from this relative tolerance up.
+pub const AUTO_IMPLICIT_RTOL: f64 = 1e-4;
+
 /// Internal step of `SimSettings::fixed_cost` [s].
-pub const FIXED_COST_STEP: f64 = 1e-5;
+pub const FIXED_COST_STEP: f64 = 1.7e-5;
 
 impl SimSettings {
+    /// The method `advance_to` uses (`Auto` resolved).
+    pub fn effective_solver(&self) -> SolverKind {
+        match self.solver {
+            SolverKind::Auto if self.relative_tolerance >= AUTO_IMPLICIT_RTOL => {
+                SolverKind::Rosenbrock
+            }
+            SolverKind::Auto => SolverKind::Explicit,
+            s => s,
+        }
+    }
+
     /// The default model with bounded work per communication step (see `SolverKind::FixedStep`).
     pub fn fixed_cost() -> Self {
         SimSettings {
@@ -196,12 +226,13 @@ impl Simulator {
         let y = system.initial_state();
         let ring_guess = system.ring_guess().collect();
         let integrator = Self::make_integrator(&system, settings, 0.0);
-        let rosenbrock = Rosenbrock::new(
+        let mut rosenbrock = Rosenbrock::new(
             system.state_len(),
             integrator.rtol,
             integrator.atol.clone(),
             integrator.h_max,
         );
+        rosenbrock.jacobian_reuse = settings.jacobian_reuse;
         let mut sim = Simulator {
             system,
             integrator,
@@ -294,8 +325,8 @@ impl Simulator {
         self.system.set_speed(self.state.shaft_speed, 0.0, t0);
         let st = &mut self.state;
         let mut t = st.time;
-        let res = match self.settings.solver {
-            SolverKind::Explicit => {
+        let res = match self.settings.effective_solver() {
+            SolverKind::Explicit | SolverKind::Auto => {
                 self.integrator
                     .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
             }
@@ -411,6 +442,9 @@ fn check_settings(s: &SimSettings) -> Result<(), SimError> {
         if !(max_step > 0.0 && max_step <= 1e-3) {
             return bad("solver max_step", max_step, "a step in (0, 1e-3] s");
         }
+    }
+    if s.jacobian_reuse == 0 {
+        return bad("jacobian_reuse", 0.0, "at least 1 step per Jacobian");
     }
     if let Some(m) = s.modes {
         if m > 400 {
