@@ -315,8 +315,13 @@ impl Instance {
     /// Build the simulator from the current parameters unless the live one was built from them.
     /// A rebuilt simulator starts at the experiment's start time.
     fn ensure_simulator(&mut self) -> Result<&mut LiveSimulator, FmuError> {
-        let key = self.build_key();
-        if self.live.as_ref().is_none_or(|live| live.key != key) {
+        // Compare in place: building the key clones strings, which doStep must not do.
+        let stale = self.live.as_ref().is_none_or(|live| {
+            live.key.parameters != self.state.parameters
+                || live.key.experiment != self.state.experiment
+        });
+        if stale {
+            let key = self.build_key();
             self.live = None;
             let model = self.model(&key.parameters.model_file)?;
             let layout = bearing_layout(&model)?;

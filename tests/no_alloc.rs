@@ -1,0 +1,125 @@
+//! Steady stepping allocates nothing: a counting global allocator wraps the system allocator, and
+//! after a warm-up the simulator (every solver) and the FMU instance (`do_step` plus output reads,
+//! the path `fmi2DoStep`/`fmi2GetReal` take) are driven for many communication steps with the
+//! counter watched.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ffi::CString;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use turborotor::fmi::instance::Instance;
+use turborotor::fmi::logging::Logger;
+use turborotor::fmi::variables::{BaseType, Causality, VARIABLES};
+use turborotor::model::{reference_model, BearingKind, RingSpeed};
+use turborotor::transient::{SimSettings, Simulator, SolverKind};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout)
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        System.alloc_zeroed(layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        System.realloc(ptr, layout, new_size)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by `f` (the test harness runs other tests on other threads: this binary has
+/// a single test so the count is ours).
+fn allocations_in(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    f();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+#[test]
+fn steady_stepping_allocates_nothing() {
+    // The counter sees allocations at all (else the test below would be vacuous).
+    let probe = allocations_in(|| drop(std::hint::black_box(vec![1u8; 64])));
+    assert!(probe >= 1, "the counting allocator is not installed");
+    let comm = 5e-5;
+    // Simulator level, every solver, dynamic and quasi-static rings, torque-balance ring spin.
+    let mut model = reference_model();
+    for b in &mut model.bearings {
+        if let BearingKind::FloatingBush(fb) = &mut b.kind {
+            fb.ring_speed = RingSpeed::TorqueBalance;
+        }
+    }
+    let cases = [
+        SimSettings::default(),
+        SimSettings::fixed_cost(),
+        SimSettings {
+            solver: SolverKind::Explicit,
+            relative_tolerance: 1e-6,
+            ..SimSettings::default()
+        },
+        SimSettings {
+            quasi_static_ring: true,
+            ..SimSettings::default()
+        },
+    ];
+    for settings in &cases {
+        let mut sim = Simulator::new(&model, settings, 0.0).unwrap();
+        sim.set_shaft_speed(10_000.0).unwrap();
+        for k in 1..=40 {
+            sim.advance_to(k as f64 * comm).unwrap();
+        }
+        let mut sum = 0.0;
+        let n = allocations_in(|| {
+            for k in 41..=100 {
+                sim.advance_to(k as f64 * comm).unwrap();
+                sum += sim.outputs().probes[0].x + sim.outputs().total_friction_power;
+            }
+        });
+        assert!(sum.is_finite());
+        assert_eq!(n, 0, "{settings:?}: {n} allocations in 60 steps");
+    }
+
+    // FMU instance: the default model from the resources directory, default parameters.
+    let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        CString::new("no_alloc").unwrap(),
+        false,
+    );
+    let mut fmu = Instance::new(logger, Ok(resources)).unwrap();
+    fmu.setup_experiment(None, 0.0, None).unwrap();
+    fmu.enter_initialization_mode().unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    let outputs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.base_type == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut values = vec![0.0; outputs.len()];
+    let mut t = 0.0;
+    for _ in 0..40 {
+        fmu.do_step(t, comm).unwrap();
+        t += comm;
+        fmu.get_real(&outputs, &mut values).unwrap();
+    }
+    let n = allocations_in(|| {
+        for _ in 0..60 {
+            fmu.do_step(t, comm).unwrap();
+            t += comm;
+            fmu.get_real(&outputs, &mut values).unwrap();
+        }
+    });
+    assert!(values.iter().all(|v| v.is_finite()));
+    assert_eq!(n, 0, "FMU: {n} allocations in 60 doStep + getReal calls");
+}
