@@ -7,13 +7,13 @@
 //! (simulated / wall), and the errors against the tight reference (24 modes, explicit DP5,
 //! rtol 1e-8, dynamic ring) of
 //!   * peak-to-peak x at the compressor-nut probe over the window,
-//!   * dominant subsynchronous whirl frequency (complex spectrum of x + i y at the nut),
+//!   * dominant forward subsynchronous whirl frequency (complex spectrum of x + i y at the nut),
 //!   * mean ring speed ratio of each bearing,
 //!   * mean total friction power.
 //!
 //! cargo run --release --example bench_realtime [-- warmup_s window_s]
-//! (defaults 0.1 s warm-up, 0.2 s window; the reference takes about a minute on a loaded 2-core
-//! machine). Cases are run twice and the faster wall time is kept.
+//! (defaults 0.3 s warm-up, which lets the ring spin settle (time constant ~40 ms), and a 0.2 s
+//! window; the whole run takes a few minutes on a loaded 2-core machine). Cases are run twice and the faster wall time is kept.
 
 use std::time::Instant;
 use turborotor::model::{reference_model, BearingKind, RingSpeed, RotorModel};
@@ -98,18 +98,19 @@ fn spectrum(nut: &[(f64, f64)], f: f64) -> f64 {
     (re * re + im * im).sqrt()
 }
 
-/// Frequency of the largest spectral line with 0.05 f_sync < |f| < 0.9 f_sync (signed: > 0 forward).
+/// Frequency of the largest forward spectral line with 0.05 f_sync < f < 0.9 f_sync (oil whirl).
 fn subsynchronous_frequency(nut: &[(f64, f64)], f_sync: f64) -> f64 {
     let df = 1.0;
+    // Largest interior local maximum: the range edge next to the synchronous line is no whirl.
     let (mut best, mut best_f) = (0.0, 0.0);
     let mut f = 0.05 * f_sync;
+    let (mut prev2, mut prev1) = (f64::MAX, spectrum(nut, f));
     while f < 0.9 * f_sync {
-        for sf in [f, -f] {
-            let a = spectrum(nut, sf);
-            if a > best {
-                (best, best_f) = (a, sf);
-            }
+        let a = spectrum(nut, f + df);
+        if prev1 > prev2 && prev1 >= a && prev1 > best {
+            (best, best_f) = (prev1, f);
         }
+        (prev2, prev1) = (prev1, a);
         f += df;
     }
     // Golden-section refinement inside the bin.
@@ -153,7 +154,7 @@ fn main() {
             .and_then(|s| s.parse().ok())
             .unwrap_or(d)
     };
-    let (warmup, window) = (arg(1, 0.1), arg(2, 0.2));
+    let (warmup, window) = (arg(1, 0.3), arg(2, 0.2));
     let rpm = 100_000.0;
     let omega = rpm * std::f64::consts::PI / 30.0;
     let f_sync = rpm / 60.0;
@@ -198,6 +199,7 @@ fn main() {
             },
         ),
         ("new default (12 modes, Rosenbrock-W, rtol 3e-3, dynamic ring)", SimSettings::default()),
+        ("Rosenbrock-W, 24 modes, rtol 3e-3", SimSettings { modes: Some(24), ..SimSettings::default() }),
         (
             "accurate (Rosenbrock, rtol 1e-3)",
             SimSettings {
