@@ -198,8 +198,17 @@ fn main() {
                 ..explicit.clone()
             },
         ),
-        ("new default (12 modes, Rosenbrock-W, rtol 3e-3, dynamic ring)", SimSettings::default()),
-        ("Rosenbrock-W, 24 modes, rtol 3e-3", SimSettings { modes: Some(24), ..SimSettings::default() }),
+        (
+            "new default (12 modes, Rosenbrock-W, rtol 3e-3, dynamic ring)",
+            SimSettings::default(),
+        ),
+        (
+            "Rosenbrock-W, 24 modes, rtol 3e-3",
+            SimSettings {
+                modes: Some(24),
+                ..SimSettings::default()
+            },
+        ),
         (
             "accurate (Rosenbrock, rtol 1e-3)",
             SimSettings {
@@ -216,7 +225,9 @@ fn main() {
     if std::env::var_os("BENCH_EXPLORE").is_some() {
         for (reuse, rtol) in [(1, 1e-3), (2, 1e-3), (1, 3e-3), (1, 1e-2)] {
             cases.push((
-                Box::leak(format!("explore: rosenbrock, reuse {reuse}, rtol {rtol:e}").into_boxed_str()),
+                Box::leak(
+                    format!("explore: rosenbrock, reuse {reuse}, rtol {rtol:e}").into_boxed_str(),
+                ),
                 SimSettings {
                     relative_tolerance: rtol,
                     jacobian_reuse: reuse,

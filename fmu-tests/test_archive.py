@@ -59,8 +59,8 @@ def test_model_description_attributes(fmu_path, model_description):
     assert cs.providesDirectionalDerivative is False
     assert md.modelExchange is None
     de = md.defaultExperiment
-    assert (de.startTime, de.stopTime, de.tolerance, de.stepSize) == ("0.0", "0.01", "1e-6", "0.0001") or (
-        float(de.startTime), float(de.stopTime), float(de.tolerance), float(de.stepSize)) == (0.0, 0.01, 1e-6, 1e-4)
+    assert (de.startTime, de.stopTime, de.tolerance, de.stepSize) == ("0.0", "0.01", "0.003", "0.0001") or (
+        float(de.startTime), float(de.stopTime), float(de.tolerance), float(de.stepSize)) == (0.0, 0.01, 3e-3, 1e-4)
 
 
 def test_units_types_and_structure(fmu_path):

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="438d02ea-1f98-9e18-afe2-a7cf6547f8a1"
+  guid="7bea725c-a940-bee2-2e77-6268a9a7d30b"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -94,7 +94,7 @@
     <Category name="logEvents" description="Life-cycle events: instantiation, initialization, parameters applied"/>
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.01" tolerance="1e-6" stepSize="0.0001"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.01" tolerance="0.003" stepSize="0.0001"/>
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous"
@@ -118,8 +118,8 @@
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="solver.relative_tolerance" valueReference="3" causality="parameter" variability="fixed" initial="exact"
-        description="Relative tolerance of the error-controlled time integrator">
-      <Real declaredType="Ratio" unit="1" min="1e-12" max="0.01" start="1e-6"/>
+        description="Relative tolerance of the error-controlled time integrator (from 1e-4 up: Rosenbrock-W, fast; below: explicit Dormand-Prince 5(4))">
+      <Real declaredType="Ratio" unit="1" min="1e-12" max="0.01" start="0.003"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="compressor_bearing.seized" valueReference="1" causality="parameter" variability="fixed" initial="exact"

@@ -116,7 +116,10 @@ fn deviations(a: &Summary, r: &Summary) -> [f64; 4] {
 fn default_and_fixed_cost_settings_match_the_tight_explicit_solution() {
     let reference = tight();
     assert!(reference.pp > 1e-6 && reference.pp < 1e-3, "{reference:?}");
-    assert!(reference.whirl.abs() > 50.0, "subsynchronous whirl present: {reference:?}");
+    assert!(
+        reference.whirl.abs() > 50.0,
+        "subsynchronous whirl present: {reference:?}"
+    );
     for (label, settings) in [
         ("default", SimSettings::default()),
         ("fixed cost", SimSettings::fixed_cost()),

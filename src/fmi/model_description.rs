@@ -18,7 +18,12 @@ pub const DESCRIPTION: &str = "Rotor dynamics of an automotive turbocharger on t
     eccentricities and thicknesses, transmitted forces and friction power out";
 
 /// DefaultExperiment: (startTime, stopTime, tolerance, stepSize).
-pub const DEFAULT_EXPERIMENT: (f64, f64, f64, f64) = (0.0, 0.01, 1e-6, 1e-4);
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64, f64) = (
+    0.0,
+    0.01,
+    crate::transient::DEFAULT_RELATIVE_TOLERANCE,
+    1e-4,
+);
 
 /// FNV-1a, 64 bit, from a given offset basis (content fingerprint, not cryptographic).
 fn fnv1a64_from(basis: u64, bytes: &[u8]) -> u64 {

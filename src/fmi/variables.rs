@@ -479,11 +479,11 @@ pub static VARIABLES: &[Variable] = &[
         "solver.relative_tolerance",
         3,
         Quantity::Ratio,
-        1e-6,
+        crate::transient::DEFAULT_RELATIVE_TOLERANCE,
         1e-12,
         1e-2,
         false,
-        "Relative tolerance of the error-controlled time integrator",
+        "Relative tolerance of the error-controlled time integrator (from 1e-4 up: Rosenbrock-W, fast; below: explicit Dormand-Prince 5(4))",
         Setting::RelativeTolerance,
     ),
     boolean_parameter(

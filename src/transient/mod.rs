@@ -10,5 +10,5 @@ mod simulator;
 
 pub use simulator::{
     BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator, SolverKind,
-    FIXED_COST_STEP, MAX_SHAFT_SPEED,
+    AUTO_IMPLICIT_RTOL, DEFAULT_RELATIVE_TOLERANCE, FIXED_COST_STEP, MAX_SHAFT_SPEED,
 };
