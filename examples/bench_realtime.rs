@@ -217,7 +217,7 @@ fn main() {
             },
         ),
         (
-            "fixed cost (new default, fixed steps)",
+            "fixed cost (Rosenbrock-W, equal steps <= 17 us, no rejection)",
             SimSettings::fixed_cost(),
         ),
     ];
