@@ -13,6 +13,17 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// Evaluate f(t, y) into `dy`. An error aborts the integration (non-finite state, contact...).
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String>;
+    /// Write the Jacobian df/dy at (t, y) row-major into `jac` (dim x dim) and return true, or
+    /// return false to let an implicit integrator use finite differences.
+    fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut [f64]) -> Result<bool, String> {
+        Ok(false)
+    }
+    /// Number nq of leading states q whose derivative is exactly the next nq states (q' = v), as
+    /// in every mechanical system; lets an implicit integrator eliminate q from its linear
+    /// systems. Only used together with an analytic `jacobian`.
+    fn second_order_states(&self) -> usize {
+        0
+    }
 }
 
 /// Controller memory that must survive a snapshot for an identical continuation.

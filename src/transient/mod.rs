@@ -5,9 +5,10 @@
 //! `SimState`, so a snapshot is a clone and serialization is serde.
 
 pub mod integrator;
+pub mod rosenbrock;
 mod simulator;
 
 pub use simulator::{
-    BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,
-    MAX_SHAFT_SPEED,
+    BearingOutput, ProbeOutput, SimError, SimOutputs, SimSettings, SimState, Simulator, SolverKind,
+    AUTO_IMPLICIT_RTOL, DEFAULT_RELATIVE_TOLERANCE, FIXED_COST_STEP, MAX_SHAFT_SPEED,
 };

@@ -2,6 +2,7 @@
 //! integrated with error control, landing exactly on the requested times.
 
 use super::integrator::{DormandPrince, StepControl};
+use super::rosenbrock::Rosenbrock;
 use crate::model::RotorModel;
 use crate::system::{RotorBearingSystem, SystemOptions};
 use serde::{Deserialize, Serialize};
@@ -10,21 +11,88 @@ use serde::{Deserialize, Serialize};
 pub struct SimSettings {
     /// Gravitational acceleration along -y [m/s^2].
     pub gravity: f64,
-    /// Relative tolerance of the error-controlled integrator.
+    /// Relative tolerance of the error-controlled integrator. The default 3e-3 with the
+    /// Rosenbrock method keeps p-p amplitude, whirl frequency, ring speeds and friction power
+    /// within 1 % of a tight reference on the reference turbo (docs/performance.md).
     pub relative_tolerance: f64,
     /// Fixed-interface modes of the reduced rotor; None = full-order FE rotor.
     pub modes: Option<usize>,
     /// Longest interval one `advance_to` call may cover [s] (guards against a hang).
     pub max_advance: f64,
+    /// Massless floating rings (see `SystemOptions::quasi_static_ring`): removes the stiff ring
+    /// mode, the main cost of the explicit integrator.
+    pub quasi_static_ring: bool,
+    /// Time integration method.
+    pub solver: SolverKind,
+    /// Steps one Jacobian serves in the Rosenbrock solvers (>= 1; a new communication interval
+    /// and a rejected step always start a fresh one).
+    pub jacobian_reuse: u32,
+}
+
+/// Time integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum SolverKind {
+    /// `Rosenbrock` when `relative_tolerance >= AUTO_IMPLICIT_RTOL`, else `Explicit`: the
+    /// second-order implicit method is the fast choice at engineering accuracy, the fifth-order
+    /// explicit one at tight tolerances.
+    Auto,
+    /// Explicit Dormand-Prince 5(4), error-controlled: accurate, but the stiff ring limits its
+    /// steps to about 1 us at 100,000 rpm.
+    Explicit,
+    /// Linearly implicit Rosenbrock-W 2(3), error-controlled, Jacobian reused within a
+    /// communication interval: steps limited by accuracy only.
+    Rosenbrock,
+    /// Fixed cost for real-time masters: the Rosenbrock-W method with every `advance_to` interval
+    /// split into the fewest equal steps no longer than `max_step` [s], a Jacobian every
+    /// `jacobian_reuse` steps, no error control and no rejection, so the work per communication
+    /// step is bounded (and proportional to the interval).
+    FixedStep { max_step: f64 },
 }
 
 impl Default for SimSettings {
     fn default() -> Self {
         SimSettings {
             gravity: 9.80665,
-            relative_tolerance: 1e-6,
+            relative_tolerance: DEFAULT_RELATIVE_TOLERANCE,
             modes: Some(crate::system::DEFAULT_MODES),
             max_advance: 10.0,
+            quasi_static_ring: false,
+            solver: SolverKind::Auto,
+            // A fresh Jacobian every step: the film damping turns with the whirl, and a stale
+            // one costs more in rejected steps than the (cheap, analytic) Jacobian itself.
+            jacobian_reuse: 1,
+        }
+    }
+}
+
+/// Default relative tolerance (see `SimSettings::relative_tolerance`).
+pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 3e-3;
+
+/// `SolverKind::Auto` takes the Rosenbrock method from this relative tolerance up.
+pub const AUTO_IMPLICIT_RTOL: f64 = 1e-4;
+
+/// Internal step of `SimSettings::fixed_cost` [s].
+pub const FIXED_COST_STEP: f64 = 1.7e-5;
+
+impl SimSettings {
+    /// The method `advance_to` uses (`Auto` resolved).
+    pub fn effective_solver(&self) -> SolverKind {
+        match self.solver {
+            SolverKind::Auto if self.relative_tolerance >= AUTO_IMPLICIT_RTOL => {
+                SolverKind::Rosenbrock
+            }
+            SolverKind::Auto => SolverKind::Explicit,
+            s => s,
+        }
+    }
+
+    /// The default model with bounded work per communication step (see `SolverKind::FixedStep`).
+    pub fn fixed_cost() -> Self {
+        SimSettings {
+            solver: SolverKind::FixedStep {
+                max_step: FIXED_COST_STEP,
+            },
+            ..SimSettings::default()
         }
     }
 }
@@ -113,11 +181,16 @@ pub struct SimState {
     /// Integrator controller memory.
     pub control: StepControl,
     pub outputs: SimOutputs,
+    /// Quasi-static ring Newton warm starts, (vx, vy) per bearing: kept so that a restored
+    /// snapshot continues bit for bit.
+    #[serde(default)]
+    pub ring_guess: Vec<f64>,
 }
 
 pub struct Simulator {
     system: RotorBearingSystem,
     integrator: DormandPrince,
+    rosenbrock: Rosenbrock,
     settings: SimSettings,
     state: SimState,
 }
@@ -144,16 +217,26 @@ impl Simulator {
         let opts = SystemOptions {
             gravity: settings.gravity,
             modes: settings.modes,
+            quasi_static_ring: settings.quasi_static_ring,
             ..SystemOptions::default()
         };
         let mut system =
             RotorBearingSystem::new(model, &opts).map_err(|e| SimError::Model(e.to_string()))?;
         system.set_speed(0.0, 0.0, start_time);
         let y = system.initial_state();
+        let ring_guess = system.ring_guess().collect();
         let integrator = Self::make_integrator(&system, settings, 0.0);
+        let mut rosenbrock = Rosenbrock::new(
+            system.state_len(),
+            integrator.rtol,
+            integrator.atol.clone(),
+            integrator.h_max,
+        );
+        rosenbrock.jacobian_reuse = settings.jacobian_reuse;
         let mut sim = Simulator {
             system,
             integrator,
+            rosenbrock,
             settings: settings.clone(),
             state: SimState {
                 time: start_time,
@@ -161,6 +244,7 @@ impl Simulator {
                 y,
                 control: StepControl::default(),
                 outputs: SimOutputs::default(),
+                ring_guess,
             },
         };
         sim.update_outputs();
@@ -217,7 +301,9 @@ impl Simulator {
         {
             *a = s * rtol;
         }
+        self.rosenbrock.atol.copy_from_slice(&self.integrator.atol);
         self.integrator.invalidate();
+        self.rosenbrock.invalidate();
         self.update_outputs();
     }
 
@@ -239,36 +325,62 @@ impl Simulator {
         self.system.set_speed(self.state.shaft_speed, 0.0, t0);
         let st = &mut self.state;
         let mut t = st.time;
-        let res =
-            self.integrator
-                .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control);
+        let res = match self.settings.effective_solver() {
+            SolverKind::Explicit | SolverKind::Auto => {
+                self.integrator
+                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+            }
+            SolverKind::Rosenbrock => {
+                self.rosenbrock
+                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+            }
+            SolverKind::FixedStep { max_step } => self.rosenbrock.advance_fixed(
+                &mut self.system,
+                &mut t,
+                &mut st.y,
+                t_end,
+                max_step,
+                &mut st.control,
+            ),
+        };
         st.time = t;
+        for (g, v) in st.ring_guess.iter_mut().zip(self.system.ring_guess()) {
+            *g = v;
+        }
         self.update_outputs();
         res.map_err(|e| SimError::Solver(e.to_string()))
     }
 
+    /// Refresh the outputs in place (no allocation once the vectors have their length).
     fn update_outputs(&mut self) {
         let st = &mut self.state;
         let w = st.shaft_speed;
-        let reports = self.system.bearing_reports(st.time, &st.y);
-        let probes = self.system.probe_positions(&st.y);
         let out = &mut st.outputs;
-        out.probes.clear();
-        out.probes
-            .extend(probes.iter().map(|&(x, y)| ProbeOutput { x, y }));
-        out.bearings.clear();
-        out.bearings.extend(reports.iter().map(|r| BearingOutput {
-            ring_speed: r.ring_speed,
-            ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
-            inner_eccentricity: r.inner_eccentricity,
-            outer_eccentricity: r.outer_eccentricity,
-            inner_min_film: r.inner_min_film,
-            outer_min_film: r.outer_min_film,
-            force_x: r.housing_force[0],
-            force_y: r.housing_force[1],
-            friction_power: r.friction_power,
-        }));
-        out.total_friction_power = reports.iter().map(|r| r.friction_power).sum();
+        let sys = &self.system;
+        out.probes.resize(sys.probe_count(), ProbeOutput::default());
+        for (i, p) in out.probes.iter_mut().enumerate() {
+            let (x, y) = sys.probe_position(i, &st.y);
+            *p = ProbeOutput { x, y };
+        }
+        out.bearings
+            .resize(sys.bearing_count(), BearingOutput::default());
+        out.total_friction_power = 0.0;
+        for (i, b) in out.bearings.iter_mut().enumerate() {
+            // The integrator has already evaluated this state; a failure here only blanks outputs.
+            let r = sys.bearing_report(i, st.time, &st.y).unwrap_or_default();
+            *b = BearingOutput {
+                ring_speed: r.ring_speed,
+                ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
+                inner_eccentricity: r.inner_eccentricity,
+                outer_eccentricity: r.outer_eccentricity,
+                inner_min_film: r.inner_min_film,
+                outer_min_film: r.outer_min_film,
+                force_x: r.housing_force[0],
+                force_y: r.housing_force[1],
+                friction_power: r.friction_power,
+            };
+            out.total_friction_power += r.friction_power;
+        }
     }
 
     pub fn outputs(&self) -> &SimOutputs {
@@ -293,6 +405,9 @@ impl Simulator {
             )));
         }
         self.state = state.clone();
+        self.system.set_ring_guess(&state.ring_guess);
+        self.state.ring_guess.clear();
+        self.state.ring_guess.extend(self.system.ring_guess());
         self.apply_speed();
         Ok(())
     }
@@ -322,6 +437,14 @@ fn check_settings(s: &SimSettings) -> Result<(), SimError> {
     }
     if !(s.max_advance > 0.0 && s.max_advance.is_finite()) {
         return bad("max_advance", s.max_advance, "a finite positive time in s");
+    }
+    if let SolverKind::FixedStep { max_step } = s.solver {
+        if !(max_step > 0.0 && max_step <= 1e-3) {
+            return bad("solver max_step", max_step, "a step in (0, 1e-3] s");
+        }
+    }
+    if s.jacobian_reuse == 0 {
+        return bad("jacobian_reuse", 0.0, "at least 1 step per Jacobian");
     }
     if let Some(m) = s.modes {
         if m > 400 {
