@@ -1,21 +1,11 @@
 //! `eigen`, `campbell`, `stability-map` and `equilibrium` on the default floating-bush turbocharger,
 //! and the bearing overrides of the clearance and seized-bush studies.
 
-use std::process::Command;
+#[path = "support/cli.rs"]
+mod cli_support;
+use cli_support::{expect_usage_error, turborotor};
 
 use serde_json::Value;
-
-fn turborotor(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_turborotor"))
-        .args(args)
-        .output()
-        .expect("run turborotor");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn json(args: &[&str]) -> Value {
     let mut all = args.to_vec();
@@ -114,15 +104,6 @@ fn stability_map_and_campbell_run_on_the_default_model() {
     assert_eq!(v["onset_speed_rpm"].as_f64().unwrap(), 20000.0);
     let c = json(&["campbell", "--speeds", "20000rpm:120000rpm:3", "--modes", "4"]);
     assert_eq!(c["points"].as_array().unwrap().len(), 3);
-}
-
-fn expect_usage_error(args: &[&str], fragments: &[&str]) {
-    let (code, out, err) = turborotor(args);
-    assert_eq!(code, 2, "{args:?}: exit {code}, stderr: {err}");
-    assert!(out.is_empty());
-    for f in fragments {
-        assert!(err.contains(f), "{args:?}: stderr lacks {f:?}: {err}");
-    }
 }
 
 #[test]

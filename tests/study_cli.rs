@@ -2,7 +2,9 @@
 //! and through the `turborotor transient` / `runup` commands: structural properties that wrong
 //! code cannot pass, JSON consistent with the table, and bad input named with its range.
 
-use std::process::Command;
+#[path = "support/cli.rs"]
+mod cli_support;
+use cli_support::{expect_usage_error, turborotor};
 use turborotor::model::reference_model;
 use turborotor::results::Whirl;
 use turborotor::study::{run_constant_speed, RunSettings, Study, M_PER_MIL};
@@ -25,18 +27,6 @@ fn run(study: Study, duration: f64) -> turborotor::study::TransientRun {
         },
     )
     .unwrap()
-}
-
-fn turborotor(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_turborotor"))
-        .args(args)
-        .output()
-        .expect("run turborotor");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 /// Without unbalance nothing forces a 1x line: what remains is self-excited film whirl. A film's
@@ -220,17 +210,6 @@ fn runup_json_has_a_1x_line_per_block() {
         let sync = &b["synchronous"];
         assert!((sync["order"].as_f64().unwrap() - 1.0).abs() < 0.01, "{b}");
         assert_eq!(sync["direction"], "forward");
-    }
-}
-
-/// Runs `args`, expects exit code 2, empty stdout and every fragment in stderr.
-fn expect_usage_error(args: &[&str], fragments: &[&str]) {
-    let (code, out, err) = turborotor(args);
-    assert_eq!(code, 2, "{args:?}: exit {code}, stderr: {err}");
-    assert!(out.is_empty(), "{args:?} wrote to stdout: {out}");
-    assert!(err.starts_with("error: "), "{args:?}: {err}");
-    for f in fragments {
-        assert!(err.contains(f), "{args:?}: stderr lacks {f:?}: {err}");
     }
 }
 

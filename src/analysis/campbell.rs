@@ -66,7 +66,8 @@ pub struct Campbell {
     pub crossings: Vec<Crossing>,
 }
 
-fn summarise(m: &DampedModes) -> CampbellPoint {
+/// The Campbell point of one speed's damped modes.
+pub(super) fn summarise(m: &DampedModes) -> CampbellPoint {
     CampbellPoint {
         speed_rad_s: m.speed_rad_s,
         modes: m

@@ -6,7 +6,7 @@
 
 use faer::Mat;
 
-use super::campbell::{crossings, Campbell, CampbellMode, CampbellOptions, CampbellPoint};
+use super::campbell::{crossings, summarise, Campbell, CampbellOptions};
 use super::eigen::{DampedModes, EigenOptions, ReducedSystem};
 use super::equilibrium::{static_equilibrium_from, EquilibriumOptions, RotorEquilibrium, SupportKind};
 use super::linear::LinearSystem;
@@ -231,19 +231,7 @@ impl<'a> FilmSweepModel<'a> {
         let mut eqs = Vec::with_capacity(speeds.len());
         for &w in speeds {
             let (dm, eq) = self.modes_from(w, equilibrium, eo, eqs.last())?;
-            points.push(CampbellPoint {
-                speed_rad_s: w,
-                modes: dm
-                    .modes
-                    .iter()
-                    .map(|d| CampbellMode {
-                        whirl_rad_s: d.whirl_rad_s,
-                        log_dec: d.log_dec,
-                        damping_ratio: d.damping_ratio,
-                        direction: d.direction,
-                    })
-                    .collect(),
-            });
+            points.push(summarise(&dm));
             eqs.push(eq);
         }
         Ok((
