@@ -178,6 +178,79 @@ struct Problem<'a> {
     torque_scale: f64,
 }
 
+/// Shaft stiffness plus the Alford cross-coupling, K + K_alford (FE DOFs).
+fn structural_stiffness(rotor: &Rotor) -> Mat<f64> {
+    let mut k = rotor.stiffness.clone();
+    for a in &rotor.alford {
+        let (ix, iy) = (rotor.dof(a.station, Dof::X), rotor.dof(a.station, Dof::Y));
+        k[(ix, iy)] += a.k;
+        k[(iy, ix)] -= a.k;
+    }
+    k
+}
+
+/// The FE rotor condensed onto its journals: the films act only on the journal DOFs, so the
+/// interior DOFs follow exactly from K_ii q_i = f_i - K_ib q_b. Factorised once (it does not depend
+/// on speed), it turns each Newton step into a solve on the journals and rings only.
+#[derive(Debug, Clone)]
+pub struct StaticCondensation {
+    /// FE indices of the journal x, y DOFs (bearing order) and of all other DOFs.
+    boundary: Vec<usize>,
+    interior: Vec<usize>,
+    lu: faer::linalg::solvers::PartialPivLu<f64>,
+    /// K_ii^-1 K_ib and K_bi K_ii^-1 K_ib.
+    x: Mat<f64>,
+    kbi_x: Mat<f64>,
+}
+
+impl StaticCondensation {
+    /// None when the journals do not hold the rotor (fewer than two bearing stations).
+    pub fn new(rotor: &Rotor) -> Option<StaticCondensation> {
+        let n = rotor.n_dof();
+        let mut boundary = vec![];
+        for sb in &rotor.bearings {
+            let i = rotor.dof(sb.station, Dof::X);
+            if boundary.contains(&i) {
+                return None;
+            }
+            boundary.push(i);
+            boundary.push(i + 1);
+        }
+        let interior: Vec<usize> = (0..n).filter(|i| !boundary.contains(i)).collect();
+        let (ni, nb) = (interior.len(), boundary.len());
+        if nb < 4 || ni == 0 {
+            return None;
+        }
+        let k = structural_stiffness(rotor);
+        let kii = Mat::from_fn(ni, ni, |r, c| k[(interior[r], interior[c])]);
+        let kib = Mat::from_fn(ni, nb, |r, c| k[(interior[r], boundary[c])]);
+        let kbi = Mat::from_fn(nb, ni, |r, c| k[(boundary[r], interior[c])]);
+        let lu = kii.partial_piv_lu();
+        let u = lu.U();
+        let (mut pmin, mut pmax) = (f64::INFINITY, 0.0_f64);
+        for i in 0..ni {
+            pmin = pmin.min(u[(i, i)].abs());
+            pmax = pmax.max(u[(i, i)].abs());
+        }
+        if !(pmin.is_finite() && pmin > 1e-13 * pmax) {
+            return None;
+        }
+        let x = lu.solve(&kib);
+        let kbi_x = &kbi * &x;
+        Some(StaticCondensation {
+            boundary,
+            interior,
+            lu,
+            x,
+            kbi_x,
+        })
+    }
+
+    fn fits(&self, n_fe: usize) -> bool {
+        self.boundary.len() + self.interior.len() == n_fe
+    }
+}
+
 fn err(msg: String) -> AnalysisError {
     AnalysisError::new(msg)
 }
@@ -279,12 +352,7 @@ impl<'a> Problem<'a> {
             )));
         }
 
-        let mut stiffness = rotor.stiffness.clone();
-        for a in &rotor.alford {
-            let (ix, iy) = (rotor.dof(a.station, Dof::X), rotor.dof(a.station, Dof::Y));
-            stiffness[(ix, iy)] += a.k;
-            stiffness[(iy, ix)] -= a.k;
-        }
+        let stiffness = structural_stiffness(rotor);
         // Gravity on the consistent mass (plus seized rings, which move with their journals):
         // f = -g M 1_y, 1_y the rigid translation along y.
         let mut gravity_load = vec![0.0; n_fe];
@@ -658,11 +726,63 @@ impl<'a> Problem<'a> {
         self.admissible(&u).then_some(u)
     }
 
+    /// Newton step J du = -r by block elimination of the interior FE DOFs (J_ii = K_ii, and the
+    /// films do not reach the interior).
+    fn condensed_step(&self, c: &StaticCondensation, jac: &Mat<f64>, r: &[f64]) -> Vec<f64> {
+        let (ni, nb) = (c.interior.len(), c.boundary.len());
+        let extra: Vec<usize> = (self.n_fe..self.n).collect();
+        let small: Vec<usize> = c.boundary.iter().copied().chain(extra).collect();
+        let m = small.len();
+        // y = K_ii^-1 r_i.
+        let ri = Mat::from_fn(ni, 1, |k, _| r[c.interior[k]]);
+        let y = c.lu.solve(&ri);
+        let a = Mat::from_fn(m, m, |p, q| {
+            let v = jac[(small[p], small[q])];
+            if p < nb && q < nb {
+                v - c.kbi_x[(p, q)]
+            } else {
+                v
+            }
+        });
+        let mut rhs = Mat::from_fn(m, 1, |p, _| -r[small[p]]);
+        // K_bi y, the interior residual carried to the journals.
+        for p in 0..nb {
+            let row = c.boundary[p];
+            let mut acc = 0.0;
+            for (k, &col) in c.interior.iter().enumerate() {
+                acc += self.stiffness[(row, col)] * y[(k, 0)];
+            }
+            rhs[(p, 0)] += acc;
+        }
+        let z = a.partial_piv_lu().solve(&rhs);
+        let mut du = vec![0.0; self.n];
+        for (p, &idx) in small.iter().enumerate() {
+            du[idx] = z[(p, 0)];
+        }
+        for (k, &row) in c.interior.iter().enumerate() {
+            let mut v = -y[(k, 0)];
+            for q in 0..nb {
+                v -= c.x[(k, q)] * z[(q, 0)];
+            }
+            du[row] = v;
+        }
+        du
+    }
+
     fn solve(
         &self,
         opts: &EquilibriumOptions,
         start: Option<&RotorEquilibrium>,
+        condensation: Option<&StaticCondensation>,
     ) -> Result<(Vec<f64>, usize, f64), AnalysisError> {
+        let own;
+        let condensation = match condensation.filter(|c| c.fits(self.n_fe)) {
+            Some(c) => Some(c),
+            None => {
+                own = StaticCondensation::new(self.rotor);
+                own.as_ref()
+            }
+        };
         let mut u = match start.and_then(|eq| self.unknowns_of(eq)) {
             Some(u) => u,
             None => self.initial_guess()?,
@@ -674,16 +794,22 @@ impl<'a> Problem<'a> {
             if norm < opts.tolerance {
                 return Ok((u, it, norm));
             }
-            let rhs = Mat::from_fn(self.n, 1, |i, _| -r[i]);
-            let du = jac.partial_piv_lu().solve(&rhs);
-            if !(0..self.n).all(|i| du[(i, 0)].is_finite()) {
+            let du = match condensation {
+                Some(c) => self.condensed_step(c, &jac, &r),
+                None => {
+                    let rhs = Mat::from_fn(self.n, 1, |i, _| -r[i]);
+                    let d = jac.partial_piv_lu().solve(&rhs);
+                    (0..self.n).map(|i| d[(i, 0)]).collect()
+                }
+            };
+            if !du.iter().all(|v| v.is_finite()) {
                 break;
             }
             // Backtrack until the films stay in range and the residual falls.
             let mut lambda = 1.0;
             let mut accepted = None;
             for _ in 0..40 {
-                let trial: Vec<f64> = (0..self.n).map(|i| u[i] + lambda * du[(i, 0)]).collect();
+                let trial: Vec<f64> = (0..self.n).map(|i| u[i] + lambda * du[i]).collect();
                 if self.admissible(&trial) {
                     let rt = self.residual(&trial, None);
                     let nt = self.scaled_norm(&rt);
@@ -842,7 +968,20 @@ pub fn static_equilibrium_from(
     opts: &EquilibriumOptions,
     start: Option<&RotorEquilibrium>,
 ) -> Result<RotorEquilibrium, AnalysisError> {
+    static_equilibrium_condensed(rotor, model, speed, opts, start, None)
+}
+
+/// As [`static_equilibrium_from`] with the rotor's journal condensation factorised beforehand
+/// (speed sweeps); None factorises it here.
+pub fn static_equilibrium_condensed(
+    rotor: &Rotor,
+    model: &RotorModel,
+    speed: f64,
+    opts: &EquilibriumOptions,
+    start: Option<&RotorEquilibrium>,
+    condensation: Option<&StaticCondensation>,
+) -> Result<RotorEquilibrium, AnalysisError> {
     let p = Problem::new(rotor, model, speed, opts)?;
-    let (u, iterations, residual) = p.solve(opts, start)?;
+    let (u, iterations, residual) = p.solve(opts, start, condensation)?;
     Ok(p.report(u, iterations, residual))
 }

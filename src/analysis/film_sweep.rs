@@ -8,7 +8,7 @@ use faer::Mat;
 
 use super::campbell::{crossings, summarise, Campbell, CampbellOptions};
 use super::eigen::{DampedModes, EigenOptions, ReducedSystem};
-use super::equilibrium::{static_equilibrium_from, EquilibriumOptions, RotorEquilibrium, SupportKind};
+use super::equilibrium::{static_equilibrium_condensed, EquilibriumOptions, StaticCondensation, RotorEquilibrium, SupportKind};
 use super::linear::LinearSystem;
 use super::linearise::linear_system_at_equilibrium;
 use super::AnalysisError;
@@ -31,6 +31,8 @@ pub struct FilmSweepModel<'a> {
     journal: Vec<usize>,
     /// Ring mass of every bearing (0 if it has no free ring).
     ring_mass: Vec<f64>,
+    /// The equilibrium's journal condensation, factorised once.
+    condensation: Option<StaticCondensation>,
 }
 
 impl<'a> FilmSweepModel<'a> {
@@ -90,6 +92,7 @@ impl<'a> FilmSweepModel<'a> {
             t,
             journal,
             ring_mass,
+            condensation: StaticCondensation::new(rotor),
         })
     }
 
@@ -211,7 +214,14 @@ impl<'a> FilmSweepModel<'a> {
         opts: EigenOptions,
         start: Option<&RotorEquilibrium>,
     ) -> Result<(DampedModes, RotorEquilibrium), AnalysisError> {
-        let eq = static_equilibrium_from(self.rotor, self.model, speed, equilibrium, start)?;
+        let eq = static_equilibrium_condensed(
+            self.rotor,
+            self.model,
+            speed,
+            equilibrium,
+            start,
+            self.condensation.as_ref(),
+        )?;
         let (sys, red) = self.reduce(&eq)?;
         Ok((red.damped_modes(&sys, speed, opts)?, eq))
     }

@@ -26,7 +26,8 @@ pub use eigen::{
 };
 pub use energy::{energy_split, EnergySplit};
 pub use equilibrium::{
-    static_equilibrium, static_equilibrium_from, BearingEquilibrium, EquilibriumOptions, FilmState, RotorEquilibrium,
+    static_equilibrium, static_equilibrium_condensed, static_equilibrium_from, BearingEquilibrium,
+    StaticCondensation, EquilibriumOptions, FilmState, RotorEquilibrium,
     SupportKind,
 };
 pub use stability::{
