@@ -39,6 +39,21 @@ pub fn linear_system_at_equilibrium(
             rotor.bearings.len()
         )));
     }
+    // All ring DOFs in one go (each addition regrows every matrix), in bearing order.
+    let ring_labels: Vec<DofLabel> = rotor
+        .bearings
+        .iter()
+        .zip(&eq.bearings)
+        .filter(|(_, be)| be.kind == SupportKind::FloatingBush)
+        .flat_map(|(sb, _)| {
+            [Dof::X, Dof::Y].map(|dof| DofLabel {
+                body: ring_body(&sb.name),
+                station: Some(sb.station),
+                dof,
+            })
+        })
+        .collect();
+    let mut ring_dofs = b.add_dofs(ring_labels).into_iter();
     for (sb, be) in rotor.bearings.iter().zip(&eq.bearings) {
         let journal = [rotor.dof(sb.station, Dof::X), rotor.dof(sb.station, Dof::Y)];
         let ring_mass = match model.bearings.get(sb.model_index).map(|m| &m.kind) {
@@ -67,17 +82,10 @@ pub fn linear_system_at_equilibrium(
             SupportKind::FloatingBush => {
                 let inner = be.inner.ok_or_else(|| missing("inner film"))?;
                 let outer = be.outer.ok_or_else(|| missing("outer film"))?;
-                let body = ring_body(&sb.name);
-                let labels = [Dof::X, Dof::Y]
-                    .into_iter()
-                    .map(|dof| DofLabel {
-                        body: body.clone(),
-                        station: Some(sb.station),
-                        dof,
-                    })
-                    .collect();
-                let ring = b.add_dofs(labels);
-                let ring = [ring[0], ring[1]];
+                let ring = match (ring_dofs.next(), ring_dofs.next()) {
+                    (Some(x), Some(y)) => [x, y],
+                    _ => return Err(missing("ring DOFs")),
+                };
                 b.add_mass(&ring, ring_mass)?;
                 b.add_coupling(
                     EnergyGroup::Bearing {
