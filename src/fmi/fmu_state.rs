@@ -53,12 +53,20 @@ pub fn serialize(state: &InstanceState, guid: &str) -> Result<Vec<u8>, FmuError>
     Ok(out)
 }
 
+// Header fields; callers check the header length first, and a short slice reads as 0 (which no
+// check accepts) rather than panicking inside an FMI call.
 fn u32_at(bytes: &[u8], at: usize) -> u32 {
-    u32::from_le_bytes(bytes[at..at + 4].try_into().expect("4 bytes"))
+    bytes
+        .get(at..at + 4)
+        .and_then(|b| b.try_into().ok())
+        .map_or(0, u32::from_le_bytes)
 }
 
 fn u64_at(bytes: &[u8], at: usize) -> u64 {
-    u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"))
+    bytes
+        .get(at..at + 8)
+        .and_then(|b| b.try_into().ok())
+        .map_or(0, u64::from_le_bytes)
 }
 
 pub fn deserialize(bytes: &[u8], guid: &str) -> Result<InstanceState, FmuError> {

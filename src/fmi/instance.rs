@@ -345,7 +345,9 @@ impl Instance {
                 simulator,
             });
         }
-        Ok(self.live.as_mut().expect("just built"))
+        self.live
+            .as_mut()
+            .ok_or_else(|| FmuError::Simulation("the simulator could not be built".into()))
     }
 
     // ---- life cycle ------------------------------------------------------------------------
