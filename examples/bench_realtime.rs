@@ -7,20 +7,30 @@
 //! (simulated / wall), and the errors against the tight reference (24 modes, explicit DP5,
 //! rtol 1e-8, dynamic ring) of
 //!   * peak-to-peak x at the compressor-nut probe over the window,
-//!   * dominant forward subsynchronous whirl frequency (complex spectrum of x + i y at the nut),
+//!   * dominant subsynchronous whirl frequency (library line search on x + i y at the nut; "none"
+//!     when no line below 0.95 x running speed reaches 3 % of the strongest),
 //!   * mean ring speed ratio of each bearing,
 //!   * mean total friction power.
 //!
 //! cargo run --release --example bench_realtime [-- warmup_s window_s]
 //! (defaults 0.3 s warm-up, which lets the ring spin settle (time constant ~40 ms), and a 0.2 s
-//! window; the whole run takes a few minutes on a loaded 2-core machine). Cases are run twice and the faster wall time is kept.
+//! window; the whole run takes a few minutes on a loaded 2-core machine). Cases are run twice and
+//! the faster wall time is kept. `BENCH_COMM_STEP=1e-4` changes the communication interval;
+//! `BENCH_EXPLORE=1` adds a fixed-step and tolerance sweep.
 
 use std::time::Instant;
 use turborotor::model::{reference_model, BearingKind, RingSpeed, RotorModel};
+use turborotor::results::{dominant_subsynchronous, whirl_lines, LineOptions};
 use turborotor::transient::{SimSettings, Simulator, SolverKind};
 
-/// Communication interval of the master [s].
-const COMM_STEP: f64 = 5e-5;
+/// Communication interval of the master [s] (`BENCH_COMM_STEP` overrides; the nut orbit is
+/// sampled at this interval, so keep it at most about 1/10 of a revolution).
+fn comm_step() -> f64 {
+    std::env::var("BENCH_COMM_STEP")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5e-5)
+}
 
 fn model() -> RotorModel {
     let mut m = reference_model();
@@ -43,13 +53,14 @@ struct Run {
 }
 
 fn run(settings: &SimSettings, warmup: f64, window: f64, omega: f64) -> Result<Run, String> {
+    let comm = comm_step();
     let model = model();
     let mut sim = Simulator::new(&model, settings, 0.0).map_err(|e| e.to_string())?;
     sim.set_shaft_speed(omega).map_err(|e| e.to_string())?;
-    let n_warm = (warmup / COMM_STEP).round() as usize;
-    let n_win = (window / COMM_STEP).round() as usize;
+    let n_warm = (warmup / comm).round() as usize;
+    let n_win = (window / comm).round() as usize;
     for k in 1..=n_warm {
-        sim.advance_to(k as f64 * COMM_STEP)
+        sim.advance_to(k as f64 * comm)
             .map_err(|e| e.to_string())?;
     }
     let (acc0, rej0) = (sim.state().control.accepted, sim.state().control.rejected);
@@ -57,7 +68,7 @@ fn run(settings: &SimSettings, warmup: f64, window: f64, omega: f64) -> Result<R
     let (mut nut, mut rsr, mut power) = (Vec::with_capacity(n_win), vec![0.0; nb], 0.0);
     let start = Instant::now();
     for k in 1..=n_win {
-        sim.advance_to((n_warm + k) as f64 * COMM_STEP)
+        sim.advance_to((n_warm + k) as f64 * comm)
             .map_err(|e| e.to_string())?;
         let out = sim.outputs();
         nut.push((out.probes[0].x, out.probes[0].y));
@@ -85,51 +96,18 @@ fn peak_to_peak(nut: &[(f64, f64)]) -> f64 {
     hi - lo
 }
 
-/// Hann-windowed spectral magnitude of x + i y at frequency f [Hz].
-fn spectrum(nut: &[(f64, f64)], f: f64) -> f64 {
-    let n = nut.len();
-    let (mut re, mut im) = (0.0, 0.0);
-    for (k, &(x, y)) in nut.iter().enumerate() {
-        let w = 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / n as f64).cos();
-        let (s, c) = (-2.0 * std::f64::consts::PI * f * k as f64 * COMM_STEP).sin_cos();
-        re += w * (x * c - y * s);
-        im += w * (x * s + y * c);
-    }
-    (re * re + im * im).sqrt()
-}
-
-/// Frequency of the largest forward spectral line with 0.05 f_sync < f < 0.9 f_sync (oil whirl).
-fn subsynchronous_frequency(nut: &[(f64, f64)], f_sync: f64) -> f64 {
-    let df = 1.0;
-    // Largest interior local maximum: the range edge next to the synchronous line is no whirl.
-    let (mut best, mut best_f) = (0.0, 0.0);
-    let mut f = 0.05 * f_sync;
-    let (mut prev2, mut prev1) = (f64::MAX, spectrum(nut, f));
-    while f < 0.9 * f_sync {
-        let a = spectrum(nut, f + df);
-        if prev1 > prev2 && prev1 >= a && prev1 > best {
-            (best, best_f) = (prev1, f);
-        }
-        (prev2, prev1) = (prev1, a);
-        f += df;
-    }
-    // Golden-section refinement inside the bin.
-    let (mut a, mut b) = (best_f - df, best_f + df);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..30 {
-        let (c, d) = (b - g * (b - a), a + g * (b - a));
-        if spectrum(nut, c) > spectrum(nut, d) {
-            b = d;
-        } else {
-            a = c;
-        }
-    }
-    0.5 * (a + b)
+/// Dominant forward or backward subsynchronous line (below 0.95 x running speed, at least 3 % of
+/// the strongest line) of x + i y at the nut, by the library's own line search; None when the
+/// orbit has no such line.
+fn subsynchronous_frequency(nut: &[(f64, f64)], f_sync: f64) -> Option<f64> {
+    let (x, y): (Vec<f64>, Vec<f64>) = nut.iter().copied().unzip();
+    let lines = whirl_lines(&x, &y, comm_step(), &LineOptions::default()).ok()?;
+    dominant_subsynchronous(&lines, f_sync, 0.95).map(|l| l.frequency_hz)
 }
 
 struct Metrics {
     pp: f64,
-    whirl: f64,
+    whirl: Option<f64>,
     rsr: Vec<f64>,
     power: f64,
 }
@@ -140,6 +118,18 @@ fn metrics(r: &Run, f_sync: f64) -> Metrics {
         whirl: subsynchronous_frequency(&r.nut, f_sync),
         rsr: r.rsr.clone(),
         power: r.power,
+    }
+}
+
+fn whirl_text(w: Option<f64>) -> String {
+    w.map_or("none".into(), |f| format!("{f:.1} Hz"))
+}
+
+fn whirl_error(w: Option<f64>, reference: Option<f64>) -> String {
+    match (w, reference) {
+        (Some(a), Some(b)) => format!("{:.2} %", rel(a, b)),
+        (None, None) => "0 % (no line in either)".into(),
+        _ => "differs: a line in one run only".into(),
     }
 }
 
@@ -158,7 +148,7 @@ fn main() {
     let rpm = 100_000.0;
     let omega = rpm * std::f64::consts::PI / 30.0;
     let f_sync = rpm / 60.0;
-    println!("reference turbo, {rpm} rpm, torque-balance ring spin, comm step {COMM_STEP} s, warm-up {warmup} s, window {window} s");
+    println!("reference turbo, {rpm} rpm, torque-balance ring spin, comm step {} s, warm-up {warmup} s, window {window} s", comm_step());
 
     let reference = SimSettings {
         modes: Some(24),
@@ -171,11 +161,11 @@ fn main() {
     let r = run(&reference, warmup, window, omega).expect("reference integrates");
     let m_ref = metrics(&r, f_sync);
     println!(
-        "reference (24 modes, DP5, rtol 1e-8, dynamic ring): total {:.1} s wall, window RTF {:.4}; p-p {:.4} mil, whirl {:.2} Hz, RSR {:.4}/{:.4}, friction {:.2} W",
+        "reference (24 modes, DP5, rtol 1e-8, dynamic ring): total {:.1} s wall, window RTF {:.4}; p-p {:.4} mil, subsynchronous whirl {}, RSR {:.4}/{:.4}, friction {:.2} W",
         t.elapsed().as_secs_f64(),
         window / r.wall,
         m_ref.pp / 25.4e-6,
-        m_ref.whirl,
+        whirl_text(m_ref.whirl),
         m_ref.rsr[0],
         m_ref.rsr[1],
         m_ref.power
@@ -199,25 +189,32 @@ fn main() {
             },
         ),
         (
-            "new default (12 modes, Rosenbrock-W, rtol 3e-3, dynamic ring)",
+            "default (12 modes, Rosenbrock-W 2(3), rtol 3e-3, dynamic ring)",
             SimSettings::default(),
         ),
         (
-            "Rosenbrock-W, 24 modes, rtol 3e-3",
+            "Rosenbrock 4(3), rtol 3e-3",
+            SimSettings {
+                solver: SolverKind::Rosenbrock4,
+                ..SimSettings::default()
+            },
+        ),
+        (
+            "Rosenbrock-W 2(3), 24 modes, rtol 3e-3",
             SimSettings {
                 modes: Some(24),
                 ..SimSettings::default()
             },
         ),
         (
-            "accurate (Rosenbrock, rtol 1e-3)",
+            "accurate (Rosenbrock-W 2(3), rtol 1e-3)",
             SimSettings {
                 relative_tolerance: 1e-3,
                 ..SimSettings::default()
             },
         ),
         (
-            "fixed cost (Rosenbrock-W, equal steps <= 17 us, no rejection)",
+            "fixed cost (Rosenbrock 4(3), equal steps <= 25 us, no rejection)",
             SimSettings::fixed_cost(),
         ),
     ];
@@ -235,16 +232,23 @@ fn main() {
                 },
             ));
         }
-        for (h, reuse) in [(1e-5, 1), (1e-5, 2), (1.6667e-5, 1), (1.6667e-5, 2)] {
+        for h in [1.6667e-5, 3.3333e-5, 5e-5] {
             cases.push((
-                Box::leak(format!("explore: fixed step {h:e}, reuse {reuse}").into_boxed_str()),
+                Box::leak(format!("explore: fixed step {h:e}").into_boxed_str()),
                 SimSettings {
                     solver: SolverKind::FixedStep { max_step: h },
-                    jacobian_reuse: reuse,
                     ..SimSettings::default()
                 },
             ));
         }
+        cases.push((
+            "explore: Rosenbrock 4(3), rtol 1e-2",
+            SimSettings {
+                solver: SolverKind::Rosenbrock4,
+                relative_tolerance: 1e-2,
+                ..SimSettings::default()
+            },
+        ));
     }
     let mut baseline_wall = None;
     for (label, s) in &cases {
@@ -267,14 +271,14 @@ fn main() {
         let m = metrics(&r, f_sync);
         let base = *baseline_wall.get_or_insert(r.wall);
         println!(
-            "{label}: RTF {:.3} (x{:.1} vs old default), {} steps ({} rejected) in window; errors vs reference: p-p {:.2} %, whirl {:.2} % ({:.2} Hz), RSR {:.2} % / {:.2} %, friction {:.2} %",
+            "{label}: RTF {:.3} (x{:.1} vs old default), {} steps ({} rejected) in window; errors vs reference: p-p {:.2} %, whirl {} ({}), RSR {:.2} % / {:.2} %, friction {:.2} %",
             window / r.wall,
             base / r.wall,
             r.steps,
             r.rejected,
             rel(m.pp, m_ref.pp),
-            rel(m.whirl, m_ref.whirl),
-            m.whirl,
+            whirl_error(m.whirl, m_ref.whirl),
+            whirl_text(m.whirl),
             rel(m.rsr[0], m_ref.rsr[0]),
             rel(m.rsr[1], m_ref.rsr[1]),
             rel(m.power, m_ref.power)

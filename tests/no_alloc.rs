@@ -63,6 +63,10 @@ fn steady_stepping_allocates_nothing() {
         SimSettings::default(),
         SimSettings::fixed_cost(),
         SimSettings {
+            solver: SolverKind::Rosenbrock4,
+            ..SimSettings::default()
+        },
+        SimSettings {
             solver: SolverKind::Explicit,
             relative_tolerance: 1e-6,
             ..SimSettings::default()

@@ -113,7 +113,7 @@ fn deviations(a: &Summary, r: &Summary) -> [f64; 4] {
 }
 
 #[test]
-fn default_and_fixed_cost_settings_match_the_tight_explicit_solution() {
+fn default_fixed_cost_and_fourth_order_settings_match_the_tight_explicit_solution() {
     let reference = tight();
     assert!(reference.pp > 1e-6 && reference.pp < 1e-3, "{reference:?}");
     assert!(
@@ -123,6 +123,13 @@ fn default_and_fixed_cost_settings_match_the_tight_explicit_solution() {
     for (label, settings) in [
         ("default", SimSettings::default()),
         ("fixed cost", SimSettings::fixed_cost()),
+        (
+            "Rosenbrock 4(3)",
+            SimSettings {
+                solver: SolverKind::Rosenbrock4,
+                ..SimSettings::default()
+            },
+        ),
     ] {
         let s = run(&settings);
         let dev = deviations(&s, &reference);

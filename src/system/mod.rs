@@ -14,6 +14,7 @@ use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing
 use crate::bearing::linear::LinearTable;
 use crate::fe::{Dof, Rotor};
 use crate::model::{BearingKind, RingSpeed, RotorModel};
+use crate::transient::integrator::StateKind;
 use faer::Mat;
 use reduction::Reduction;
 
@@ -665,6 +666,27 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
 
     fn second_order_states(&self) -> usize {
         self.nr
+    }
+
+    /// q_r' = v_r; ring x' = v_x, y' = v_y (dynamic ring only: the quasi-static ring velocity
+    /// is a function of the state); the rotor angle is a clock (theta' = Omega(t)).
+    fn state_kind(&self, i: usize) -> StateKind {
+        if i < self.nr {
+            return StateKind::Position { velocity: self.nr + i };
+        }
+        if i == self.theta {
+            return StateKind::Clock;
+        }
+        if !self.quasi_static_ring {
+            for b in &self.bearings {
+                if let BearingElement::FloatingBush { ring, .. } = &b.element {
+                    if i == *ring || i == ring + 1 {
+                        return StateKind::Position { velocity: i + 2 };
+                    }
+                }
+            }
+        }
+        StateKind::General
     }
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {

@@ -24,6 +24,28 @@ pub trait OdeSystem {
     fn second_order_states(&self) -> usize {
         0
     }
+    /// Structural role of state i in the Jacobian, which lets an implicit integrator eliminate
+    /// trivial rows from its linear systems. Only used together with an analytic `jacobian`;
+    /// the default derives it from `second_order_states`.
+    fn state_kind(&self, i: usize) -> StateKind {
+        let nq = self.second_order_states();
+        if i < nq && 2 * nq <= self.dim() {
+            StateKind::Position { velocity: nq + i }
+        } else {
+            StateKind::General
+        }
+    }
+}
+
+/// How a state's derivative depends on the state (see `OdeSystem::state_kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateKind {
+    /// Anything.
+    General,
+    /// Its derivative is exactly the state `velocity` (x' = v): its Jacobian row is a unit row.
+    Position { velocity: usize },
+    /// Its derivative depends on no state (a clock such as the rotor angle): a zero Jacobian row.
+    Clock,
 }
 
 /// Controller memory that must survive a snapshot for an identical continuation.

@@ -1,39 +1,110 @@
-//! Linearly implicit Rosenbrock integrator for the stiff film/ring dynamics: the L-stable
-//! Rosenbrock-W pair of order 2(3) by Shampine & Reichelt (the ode23s scheme).
+//! Linearly implicit Rosenbrock integrators for the stiff film/ring dynamics.
 //!
-//! Being a W-method it stays second order with an approximate Jacobian, so one Jacobian (and one
-//! LU of W = I - h d J) serves several steps: it is formed at the start of every `advance` call
-//! (one communication interval), refreshed after `jacobian_reuse` steps or a rejection, and W is
-//! refactored only when the step size must change. Steps inside an interval are equalised so the
-//! landing on `t_end` needs no extra factorisation. All scratch is allocated once.
+//! Two methods share the linear algebra:
+//! * `Method::W23`: the L-stable Rosenbrock-W pair of order 2(3) by Shampine & Reichelt (the
+//!   ode23s scheme). Being a W-method it stays second order with an approximate Jacobian, so one
+//!   Jacobian may serve several steps (`jacobian_reuse`).
+//! * `Method::Ros4`: the four-stage, fourth-order A-stable Rosenbrock method of Kaps & Rentrop
+//!   with Shampine's (1982) parameter set and its embedded third-order error estimate. Four
+//!   linear solves but only three right-hand sides per step; it needs the exact Jacobian at the
+//!   start of every step. The turbo's steps are limited by the accuracy of the whirl orbit
+//!   (about 30 steps per revolution at second order), so the fourth order pays for itself.
+//!
+//! The iteration matrix W = I - h gamma J is factored on a reduced set of unknowns: states whose
+//! derivative is exactly another state (positions, x' = v) or depends on no state (the rotor
+//! angle) are eliminated by substitution (`OdeSystem::state_kind`), which halves the LU work of
+//! the mechanical system. Steps inside an interval are equalised so the landing on `t_end` needs
+//! no extra factorisation. All scratch is allocated once.
 //!
 //! Starting every call from a fresh Jacobian keeps a restored snapshot bit-for-bit identical to
 //! the uninterrupted run: the only memory carried between calls is `StepControl`.
 
-use super::integrator::{IntegrationError, OdeSystem, StepControl};
+use super::integrator::{IntegrationError, OdeSystem, StateKind, StepControl};
 
-/// d = 1 / (2 + sqrt 2).
+/// W23: d = 1 / (2 + sqrt 2).
 const D: f64 = 0.292_893_218_813_452_5;
-/// e32 = 6 + sqrt 2.
+/// W23: e32 = 6 + sqrt 2.
 const E32: f64 = 7.414_213_562_373_095;
+
+/// Ros4 (Kaps-Rentrop form, Shampine's parameters): gamma, stage weights a_ij, the coupling
+/// coefficients c_ij of the stage equations (1/(gamma h) - J) g_i = f(Y_i) + sum_j c_ij g_j / h,
+/// solution weights b_i and error weights e_i.
+mod ros4 {
+    pub const GAMMA: f64 = 0.5;
+    pub const A21: f64 = 2.0;
+    pub const A31: f64 = 48.0 / 25.0;
+    pub const A32: f64 = 6.0 / 25.0;
+    pub const C21: f64 = -8.0;
+    pub const C31: f64 = 372.0 / 25.0;
+    pub const C32: f64 = 12.0 / 5.0;
+    pub const C41: f64 = -112.0 / 125.0;
+    pub const C42: f64 = -54.0 / 125.0;
+    pub const C43: f64 = -2.0 / 5.0;
+    pub const B1: f64 = 19.0 / 9.0;
+    pub const B2: f64 = 1.0 / 2.0;
+    pub const B3: f64 = 25.0 / 108.0;
+    pub const B4: f64 = 125.0 / 108.0;
+    pub const E1: f64 = 17.0 / 54.0;
+    pub const E2: f64 = 7.0 / 36.0;
+    pub const E3: f64 = 0.0;
+    pub const E4: f64 = 125.0 / 108.0;
+    /// Stage times as fractions of h.
+    pub const T2: f64 = 1.0;
+    pub const T3: f64 = 3.0 / 5.0;
+}
+
+/// Which Rosenbrock scheme `Rosenbrock` runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Rosenbrock-W 2(3), Shampine & Reichelt (ode23s).
+    W23,
+    /// Rosenbrock 4(3), Kaps & Rentrop with Shampine's parameters.
+    Ros4,
+}
+
+impl Method {
+    fn gamma(self) -> f64 {
+        match self {
+            Method::W23 => D,
+            Method::Ros4 => ros4::GAMMA,
+        }
+    }
+    /// Exponent of the step-size controller: 1 / (order of the error estimate + 1).
+    fn error_exponent(self) -> f64 {
+        match self {
+            Method::W23 => 1.0 / 3.0,
+            Method::Ros4 => 1.0 / 4.0,
+        }
+    }
+}
+
+/// No partner (an eliminated clock state, or a kept unknown without an eliminated position).
+const NONE: usize = usize::MAX;
 
 pub struct Rosenbrock {
     n: usize,
-    /// Leading states q with q' = v, v the next `nq` states (`OdeSystem::second_order_states`):
-    /// W is factored on the reduced [v, rest] block, (n - nq)^3 rather than n^3 work.
-    nq: usize,
-    /// h d of the current factorisation.
+    pub method: Method,
+    /// Reduction of W: unknowns kept in the LU (`kept`, m of them), and the eliminated states
+    /// with their velocity (`NONE` for a clock). `slot[i]` is the position of state i in `kept`.
+    structure_ready: bool,
+    structure_analytic: bool,
+    kept: Vec<usize>,
+    eliminated: Vec<(usize, usize)>,
+    slot: Vec<usize>,
+    /// h gamma of the current factorisation.
     hd: f64,
-    /// Row-major Jacobian and LU factors of W.
+    /// Row-major Jacobian (n x n) and LU factors of the reduced W (m x m).
     jac: Vec<f64>,
     lu: Vec<f64>,
     piv: Vec<usize>,
+    reduced: Vec<f64>,
     f0: Vec<f64>,
     f1: Vec<f64>,
     f2: Vec<f64>,
     k1: Vec<f64>,
     k2: Vec<f64>,
     k3: Vec<f64>,
+    k4: Vec<f64>,
     y_stage: Vec<f64>,
     y_new: Vec<f64>,
     /// Finite-difference scratch for systems without an analytic Jacobian.
@@ -42,7 +113,7 @@ pub struct Rosenbrock {
     pub atol: Vec<f64>,
     pub h_max: f64,
     pub max_steps: u64,
-    /// Accepted steps one Jacobian may serve.
+    /// Accepted steps one Jacobian may serve (W23 only: Ros4 needs the exact one every step).
     pub jacobian_reuse: u32,
     fsal_valid: bool,
 }
@@ -57,6 +128,10 @@ struct WState {
 
 impl Rosenbrock {
     pub fn new(dim: usize, rtol: f64, atol: Vec<f64>, h_max: f64) -> Self {
+        Self::with_method(Method::W23, dim, rtol, atol, h_max)
+    }
+
+    pub fn with_method(method: Method, dim: usize, rtol: f64, atol: Vec<f64>, h_max: f64) -> Self {
         assert_eq!(
             atol.len(),
             dim,
@@ -65,17 +140,24 @@ impl Rosenbrock {
         let v = || vec![0.0; dim];
         Rosenbrock {
             n: dim,
-            nq: 0,
+            method,
+            structure_ready: false,
+            structure_analytic: false,
+            kept: Vec::with_capacity(dim),
+            eliminated: Vec::with_capacity(dim),
+            slot: vec![NONE; dim],
             hd: 0.0,
             jac: vec![0.0; dim * dim],
             lu: vec![0.0; dim * dim],
             piv: vec![0; dim],
+            reduced: v(),
             f0: v(),
             f1: v(),
             f2: v(),
             k1: v(),
             k2: v(),
             k3: v(),
+            k4: v(),
             y_stage: v(),
             y_new: v(),
             fd: v(),
@@ -93,13 +175,58 @@ impl Rosenbrock {
         self.fsal_valid = false;
     }
 
+    /// Unknowns of the reduced linear systems (for diagnostics and benchmarks).
+    pub fn reduced_dimension(&self) -> usize {
+        self.kept.len()
+    }
+
+    /// Decide once which states are eliminated from W. A position is eliminated only when its
+    /// velocity is itself kept, so every substitution is one level deep. No allocation: the
+    /// vectors have capacity n.
+    fn set_structure<S: OdeSystem>(&mut self, sys: &S, analytic: bool) {
+        if self.structure_ready && self.structure_analytic == analytic {
+            return;
+        }
+        let n = self.n;
+        self.kept.clear();
+        self.eliminated.clear();
+        let kind = |i: usize| {
+            if analytic {
+                sys.state_kind(i)
+            } else {
+                StateKind::General
+            }
+        };
+        for i in 0..n {
+            let keep = match kind(i) {
+                StateKind::General => true,
+                StateKind::Clock => false,
+                StateKind::Position { velocity } => {
+                    !(velocity < n && velocity != i && kind(velocity) == StateKind::General)
+                }
+            };
+            if keep {
+                self.slot[i] = self.kept.len();
+                self.kept.push(i);
+            } else {
+                self.slot[i] = NONE;
+                let partner = match kind(i) {
+                    StateKind::Position { velocity } => velocity,
+                    _ => NONE,
+                };
+                self.eliminated.push((i, partner));
+            }
+        }
+        self.structure_ready = true;
+        self.structure_analytic = analytic;
+    }
+
     fn jacobian<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), String> {
         if sys.jacobian(t, y, &mut self.jac)? {
-            let nq = sys.second_order_states();
-            self.nq = if 2 * nq <= self.n { nq } else { 0 };
+            self.set_structure(sys, true);
             return Ok(());
         }
-        self.nq = 0;
+        self.set_structure(sys, false);
         // Forward differences around (t, y) with f(t, y) = f0.
         let n = self.n;
         self.y_stage.copy_from_slice(y);
@@ -116,24 +243,26 @@ impl Rosenbrock {
         Ok(())
     }
 
-    /// LU with partial pivoting of the (reduced) iteration matrix W = I - h d J into `lu`/`piv`.
-    /// With q' = v for the first nq states, x_q = b_q + h d x_v eliminates q: the reduced matrix
-    /// on [v, rest] is W_ij + h d W_i,q(j) for v columns j. False when singular.
+    /// LU with partial pivoting of the reduced iteration matrix into `lu`/`piv`, for W = I - h
+    /// gamma J. An eliminated position p with velocity v has x_p = b_p + h gamma x_v, so its
+    /// column folds into v's column; an eliminated clock has x_p = b_p. False when singular.
     fn factor(&mut self, h: f64) -> bool {
-        let (n, nq) = (self.n, self.nq);
-        let m = n - nq;
-        let hd = h * D;
+        let n = self.n;
+        let m = self.kept.len();
+        let hd = h * self.method.gamma();
         self.hd = hd;
         let a = &mut self.lu[..m * m];
-        for i in 0..m {
-            let jrow = &self.jac[(nq + i) * n..(nq + i + 1) * n];
+        for (i, &ri) in self.kept.iter().enumerate() {
+            let jrow = &self.jac[ri * n..(ri + 1) * n];
             let row = &mut a[i * m..(i + 1) * m];
-            for j in 0..m {
-                row[j] = -hd * jrow[nq + j];
+            for (x, &c) in row.iter_mut().zip(&self.kept) {
+                *x = -hd * jrow[c];
             }
             row[i] += 1.0;
-            for j in 0..nq {
-                row[j] -= hd * hd * jrow[j];
+            for &(p, v) in &self.eliminated {
+                if v != NONE {
+                    row[self.slot[v]] -= hd * hd * jrow[p];
+                }
             }
         }
         for k in 0..m {
@@ -171,24 +300,21 @@ impl Rosenbrock {
     }
 
     /// Solve W x = b in place.
-    fn solve(&self, b: &mut [f64]) {
-        let (n, nq) = (self.n, self.nq);
-        let m = n - nq;
+    fn solve(&mut self, b: &mut [f64]) {
+        let n = self.n;
+        let m = self.kept.len();
         let hd = self.hd;
-        // Right-hand side of the reduced system: b_i + h d sum_k J_ik b_q,k.
-        if nq > 0 {
-            let (bq, rest) = b.split_at_mut(nq);
-            for (i, x) in rest.iter_mut().enumerate() {
-                let jrow = &self.jac[(nq + i) * n..(nq + i) * n + nq];
-                let mut s = 0.0;
-                for (j, q) in jrow.iter().zip(bq.iter()) {
-                    s += j * q;
-                }
-                *x += hd * s;
+        // Reduced right-hand side: b_i + h gamma sum_p J_ip b_p over the eliminated states.
+        let x = &mut self.reduced[..m];
+        for (xi, &ri) in x.iter_mut().zip(&self.kept) {
+            let jrow = &self.jac[ri * n..(ri + 1) * n];
+            let mut s = 0.0;
+            for &(p, _) in &self.eliminated {
+                s += jrow[p] * b[p];
             }
+            *xi = b[ri] + hd * s;
         }
         let (lu, piv) = (&self.lu[..m * m], &self.piv[..m]);
-        let x = &mut b[nq..];
         for k in 0..m {
             x.swap(k, piv[k]);
         }
@@ -208,15 +334,61 @@ impl Rosenbrock {
             }
             x[r] = s / row[r];
         }
-        // Back-substitute the eliminated positions: x_q = b_q + h d x_v.
-        for k in 0..nq {
-            b[k] += hd * b[nq + k];
+        for (&xi, &ri) in x.iter().zip(&self.kept) {
+            b[ri] = xi;
+        }
+        // Back-substitute the eliminated states.
+        for &(p, v) in &self.eliminated {
+            if v != NONE {
+                b[p] += hd * b[v];
+            }
         }
     }
 
-    /// One step of size h from (t, y) (W factored for h); writes y_new, f2 and returns the error
-    /// norm.
+    /// Solve W x = b for the vector `which` in place (borrow juggling around `solve`).
+    fn solve_stage(&mut self, which: Stage) {
+        let mut k = std::mem::take(self.stage_mut(which));
+        self.solve(&mut k);
+        *self.stage_mut(which) = k;
+    }
+
+    fn stage_mut(&mut self, which: Stage) -> &mut Vec<f64> {
+        match which {
+            Stage::K1 => &mut self.k1,
+            Stage::K2 => &mut self.k2,
+            Stage::K3 => &mut self.k3,
+            Stage::K4 => &mut self.k4,
+        }
+    }
+
+    /// Weighted RMS norm of the error estimate `e(i)` against the tolerances.
+    fn error_norm(&self, y: &[f64], e: impl Fn(usize) -> f64) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..self.n {
+            let sc = self.atol[i] + self.rtol * y[i].abs().max(self.y_new[i].abs());
+            let r = e(i) / sc;
+            sum += r * r;
+        }
+        (sum / self.n as f64).sqrt()
+    }
+
+    /// One step of size h from (t, y) (W factored for h, f0 = f(t, y)); writes y_new and returns
+    /// the error norm.
     fn step<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<f64, String> {
+        match self.method {
+            Method::W23 => self.step_w23(sys, t, y, h),
+            Method::Ros4 => self.step_ros4(sys, t, y, h),
+        }
+    }
+
+    /// W23 step; leaves f(t + h, y_new) in f2 (first same as last).
+    fn step_w23<S: OdeSystem>(
         &mut self,
         sys: &mut S,
         t: f64,
@@ -225,9 +397,7 @@ impl Rosenbrock {
     ) -> Result<f64, String> {
         let n = self.n;
         self.k1.copy_from_slice(&self.f0);
-        let mut k = std::mem::take(&mut self.k1);
-        self.solve(&mut k);
-        self.k1 = k;
+        self.solve_stage(Stage::K1);
         for i in 0..n {
             self.y_stage[i] = y[i] + 0.5 * h * self.k1[i];
         }
@@ -235,9 +405,7 @@ impl Rosenbrock {
         for i in 0..n {
             self.k2[i] = self.f1[i] - self.k1[i];
         }
-        let mut k = std::mem::take(&mut self.k2);
-        self.solve(&mut k);
-        self.k2 = k;
+        self.solve_stage(Stage::K2);
         for i in 0..n {
             self.k2[i] += self.k1[i];
             self.y_new[i] = y[i] + h * self.k2[i];
@@ -247,16 +415,69 @@ impl Rosenbrock {
             self.k3[i] =
                 self.f2[i] - E32 * (self.k2[i] - self.f1[i]) - 2.0 * (self.k1[i] - self.f0[i]);
         }
-        let mut k = std::mem::take(&mut self.k3);
-        self.solve(&mut k);
-        self.k3 = k;
-        let mut sum = 0.0;
+        self.solve_stage(Stage::K3);
+        let (k1, k2, k3) = (&self.k1, &self.k2, &self.k3);
+        Ok(self.error_norm(y, |i| h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i])))
+    }
+
+    /// Ros4 step with stage increments g_i = h gamma W^-1 (f(Y_i) + sum_j c_ij g_j / h).
+    fn step_ros4<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<f64, String> {
+        use ros4::*;
+        let n = self.n;
+        let gh = GAMMA * h;
+        let ih = 1.0 / h;
+        self.k1.copy_from_slice(&self.f0);
+        self.solve_stage(Stage::K1);
         for i in 0..n {
-            let e = h / 6.0 * (self.k1[i] - 2.0 * self.k2[i] + self.k3[i]);
-            let sc = self.atol[i] + self.rtol * y[i].abs().max(self.y_new[i].abs());
-            sum += (e / sc) * (e / sc);
+            self.k1[i] *= gh;
+            self.y_stage[i] = y[i] + A21 * self.k1[i];
         }
-        Ok((sum / n as f64).sqrt())
+        sys.rhs(t + T2 * h, &self.y_stage, &mut self.f1)?;
+        for i in 0..n {
+            self.k2[i] = self.f1[i] + C21 * ih * self.k1[i];
+        }
+        self.solve_stage(Stage::K2);
+        for i in 0..n {
+            self.k2[i] *= gh;
+            self.y_stage[i] = y[i] + A31 * self.k1[i] + A32 * self.k2[i];
+        }
+        sys.rhs(t + T3 * h, &self.y_stage, &mut self.f2)?;
+        for i in 0..n {
+            self.k3[i] = self.f2[i] + ih * (C31 * self.k1[i] + C32 * self.k2[i]);
+        }
+        self.solve_stage(Stage::K3);
+        for i in 0..n {
+            self.k3[i] *= gh;
+            self.k4[i] =
+                self.f2[i] + ih * (C41 * self.k1[i] + C42 * self.k2[i] + C43 * self.k3[i]);
+        }
+        self.solve_stage(Stage::K4);
+        for i in 0..n {
+            self.k4[i] *= gh;
+            self.y_new[i] = y[i]
+                + B1 * self.k1[i]
+                + B2 * self.k2[i]
+                + B3 * self.k3[i]
+                + B4 * self.k4[i];
+        }
+        let (k1, k2, k3, k4) = (&self.k1, &self.k2, &self.k3, &self.k4);
+        Ok(self.error_norm(y, |i| E1 * k1[i] + E2 * k2[i] + E3 * k3[i] + E4 * k4[i]))
+    }
+
+    /// Take the accepted step: y <- y_new and f0 <- f(t_new, y_new) (carried over by W23,
+    /// evaluated lazily by Ros4 at the start of the next step).
+    fn accept(&mut self, y: &mut [f64]) {
+        y.copy_from_slice(&self.y_new);
+        match self.method {
+            Method::W23 => std::mem::swap(&mut self.f0, &mut self.f2),
+            Method::Ros4 => self.fsal_valid = false,
+        }
     }
 
     fn ensure_f0<S: OdeSystem>(
@@ -273,8 +494,8 @@ impl Rosenbrock {
         Ok(())
     }
 
-    /// Make W ready for step h at (t, y): a fresh Jacobian when missing or old, a factorisation
-    /// when h differs from the factored one.
+    /// Make f0 and W ready for step h at (t, y): a fresh Jacobian when missing or old (every
+    /// step for Ros4), a factorisation when h differs from the factored one.
     fn prepare<S: OdeSystem>(
         &mut self,
         sys: &mut S,
@@ -283,7 +504,12 @@ impl Rosenbrock {
         h: f64,
         w: &mut WState,
     ) -> Result<(), IntegrationError> {
-        if !w.jac_valid || w.jac_age >= self.jacobian_reuse {
+        self.ensure_f0(sys, t, y)?;
+        let reuse = match self.method {
+            Method::W23 => self.jacobian_reuse,
+            Method::Ros4 => 1,
+        };
+        if !w.jac_valid || w.jac_age >= reuse {
             self.jacobian(sys, t, y)
                 .map_err(|m| IntegrationError::Rhs { t, message: m })?;
             (w.jac_valid, w.jac_age, w.h) = (true, 0, 0.0);
@@ -312,7 +538,6 @@ impl Rosenbrock {
         if t_end <= *t {
             return Ok(());
         }
-        self.ensure_f0(sys, *t, y)?;
         if ctl.h <= 0.0 || !ctl.h.is_finite() {
             ctl.h = 1e-6f64.min(t_end - *t);
         }
@@ -321,6 +546,7 @@ impl Rosenbrock {
             jac_age: 0,
             h: 0.0,
         };
+        let q = self.method.error_exponent();
         let mut steps = 0u64;
         // Equal steps to the end of the interval; recomputed only when the proposal shrinks.
         let mut h_step = 0.0;
@@ -335,7 +561,10 @@ impl Rosenbrock {
             }
             let remaining = t_end - *t;
             let proposed = ctl.h.min(self.h_max);
-            if steps_left == 0 || proposed < h_step {
+            // W is refactored every step when the Jacobian is: then follow the controller's
+            // proposal at every step; with a reused Jacobian keep the equal steps while allowed.
+            let fresh_w = self.method == Method::Ros4 || self.jacobian_reuse <= 1;
+            if fresh_w || steps_left == 0 || proposed < h_step {
                 let count = (remaining / proposed * (1.0 - 1e-12)).ceil().max(1.0);
                 h_step = remaining / count;
                 steps_left = count.min(u64::MAX as f64) as u64;
@@ -352,7 +581,7 @@ impl Rosenbrock {
                 let fac = if err == 0.0 {
                     5.0
                 } else {
-                    (0.9 * err.powf(-1.0 / 3.0)).clamp(0.2, 5.0)
+                    (0.9 * err.powf(-q)).clamp(0.2, 5.0)
                 };
                 ctl.err_prev = err.max(1e-4);
                 ctl.accepted += 1;
@@ -360,8 +589,7 @@ impl Rosenbrock {
                 steps_left -= 1;
                 let last = steps_left == 0;
                 *t = if last { t_end } else { *t + h };
-                y.copy_from_slice(&self.y_new);
-                std::mem::swap(&mut self.f0, &mut self.f2);
+                self.accept(y);
                 // A forced landing keeps the controller's own proposal for the next interval.
                 ctl.h = if last {
                     proposed.max(h * fac).min(proposed * 5.0)
@@ -371,7 +599,7 @@ impl Rosenbrock {
             } else {
                 ctl.rejected += 1;
                 let fac = if err.is_finite() {
-                    (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
+                    (0.9 * err.powf(-q)).clamp(0.1, 0.9)
                 } else {
                     0.1
                 };
@@ -387,8 +615,8 @@ impl Rosenbrock {
     }
 
     /// Fixed cost: the fewest equal steps no longer than `max_step`, a Jacobian and a
-    /// factorisation every `jacobian_reuse` steps, no error control and no rejection.
-    /// `ctl.accepted` counts steps.
+    /// factorisation every `jacobian_reuse` steps (every step for Ros4), no error control and
+    /// no rejection. `ctl.accepted` counts steps.
     pub fn advance_fixed<S: OdeSystem>(
         &mut self,
         sys: &mut S,
@@ -411,31 +639,31 @@ impl Rosenbrock {
         }
         let count = count as u64;
         let h = span / count as f64;
-        self.ensure_f0(sys, *t, y)?;
         let mut w = WState {
             jac_valid: false,
             jac_age: 0,
             h: 0.0,
         };
         let t0 = *t;
-        let mut result = Ok(());
         for i in 1..=count {
-            if let Err(e) = self.prepare(sys, *t, y, h, &mut w) {
-                result = Err(e);
-                break;
-            }
-            if let Err(m) = self.step(sys, *t, y, h) {
-                result = Err(IntegrationError::Rhs { t: *t, message: m });
-                break;
-            }
-            y.copy_from_slice(&self.y_new);
-            std::mem::swap(&mut self.f0, &mut self.f2);
+            self.prepare(sys, *t, y, h, &mut w)?;
+            self.step(sys, *t, y, h)
+                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+            self.accept(y);
             *t = if i == count { t_end } else { t0 + h * i as f64 };
             ctl.accepted += 1;
             w.jac_age += 1;
         }
-        result
+        Ok(())
     }
+}
+
+#[derive(Clone, Copy)]
+enum Stage {
+    K1,
+    K2,
+    K3,
+    K4,
 }
 
 #[cfg(test)]
@@ -506,26 +734,77 @@ mod tests {
         }
     }
 
+    /// Fixed-step error of `method` on the stiff oscillator at steps h.
+    fn fixed_step_errors(method: Method, steps: &[f64]) -> Vec<f64> {
+        steps
+            .iter()
+            .map(|&h| {
+                let mut sys = Stiff {
+                    w: 50.0,
+                    zeta: 0.05,
+                    lambda: 1e7,
+                    analytic: true,
+                };
+                let mut ros = Rosenbrock::with_method(method, 3, 1e-6, vec![1e-9; 3], 1.0);
+                let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
+                // Largest error over the record (a single end point can sit near a node of the
+                // error wave and mislead the observed order).
+                let mut worst: f64 = 0.0;
+                for k in 1..=20 {
+                    ros.advance_fixed(&mut sys, &mut t, &mut y, k as f64 * 0.05, h, &mut ctl)
+                        .unwrap();
+                    worst = worst.max((y[0] - exact(50.0, 0.05, t)).abs());
+                }
+                assert_eq!(ctl.accepted, (1.0 / h).round() as u64);
+                worst
+            })
+            .collect()
+    }
+
     #[test]
-    fn fixed_steps_converge_at_second_order() {
+    fn ros4_fixed_steps_converge_at_fourth_order() {
+        let e = fixed_step_errors(Method::Ros4, &[2.5e-3, 1.25e-3, 6.25e-4]);
+        // Halving h divides the error by 2^4 = 16 (asymptotically).
+        for w in e.windows(2) {
+            let ratio = w[0] / w[1];
+            assert!(ratio > 14.0 && ratio < 18.0, "{e:?}");
+        }
+        // Far more accurate than the second-order pair at the same step.
+        let e2 = fixed_step_errors(Method::W23, &[1.25e-3]);
+        assert!(e[1] < e2[0] / 50.0, "ros4 {e:?} vs w23 {e2:?}");
+    }
+
+    #[test]
+    fn ros4_error_control_converges_with_tolerance() {
         let mut errors = vec![];
-        for h in [1e-3, 5e-4] {
+        for rtol in [1e-4, 1e-6, 1e-8] {
             let mut sys = Stiff {
                 w: 50.0,
                 zeta: 0.05,
                 lambda: 1e7,
                 analytic: true,
             };
-            let mut ros = Rosenbrock::new(3, 1e-6, vec![1e-9; 3], 1.0);
+            let mut ros = Rosenbrock::with_method(Method::Ros4, 3, rtol, vec![rtol * 1e-3; 3], 1.0);
             let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
-            for k in 1..=20 {
-                ros.advance_fixed(&mut sys, &mut t, &mut y, k as f64 * 0.05, h, &mut ctl)
+            for k in 1..=37 {
+                ros.advance(&mut sys, &mut t, &mut y, k as f64 * 0.027, &mut ctl)
                     .unwrap();
+                assert_eq!(t, k as f64 * 0.027);
             }
-            assert_eq!(ctl.accepted, (1.0 / h).round() as u64);
             errors.push((y[0] - exact(50.0, 0.05, t)).abs());
+            assert!(ctl.accepted < 20_000, "{ctl:?}");
         }
-        let ratio = errors[0] / errors[1];
-        assert!(ratio > 3.0 && ratio < 5.5, "{errors:?}");
+        assert!(errors[0] < 1e-2, "{errors:?}");
+        assert!(
+            errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0,
+            "{errors:?}"
+        );
+    }
+
+    #[test]
+    fn fixed_steps_converge_at_second_order() {
+        let e = fixed_step_errors(Method::W23, &[1e-3, 5e-4]);
+        let ratio = e[0] / e[1];
+        assert!(ratio > 3.0 && ratio < 5.5, "{e:?}");
     }
 }

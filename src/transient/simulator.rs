@@ -2,7 +2,7 @@
 //! integrated with error control, landing exactly on the requested times.
 
 use super::integrator::{DormandPrince, StepControl};
-use super::rosenbrock::Rosenbrock;
+use super::rosenbrock::{Method, Rosenbrock};
 use crate::model::RotorModel;
 use crate::system::{RotorBearingSystem, SystemOptions};
 use serde::{Deserialize, Serialize};
@@ -42,10 +42,15 @@ pub enum SolverKind {
     /// Linearly implicit Rosenbrock-W 2(3), error-controlled, Jacobian reused within a
     /// communication interval: steps limited by accuracy only.
     Rosenbrock,
-    /// Fixed cost for real-time masters: the Rosenbrock-W method with every `advance_to` interval
-    /// split into the fewest equal steps no longer than `max_step` [s], a Jacobian every
-    /// `jacobian_reuse` steps, no error control and no rejection, so the work per communication
-    /// step is bounded (and proportional to the interval).
+    /// Linearly implicit Rosenbrock 4(3) (Kaps-Rentrop, Shampine's parameters), error-controlled,
+    /// a fresh analytic Jacobian every step. On the turbo at 100,000 rpm its steps are only about
+    /// 20 % longer than `Rosenbrock`'s at the same tolerance (the orbit's harmonics and the ring
+    /// set them), but each is far more accurate.
+    Rosenbrock4,
+    /// Fixed cost for real-time masters: the Rosenbrock 4(3) method with every `advance_to`
+    /// interval split into the fewest equal steps no longer than `max_step` [s], a fresh Jacobian
+    /// every step, no error control and no rejection, so the work per communication step is
+    /// bounded (and proportional to the interval).
     FixedStep { max_step: f64 },
 }
 
@@ -71,8 +76,11 @@ pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 3e-3;
 /// `SolverKind::Auto` takes the Rosenbrock method from this relative tolerance up.
 pub const AUTO_IMPLICIT_RTOL: f64 = 1e-4;
 
+/// Scheme of the fixed-cost mode.
+pub const FIXED_COST_METHOD: Method = Method::Ros4;
+
 /// Internal step of `SimSettings::fixed_cost` [s].
-pub const FIXED_COST_STEP: f64 = 1.7e-5;
+pub const FIXED_COST_STEP: f64 = 2.5e-5;
 
 impl SimSettings {
     /// The method `advance_to` uses (`Auto` resolved).
@@ -331,17 +339,26 @@ impl Simulator {
                     .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
             }
             SolverKind::Rosenbrock => {
+                self.rosenbrock.method = Method::W23;
                 self.rosenbrock
                     .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
             }
-            SolverKind::FixedStep { max_step } => self.rosenbrock.advance_fixed(
+            SolverKind::Rosenbrock4 => {
+                self.rosenbrock.method = Method::Ros4;
+                self.rosenbrock
+                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+            }
+            SolverKind::FixedStep { max_step } => {
+                self.rosenbrock.method = FIXED_COST_METHOD;
+                self.rosenbrock.advance_fixed(
                 &mut self.system,
                 &mut t,
                 &mut st.y,
                 t_end,
                 max_step,
                 &mut st.control,
-            ),
+            )
+            }
         };
         st.time = t;
         for (g, v) in st.ring_guess.iter_mut().zip(self.system.ring_guess()) {
