@@ -167,6 +167,8 @@ struct Problem<'a> {
     supports: Vec<Support>,
     /// K + K_alford over the FE DOFs.
     stiffness: Mat<f64>,
+    /// Its nonzero entries per row (the beam stiffness is banded): the residual's K u.
+    stiffness_rows: Vec<Vec<(usize, f64)>>,
     gravity_load: Vec<f64>,
     n_fe: usize,
     n: usize,
@@ -398,10 +400,19 @@ impl<'a> Problem<'a> {
         } else {
             (1e-6 * film_force).max(1e-9)
         };
+        let stiffness_rows = (0..n_fe)
+            .map(|i| {
+                (0..n_fe)
+                    .filter(|&j| stiffness[(i, j)] != 0.0)
+                    .map(|j| (j, stiffness[(i, j)]))
+                    .collect()
+            })
+            .collect();
         Ok(Problem {
             rotor,
             supports,
             stiffness,
+            stiffness_rows,
             gravity_load,
             n_fe,
             n,
@@ -504,25 +515,50 @@ impl<'a> Problem<'a> {
     }
 
     /// Residual, and the Jacobian if asked.
+    /// The Jacobian's constant part: K + K_alford on the FE block, zero elsewhere. `residual`
+    /// updates only the film entries of a matrix that starts from this.
+    fn base_jacobian(&self) -> Mat<f64> {
+        let n_fe = self.n_fe;
+        Mat::from_fn(self.n, self.n, |a, b| {
+            if a < n_fe && b < n_fe {
+                self.stiffness[(a, b)]
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// Unknown indices a support's film Jacobian touches (None: not an unknown here).
+    fn support_unknowns(&self, s: &Support) -> [Option<usize>; 5] {
+        let jx = self.rotor.dof(s.station, Dof::X);
+        [Some(jx), Some(jx + 1), s.ring, s.ring.map(|i| i + 1), s.spin]
+    }
+
+    /// Residual at u; with `jacobian` (which must hold `base_jacobian` plus the film entries of
+    /// an earlier call) its film entries are replaced by those at u.
     fn residual(&self, u: &[f64], jacobian: Option<&mut Mat<f64>>) -> Vec<f64> {
         let n_fe = self.n_fe;
         let mut r = vec![0.0; self.n];
-        for i in 0..n_fe {
+        for (i, row) in self.stiffness_rows.iter().enumerate() {
             let mut acc = -self.gravity_load[i];
-            for j in 0..n_fe {
-                acc += self.stiffness[(i, j)] * u[j];
+            for &(j, k) in row {
+                acc += k * u[j];
             }
             r[i] = acc;
         }
         let mut jac = jacobian;
         if let Some(j) = jac.as_deref_mut() {
-            for a in 0..self.n {
-                for b in 0..self.n {
-                    j[(a, b)] = if a < n_fe && b < n_fe {
-                        self.stiffness[(a, b)]
-                    } else {
-                        0.0
-                    };
+            // Back to the constant part on every entry a film wrote.
+            for s in &self.supports {
+                let idx = self.support_unknowns(s);
+                for a in idx.iter().flatten() {
+                    for b in idx.iter().flatten() {
+                        j[(*a, *b)] = if *a < n_fe && *b < n_fe {
+                            self.stiffness[(*a, *b)]
+                        } else {
+                            0.0
+                        };
+                    }
                 }
             }
         }
@@ -539,14 +575,7 @@ impl<'a> Problem<'a> {
                 r[si] = e.ring_torque;
             }
             if let Some(j) = jac.as_deref_mut() {
-                // Unknown index of each Jacobian column (None: not an unknown here).
-                let cols = [
-                    Some(jx),
-                    Some(jx + 1),
-                    s.ring,
-                    s.ring.map(|i| i + 1),
-                    s.spin,
-                ];
+                let cols = self.support_unknowns(s);
                 // Residual rows: journal rows carry -F_journal, ring rows +F_ring, spin +T.
                 let rows = [
                     (Some(jx), -1.0),
@@ -787,7 +816,7 @@ impl<'a> Problem<'a> {
             Some(u) => u,
             None => self.initial_guess()?,
         };
-        let mut jac = Mat::<f64>::zeros(self.n, self.n);
+        let mut jac = self.base_jacobian();
         let mut r = self.residual(&u, Some(&mut jac));
         let mut norm = self.scaled_norm(&r);
         for it in 0..opts.max_iterations {
