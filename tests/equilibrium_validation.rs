@@ -458,3 +458,54 @@ fn craig_bampton_sweep_matches_the_full_order_modes() {
         }
     }
 }
+
+/// The static equilibrium placed into the reduced (Craig-Bampton, default 12 modes) transient
+/// model is a fixed point of it: a balanced rotor started there stays there, the films keep their
+/// equilibrium eccentricities and the rings their torque-balance speeds; started centred, the
+/// same rotor is far from it.
+#[test]
+fn static_equilibrium_start_is_a_fixed_point_of_the_reduced_transient() {
+    use turborotor::model::RingSpeed;
+    use turborotor::transient::{SimSettings, Simulator};
+    let mut model = reference();
+    model.unbalances.clear();
+    for b in &mut model.bearings {
+        if let BearingKind::FloatingBush(fb) = &mut b.kind {
+            fb.ring_speed = RingSpeed::TorqueBalance;
+        }
+    }
+    let rotor = Rotor::assemble(&model).unwrap();
+    let speed = RPM_TEST * PI / 30.0;
+    let eq = static_equilibrium(&rotor, &model, speed, &EquilibriumOptions::default()).unwrap();
+    let rings: Vec<_> = eq.bearings.iter().map(|b| b.ring).collect();
+    let spins: Vec<_> = eq.bearings.iter().map(|b| b.ring_speed).collect();
+    let deviation = |sim: &Simulator| -> f64 {
+        let mut worst = 0.0_f64;
+        for (o, b) in sim.outputs().bearings.iter().zip(&eq.bearings) {
+            worst = worst
+                .max((o.inner_eccentricity - b.inner.unwrap().eccentricity_ratio).abs())
+                .max((o.outer_eccentricity - b.outer.unwrap().eccentricity_ratio).abs())
+                .max((o.ring_speed_ratio - b.ring_speed_ratio.unwrap()).abs());
+        }
+        worst
+    };
+    let mut placed = Simulator::new(&model, &SimSettings::default(), 0.0).unwrap();
+    placed.set_shaft_speed(speed).unwrap();
+    placed.place_at_rest(&eq.displacement, &rings, &spins).unwrap();
+    let mut centred = Simulator::new(&model, &SimSettings::default(), 0.0).unwrap();
+    centred.set_shaft_speed(speed).unwrap();
+    let mut worst_placed = deviation(&placed);
+    let mut least_centred = f64::INFINITY;
+    for k in 1..=40 {
+        let t = k as f64 * 5e-5;
+        placed.advance_to(t).unwrap();
+        centred.advance_to(t).unwrap();
+        worst_placed = worst_placed.max(deviation(&placed));
+        least_centred = least_centred.min(deviation(&centred));
+    }
+
+    assert!(worst_placed < 1e-3, "started at the equilibrium, drifted by {worst_placed}");
+    assert!(least_centred > 0.05, "started centred, came within {least_centred}");
+}
+/// Below the linear stability threshold of the reference turbo (2,564 rpm).
+const RPM_TEST: f64 = 2000.0;

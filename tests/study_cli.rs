@@ -7,12 +7,16 @@ mod cli_support;
 use cli_support::{expect_usage_error, turborotor};
 use turborotor::model::reference_model;
 use turborotor::results::Whirl;
-use turborotor::study::{run_constant_speed, RunSettings, Study, M_PER_MIL};
+use turborotor::study::{run_constant_speed, RunSettings, StartPoint, Study, M_PER_MIL};
 use turborotor::transient::SimSettings;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 
 fn run(study: Study, duration: f64) -> turborotor::study::TransientRun {
+    run_from(study, duration, StartPoint::Centred)
+}
+
+fn run_from(study: Study, duration: f64, start: StartPoint) -> turborotor::study::TransientRun {
     let model = study.apply(&reference_model()).unwrap();
     run_constant_speed(
         &model,
@@ -24,6 +28,7 @@ fn run(study: Study, duration: f64) -> turborotor::study::TransientRun {
                 ..Default::default()
             },
             analysis: Default::default(),
+            start,
         },
     )
     .unwrap()
@@ -131,6 +136,7 @@ fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
     assert_eq!(code, 0, "{err}");
     let j: serde_json::Value = serde_json::from_str(&out).expect("JSON on stdout");
     assert_eq!(j["study"], "baseline");
+    assert_eq!(j["start"], "centred");
     let probes = j["probes"].as_array().unwrap();
     assert_eq!(probes.len(), 5);
     for p in probes {
@@ -249,6 +255,10 @@ fn bad_transient_and_runup_input_names_option_value_and_range() {
     );
     expect_usage_error(&["transient", "--csv"], &["'--csv' needs a value"]);
     expect_usage_error(
+        &["transient", "--start", "spinning"],
+        &["'--start'", "'spinning'", "centred or equilibrium"],
+    );
+    expect_usage_error(
         &["runup", "--speeds", "100000rpm:50000rpm:3"],
         &["'--speeds'", "greater than the start"],
     );
@@ -284,4 +294,20 @@ fn bad_transient_and_runup_input_names_option_value_and_range() {
         &["study 'baseline'", "two floating-bush"],
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Started from the static equilibrium instead of the centred rotor, the baseline settles on the
+/// same unbalance orbit (the start only shortens the transient), and the JSON says where it began.
+#[test]
+fn equilibrium_start_settles_on_the_same_orbit() {
+    let centred = run_from(Study::Baseline, 0.1, StartPoint::Centred);
+    let placed = run_from(Study::Baseline, 0.1, StartPoint::StaticEquilibrium);
+    for (a, b) in centred.summary.probes.iter().zip(&placed.summary.probes) {
+        let d = (a.pp_m / b.pp_m - 1.0).abs();
+        assert!(d < 0.02, "{}: pp {} vs {} m", a.name, a.pp_m, b.pp_m);
+    }
+    let (code, out, err) = turborotor(&["transient", "--duration", "0.02s", "--start", "equilibrium", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["start"], "static-equilibrium");
 }

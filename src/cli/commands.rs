@@ -178,8 +178,9 @@ pub const COMMANDS: [Command; 8] = [
     Command {
         name: "transient",
         summary: "nonlinear transient at constant speed: orbits, whirl spectra, bearing loads, limit cycle",
-        description: "Time integration of the rotor in its floating-bush bearings from the centred position at a\n\
-                      constant speed, for one of the source paper's studies. The start-up transient is detected\n\
+        description: "Time integration of the rotor in its floating-bush bearings from the centred position (or\n\
+                      the static equilibrium, --start equilibrium) at a constant speed, for one of the source\n\
+                      paper's studies. The start-up transient is detected\n\
                       and excluded; pp is the maximum orbit diameter (widest peak-to-peak over all probe angles).\n\
                       Whirl frequencies are signed: + forward, - backward. Seized studies run much slower.",
         options: &super::study::TRANSIENT_OPTIONS,

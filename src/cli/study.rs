@@ -11,7 +11,7 @@ use crate::model::RotorModel;
 use crate::plot::{panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall};
 use crate::results::AnalysisOptions;
 use crate::study::{
-    run_constant_speed, run_up, LineSummary, RunSettings, RunSummary, RunupResult, RunupSettings,
+    run_constant_speed, run_up, LineSummary, RunSettings, StartPoint, RunSummary, RunupResult, RunupSettings,
     Study, StudyError, TransientRun, MIN_REVOLUTIONS, M_PER_MIL,
 };
 use crate::transient::{SimSettings, MAX_SHAFT_SPEED};
@@ -23,7 +23,7 @@ const SAMPLE_RANGE: (f64, f64) = (1e-7, 1e-3);
 /// Fewest samples per revolution at the (top) speed.
 const SAMPLES_PER_REV: f64 = 8.0;
 
-pub const TRANSIENT_OPTIONS: [OptionSpec; 5] = [
+pub const TRANSIENT_OPTIONS: [OptionSpec; 6] = [
     OptionSpec {
         name: "speed",
         value: Some("SPEED"),
@@ -34,7 +34,13 @@ pub const TRANSIENT_OPTIONS: [OptionSpec; 5] = [
         name: "duration",
         value: Some("TIME"),
         default: "0.1s",
-        help: "simulated time from the centred rotor, 1 ms to 5 s (at least 24 revolutions)",
+        help: "simulated time from the start point, 1 ms to 5 s (at least 24 revolutions)",
+    },
+    OptionSpec {
+        name: "start",
+        value: Some("POINT"),
+        default: "centred",
+        help: "initial state: centred (straight shaft, centred journals and rings) or equilibrium (the static equilibrium on the films at the speed)",
     },
     OptionSpec {
         name: "sample",
@@ -171,6 +177,19 @@ pub struct TransientOptions {
     pub sample: f64,
     pub study: Study,
     pub csv: Option<String>,
+    pub start: StartPoint,
+}
+
+fn start_option(parsed: &ParsedArgs) -> Result<StartPoint, CliError> {
+    match parsed.value("start").unwrap_or("centred") {
+        "centred" | "centered" => Ok(StartPoint::Centred),
+        "equilibrium" => Ok(StartPoint::StaticEquilibrium),
+        other => Err(invalid(
+            "start",
+            other,
+            "expected centred or equilibrium",
+        )),
+    }
 }
 
 pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliError> {
@@ -224,6 +243,7 @@ pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliErr
         sample,
         study: study_option(parsed)?,
         csv,
+        start: start_option(parsed)?,
     })
 }
 
@@ -240,6 +260,7 @@ pub fn run_transient(parsed: &ParsedArgs) -> Result<Report, CliError> {
                 ..Default::default()
             },
             analysis: AnalysisOptions::default(),
+            start: o.start,
         },
     )
     .map_err(study_error)?;
@@ -263,11 +284,15 @@ fn line_cell(l: &LineSummary) -> String {
 pub fn transient_report(run: &TransientRun, study: Study) -> Report {
     let s: &RunSummary = &run.summary;
     let mut text = format!(
-        "Transient of '{}', study '{}' ({}), {:.0} rpm from the centred rotor: {} s simulated ({:.1} revolutions), sampled every {}\n\n",
+        "Transient of '{}', study '{}' ({}), {:.0} rpm from the {}: {} s simulated ({:.1} revolutions), sampled every {}\n\n",
         s.model,
         study.name(),
         study.description(),
         s.speed_rpm,
+        match s.start {
+            StartPoint::Centred => "centred rotor",
+            StartPoint::StaticEquilibrium => "static equilibrium",
+        },
         s.duration_s,
         s.revolutions,
         seconds(s.sample_s)

@@ -9,7 +9,7 @@ mod series;
 
 pub use presets::{Study, PAPER_UNBALANCE};
 pub use run::{
-    run_constant_speed, BearingSummary, LineSummary, ProbeSummary, RunSettings, RunSummary,
+    run_constant_speed, BearingSummary, LineSummary, ProbeSummary, RunSettings, StartPoint, RunSummary,
     TransientRun, MIN_REVOLUTIONS,
 };
 pub use runup::{run_up, RunupBlock, RunupResult, RunupSettings, MIN_BLOCK_REVOLUTIONS};

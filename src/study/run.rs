@@ -4,6 +4,8 @@
 
 use super::series::TimeSeries;
 use super::{StudyError, M_PER_MIL, N_PER_LBF};
+use crate::analysis::{static_equilibrium, EquilibriumOptions};
+use crate::fe::Rotor;
 use crate::model::RotorModel;
 use crate::results::{analyse_orbit, AnalysisOptions, LimitCycle, OrbitAnalysis, Whirl, WhirlLine};
 use crate::transient::{SimSettings, Simulator, MAX_SHAFT_SPEED};
@@ -27,6 +29,21 @@ pub struct RunSettings {
     pub sample: f64,
     pub sim: SimSettings,
     pub analysis: AnalysisOptions,
+    /// Where the rotor starts.
+    pub start: StartPoint,
+}
+
+/// Initial state of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StartPoint {
+    /// Shaft straight and centred in its bearings, rings centred (the paper's start).
+    #[default]
+    Centred,
+    /// The whole-rotor static equilibrium on the films at the running speed (gravity and Alford
+    /// loads carried, ring spins from the torque balance): only the unbalance and any whirl
+    /// instability remain to settle.
+    StaticEquilibrium,
 }
 
 /// One whirl line as reported.
@@ -103,6 +120,8 @@ pub struct BearingSummary {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunSummary {
     pub model: String,
+    /// Initial state of the run.
+    pub start: StartPoint,
     pub speed_rpm: f64,
     pub speed_rad_s: f64,
     pub running_hz: f64,
@@ -177,6 +196,26 @@ pub(crate) fn check_run(speed: f64, duration: f64, sample: f64) -> Result<usize,
 }
 
 /// Run `model` at constant speed and summarise it.
+/// Start `sim` from the static equilibrium at the run's speed and gravity.
+fn place_at_equilibrium(
+    sim: &mut Simulator,
+    model: &RotorModel,
+    settings: &RunSettings,
+) -> Result<(), StudyError> {
+    let rotor = Rotor::assemble(model).map_err(|e| StudyError::Model(e.to_string()))?;
+    let opts = EquilibriumOptions {
+        gravity: settings.sim.gravity,
+        ..EquilibriumOptions::default()
+    };
+    let eq = static_equilibrium(&rotor, model, settings.speed, &opts).map_err(|e| {
+        StudyError::Model(format!("start from the static equilibrium: {e}"))
+    })?;
+    let rings: Vec<Option<[f64; 2]>> = eq.bearings.iter().map(|b| b.ring).collect();
+    let spins: Vec<Option<f64>> = eq.bearings.iter().map(|b| b.ring_speed).collect();
+    sim.place_at_rest(&eq.displacement, &rings, &spins)?;
+    Ok(())
+}
+
 pub fn run_constant_speed(
     model: &RotorModel,
     settings: &RunSettings,
@@ -201,6 +240,9 @@ pub fn run_constant_speed(
     }
     let mut sim = Simulator::new(model, &settings.sim, 0.0)?;
     sim.set_shaft_speed(settings.speed)?;
+    if settings.start == StartPoint::StaticEquilibrium {
+        place_at_equilibrium(&mut sim, model, settings)?;
+    }
     let mut series = TimeSeries::new(
         model.probes.iter().map(|p| p.name.clone()).collect(),
         model.bearings.iter().map(|b| b.name.clone()).collect(),
@@ -318,6 +360,7 @@ fn summarise(
         .unwrap_or(0);
     RunSummary {
         model: model.name.clone(),
+        start: settings.start,
         speed_rpm: settings.speed * 30.0 / PI,
         speed_rad_s: settings.speed,
         running_hz,

@@ -119,6 +119,11 @@ pub struct BearingReport {
 pub struct RotorBearingSystem {
     nr: usize,
     n_state: usize,
+    /// FE DOFs of the unreduced rotor.
+    n_fe: usize,
+    /// Row-major n_r x n_fe map of a static FE displacement onto the reduced coordinates
+    /// (`state_at_rest`).
+    static_fit: Vec<f64>,
     /// Row-major n_r x n_r: M^-1 K (incl. Alford) and M^-1 G.
     a_k: Vec<f64>,
     a_g: Vec<f64>,
@@ -149,6 +154,45 @@ const RING_NEWTON_MAX: usize = 30;
 const RING_NEWTON_RTOL: f64 = 1e-10;
 /// Absolute floor of that residual [N] (centred rings carry almost no force).
 const RING_NEWTON_ATOL: f64 = 1e-12;
+
+/// The map q_r = F d of a static FE displacement d onto the reduced coordinates: boundary
+/// coordinates take the boundary DOFs exactly (q_B = d_B), the other coordinates the M-weighted
+/// least-squares fit of the remainder, q_I = (Phi^T M Phi)^-1 Phi^T M (d - Psi d_B), with Psi and
+/// Phi the columns of T belonging to B and I. For T = I this is q = d.
+fn static_fit(
+    t: &Mat<f64>,
+    mass: &Mat<f64>,
+    boundary_dofs: &[usize],
+    boundary_coords: &[usize],
+) -> Result<Vec<f64>, SystemError> {
+    let (n, nr) = (t.nrows(), t.ncols());
+    let interior: Vec<usize> = (0..nr).filter(|c| !boundary_coords.contains(c)).collect();
+    let mut fit = Mat::<f64>::zeros(nr, n);
+    for (&c, &d) in boundary_coords.iter().zip(boundary_dofs) {
+        fit[(c, d)] = 1.0;
+    }
+    if !interior.is_empty() {
+        let phi = Mat::from_fn(n, interior.len(), |i, k| t[(i, interior[k])]);
+        let mphi = mass * &phi;
+        let gram = phi.transpose() * &mphi;
+        let llt = gram.llt(faer::Side::Lower).map_err(|_| {
+            SystemError("the reduced basis is not independent in the mass norm".into())
+        })?;
+        use faer::linalg::solvers::Solve;
+        // G = (Phi^T M Phi)^-1 Phi^T M, then F_I = G (I - Psi S_B).
+        let g = llt.solve(&mphi.transpose().to_owned());
+        for (k, &c) in interior.iter().enumerate() {
+            for j in 0..n {
+                fit[(c, j)] = g[(k, j)];
+            }
+            for (&bc, &bd) in boundary_coords.iter().zip(boundary_dofs) {
+                let g_psi: f64 = (0..n).map(|i| g[(k, i)] * t[(i, bc)]).sum();
+                fit[(c, bd)] -= g_psi;
+            }
+        }
+    }
+    Ok(row_major(&fit))
+}
 
 fn row_major(m: &Mat<f64>) -> Vec<f64> {
     let mut v = Vec::with_capacity(m.nrows() * m.ncols());
@@ -230,6 +274,7 @@ impl RotorBearingSystem {
         };
         let nr = red.t.ncols();
         let t = &red.t;
+        let static_fit = static_fit(t, &mass, &boundary, &red.boundary)?;
         let k_total = &red.stiffness + t.transpose() * &alford * t;
         let m_llt = red
             .mass
@@ -345,6 +390,8 @@ impl RotorBearingSystem {
         Ok(RotorBearingSystem {
             nr,
             n_state,
+            n_fe: n,
+            static_fit,
             a_k: row_major(&a_k),
             a_g: row_major(&a_g),
             a_grav: (0..nr).map(|r| a_grav[(r, 0)]).collect(),
@@ -407,6 +454,53 @@ impl RotorBearingSystem {
             }
         }
         y
+    }
+
+    /// State at rest at a static point: `displacement` is the FE displacement (4 per station, as
+    /// `analysis::static_equilibrium` reports it), `rings` the ring centres and `ring_speeds` the
+    /// ring spins per bearing (None: centred, and the concentric torque balance). Velocities are
+    /// zero, the rotor angle 0. With a reduced rotor the journals are placed exactly and the
+    /// fixed-interface modes take the mass-weighted best fit of the rest of the deflection.
+    pub fn state_at_rest(
+        &self,
+        displacement: &[f64],
+        rings: &[Option<[f64; 2]>],
+        ring_speeds: &[Option<f64>],
+    ) -> Result<Vec<f64>, SystemError> {
+        let nb = self.bearings.len();
+        if displacement.len() != self.n_fe || rings.len() != nb || ring_speeds.len() != nb {
+            return Err(SystemError(format!(
+                "static state: {} displacements, {} rings, {} ring speeds; expected {}, {nb}, {nb}",
+                displacement.len(),
+                rings.len(),
+                ring_speeds.len(),
+                self.n_fe
+            )));
+        }
+        if let Some(v) = displacement
+            .iter()
+            .chain(rings.iter().flatten().flatten())
+            .chain(ring_speeds.iter().flatten())
+            .find(|v| !v.is_finite())
+        {
+            return Err(SystemError(format!("static state: non-finite value {v}")));
+        }
+        let mut y = self.initial_state();
+        for (r, q) in y[..self.nr].iter_mut().enumerate() {
+            let row = &self.static_fit[r * self.n_fe..(r + 1) * self.n_fe];
+            *q = row.iter().zip(displacement).map(|(a, d)| a * d).sum();
+        }
+        for (ib, b) in self.bearings.iter().enumerate() {
+            if let BearingElement::FloatingBush { ring, spin, .. } = &b.element {
+                if let Some([x, yy]) = rings[ib] {
+                    (y[*ring], y[ring + 1]) = (x, yy);
+                }
+                if let (RingSpin::State(i), Some(w)) = (spin, ring_speeds[ib]) {
+                    y[*i] = w;
+                }
+            }
+        }
+        Ok(y)
     }
 
     /// Absolute error scales per state component: positions ~ smallest clearance, velocities ~

@@ -412,6 +412,29 @@ impl Simulator {
         &self.system
     }
 
+    /// Put the rotor at rest at a static point (see `RotorBearingSystem::state_at_rest`) at the
+    /// current time: e.g. the static equilibrium at the running speed, so the run starts from
+    /// the loaded journals instead of the centred rotor.
+    pub fn place_at_rest(
+        &mut self,
+        displacement: &[f64],
+        rings: &[Option<[f64; 2]>],
+        ring_speeds: &[Option<f64>],
+    ) -> Result<(), SimError> {
+        let y = self
+            .system
+            .state_at_rest(displacement, rings, ring_speeds)
+            .map_err(|e| SimError::Model(e.to_string()))?;
+        self.state.y = y;
+        self.state.control = StepControl {
+            accepted: self.state.control.accepted,
+            rejected: self.state.control.rejected,
+            ..StepControl::default()
+        };
+        self.apply_speed();
+        Ok(())
+    }
+
     /// Restore a snapshot taken from a simulator of the same model and settings.
     pub fn restore(&mut self, state: &SimState) -> Result<(), SimError> {
         if state.y.len() != self.system.state_len() || state.y.iter().any(|v| !v.is_finite()) {
