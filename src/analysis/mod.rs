@@ -10,6 +10,7 @@ mod film_sweep;
 mod linear;
 mod linearise;
 mod stability;
+mod unbalance_response;
 
 pub use campbell::{
     campbell, campbell_with, crossings, Campbell, CampbellMode, CampbellOptions, CampbellPoint,
@@ -35,6 +36,12 @@ pub use stability::{
     StabilityTransition,
 };
 pub use film_sweep::FilmSweepModel;
+pub use unbalance_response::{
+    ellipse_max_radius, linear_unbalance_amplitudes, unbalance_response, BearingOrbit,
+    DeflectedShape, HarmonicBalance, HarmonicSolution, LinearBearingResponse, LinearPoint,
+    LinearReference, NonlinearPoint, ProbeOrbit, SolveStatus, UnbalanceResponse,
+    UnbalanceResponseOptions, UnbalanceResponsePoint, C64,
+};
 pub use linearise::{
     all_bearings_linear, linear_system_at_equilibrium, linear_system_of_model, ring_body,
 };

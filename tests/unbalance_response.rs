@@ -1,0 +1,255 @@
+//! Synchronous unbalance response (harmonic balance on a circular forward orbit, and the linear
+//! response beside it): the small-unbalance limit against the linear response about the centred
+//! films, the harmonic solution against a converged nonlinear transient, the film nonlinearity,
+//! and the `turborotor unbalance-response` command.
+
+#[path = "support/cli.rs"]
+mod cli_support;
+use cli_support::{expect_usage_error, turborotor};
+use turborotor::analysis::{
+    unbalance_response, HarmonicBalance, LinearReference, SolveStatus, UnbalanceResponseOptions,
+};
+use turborotor::model::{reference_model, BearingKind, RingSpeed, RotorModel};
+use turborotor::transient::{SimSettings, Simulator};
+
+const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
+
+fn rpm(list: &[f64]) -> Vec<f64> {
+    list.iter().map(|r| r * RAD_S_PER_RPM).collect()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+/// Largest relative difference nonlinear vs centred-linear over the probes' pp and the
+/// transmitted forces, per speed, at `scale` times the paper's unbalance without gravity.
+fn small_unbalance_deviation(model: &RotorModel, speeds: &[f64], scale: f64) -> Vec<f64> {
+    let opts = UnbalanceResponseOptions {
+        unbalance_scale: scale,
+        linear: LinearReference::Centred,
+        ..Default::default()
+    };
+    let r = unbalance_response(model, speeds, &opts).unwrap();
+    assert_eq!(r.linear_gravity, 0.0);
+    r.points
+        .iter()
+        .map(|p| {
+            assert_eq!(
+                p.nonlinear.status,
+                SolveStatus::Converged,
+                "{}",
+                p.speed_rpm
+            );
+            let lin = p.linear.as_ref().unwrap().as_ref().unwrap();
+            assert_eq!(lin.probes.len(), model.probes.len());
+            assert_eq!(p.nonlinear.probes.len(), model.probes.len());
+            let mut worst = 0.0_f64;
+            for (n, l) in p.nonlinear.probes.iter().zip(&lin.probes) {
+                assert!(n.radius > 0.0 && (n.pp_mil * 25.4e-6 - n.pp).abs() < 1e-15);
+                worst = worst.max(rel(n.pp, l.pp));
+            }
+            for (n, l) in p.nonlinear.bearings.iter().zip(&lin.bearings) {
+                worst = worst.max(rel(n.transmitted_force, l.transmitted_force));
+                assert!((n.ring_speed_ratio.unwrap() - 0.2).abs() < 1e-12);
+            }
+            worst
+        })
+        .collect()
+}
+
+/// Small unbalance, no gravity: the nonlinear orbits tend to the linear response about the centred
+/// films (eps = 0 coefficients), probe amplitudes and transmitted forces. The linear side is the
+/// real-DOF linear system (rings as DOFs) of the linearisation module solved as a complex system,
+/// so a wrong sign of the gyroscopic, Alford or ring terms in the harmonic balance fails here. The
+/// pi-film's nonlinearity is first order in the eccentricity (the cavitated half breaks the
+/// symmetry), so the deviation falls in proportion to the unbalance: at 1e-3 of the paper's it is
+/// up to ~2e-3 near the resonances, at 1e-5 below 1e-4.
+#[test]
+fn small_unbalance_limit_is_the_centred_linear_response() {
+    let model = reference_model();
+    assert!(model.bearings.iter().all(|b| matches!(
+        &b.kind,
+        BearingKind::FloatingBush(fb) if matches!(fb.ring_speed, RingSpeed::Ratio(_)) && !fb.seized
+    )));
+    let speeds = rpm(&[20000.0, 60000.0, 90000.0, 130000.0]);
+    let milli = small_unbalance_deviation(&model, &speeds, 1e-3);
+    let tiny = small_unbalance_deviation(&model, &speeds, 1e-5);
+    for ((s, m), t) in speeds.iter().zip(&milli).zip(&tiny) {
+        let at = s / RAD_S_PER_RPM;
+        assert!(*m < 3e-3, "{at} rpm, scale 1e-3: deviation {m:e}");
+        assert!(*t < 1e-4, "{at} rpm, scale 1e-5: deviation {t:e}");
+        // First order in the unbalance: 100 times smaller for 100 times less unbalance.
+        let ratio = m / t;
+        assert!((70.0..140.0).contains(&ratio), "{at} rpm: ratio {ratio}");
+    }
+    // Away from the resonances the brief's 1e-3 bound holds at 1e-3 of the paper's unbalance.
+    assert!(milli[0] < 1e-3 && milli[1] < 1e-3, "{milli:?}");
+}
+
+/// The reference turbo with both bushes seized (plain bearings with the outer film) and five times
+/// the paper's unbalance settles, without gravity, to a synchronous circular orbit at 50,000 rpm.
+/// The nonlinear transient run to steady state gives the orbit radius at every probe; the
+/// harmonic solution must agree within 1.5 % (the transient uses the Craig-Bampton rotor and a
+/// 1e-4 integration tolerance).
+#[test]
+fn harmonic_solution_matches_the_settled_transient() {
+    let mut model: RotorModel = reference_model();
+    for b in &mut model.bearings {
+        if let BearingKind::FloatingBush(fb) = &mut b.kind {
+            fb.seized = true;
+        }
+    }
+    for u in &mut model.unbalances {
+        u.magnitude *= 5.0;
+    }
+    let w = 50000.0 * RAD_S_PER_RPM;
+    let r = unbalance_response(
+        &model,
+        &[w],
+        &UnbalanceResponseOptions {
+            linear: LinearReference::Off,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let p = &r.points[0].nonlinear;
+    assert_eq!(p.status, SolveStatus::Converged);
+    // Well away from the centred film: a genuinely nonlinear operating point.
+    assert!(p.bearings[0].outer_eccentricity.unwrap() > 0.5);
+
+    let mut sim = Simulator::new(
+        &model,
+        &SimSettings {
+            gravity: 0.0,
+            relative_tolerance: 1e-4,
+            ..Default::default()
+        },
+        0.0,
+    )
+    .unwrap();
+    sim.set_shaft_speed(w).unwrap();
+    let period = 2.0 * std::f64::consts::PI / w;
+    let samples_per_rev = 16;
+    let revs = 600;
+    let window = 40;
+    let mut radius: Vec<Vec<f64>> = vec![vec![]; model.probes.len()];
+    for k in 1..=revs * samples_per_rev {
+        sim.advance_to(k as f64 * period / samples_per_rev as f64)
+            .unwrap();
+        if k > (revs - window) * samples_per_rev {
+            for (i, pr) in sim.outputs().probes.iter().enumerate() {
+                radius[i].push((pr.x * pr.x + pr.y * pr.y).sqrt());
+            }
+        }
+    }
+    for (i, hb) in p.probes.iter().enumerate() {
+        let max = radius[i].iter().cloned().fold(0.0, f64::max);
+        let min = radius[i].iter().cloned().fold(f64::INFINITY, f64::min);
+        // Settled: a circle (constant radius) over the last 40 revolutions.
+        assert!(
+            (max - min) / max < 0.01,
+            "probe {}: radius {min:e}..{max:e} m",
+            hb.name
+        );
+        let mean = 0.5 * (max + min);
+        assert!(
+            rel(hb.radius, mean) < 0.015,
+            "probe {}: harmonic {:e} m, transient {mean:e} m",
+            hb.name,
+            hb.radius
+        );
+    }
+}
+
+/// At the paper's unbalance (no gravity) the films stiffen as the orbit grows: the resonance of
+/// the overhung compressor end bends to higher speed, so the nonlinear peak lies well above the
+/// centred-linear one, and sweeping up and down gives two distinct converged orbits at the same
+/// speed (a jump), which no linear model has. Every solution balances its forces to 1e-8 of the
+/// unbalance force, recomputed independently of the Newton's own residual.
+#[test]
+fn film_stiffening_bends_the_resonance_and_gives_a_jump() {
+    let model = reference_model();
+    let up: Vec<f64> = rpm(&(0..=18)
+        .map(|i| 60000.0 + 5000.0 * i as f64)
+        .collect::<Vec<_>>());
+    let opts = UnbalanceResponseOptions {
+        linear: LinearReference::Centred,
+        ..Default::default()
+    };
+    let r_up = unbalance_response(&model, &up, &opts).unwrap();
+    let down: Vec<f64> = up.iter().rev().copied().collect();
+    let r_down = unbalance_response(
+        &model,
+        &down,
+        &UnbalanceResponseOptions {
+            linear: LinearReference::Off,
+            ..opts.clone()
+        },
+    )
+    .unwrap();
+    let nut = |p: &turborotor::analysis::UnbalanceResponsePoint| {
+        assert_eq!(
+            p.nonlinear.status,
+            SolveStatus::Converged,
+            "{}",
+            p.speed_rpm
+        );
+        p.nonlinear.probes[0].pp
+    };
+    let peak = |v: Vec<(f64, f64)>| {
+        v.into_iter()
+            .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+    };
+    let (nl_speed, nl_pp) = peak(r_up.points.iter().map(|p| (p.speed_rpm, nut(p))).collect());
+    let (lin_speed, lin_pp) = peak(
+        r_up.points
+            .iter()
+            .map(|p| {
+                (
+                    p.speed_rpm,
+                    p.linear.as_ref().unwrap().as_ref().unwrap().probes[0].pp,
+                )
+            })
+            .collect(),
+    );
+    assert!(
+        nl_speed >= lin_speed + 15000.0 && nl_pp > 1.5 * lin_pp,
+        "nonlinear peak {nl_pp:e} m at {nl_speed} rpm, linear {lin_pp:e} m at {lin_speed} rpm"
+    );
+    // Same speed, two orbits: the up-sweep rides the upper branch past the down-sweep's.
+    let at = |r: &turborotor::analysis::UnbalanceResponse, s: f64| {
+        nut(r
+            .points
+            .iter()
+            .find(|p| (p.speed_rpm - s).abs() < 1e-6)
+            .unwrap())
+    };
+    let (a, b) = (at(&r_up, nl_speed), at(&r_down, nl_speed));
+    assert!(
+        a > 2.0 * b,
+        "{nl_speed} rpm: up-sweep {a:e} m, down-sweep {b:e} m"
+    );
+
+    // Force balance of the upper-branch solution, recomputed.
+    let hb = HarmonicBalance::new(&model, &opts).unwrap();
+    let w = nl_speed * RAD_S_PER_RPM;
+    let mut sol = None;
+    for &s in up.iter().filter(|&&s| s <= w + 1e-9) {
+        let start = hb.start(sol.as_ref(), s);
+        sol = Some(hb.solve(s, start).unwrap());
+    }
+    let sol = sol.unwrap();
+    assert_eq!(sol.status, SolveStatus::Converged);
+    let orbit = hb.probe_orbits(&sol)[0].pp;
+    assert!(rel(orbit, a) < 1e-9);
+    let residual = hb.force_residual(&sol);
+    assert!(
+        residual < 1e-8,
+        "force residual {residual:e} of the unbalance force"
+    );
+    // The residual check can fail: a perturbed orbit is far from balanced.
+    let mut bad = sol.clone();
+    bad.unknowns[0] *= 1.01;
+    assert!(hb.force_residual(&bad) > 1e-4);
+}
