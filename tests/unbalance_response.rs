@@ -41,7 +41,7 @@ fn small_unbalance_deviation(model: &RotorModel, speeds: &[f64], scale: f64) -> 
                 "{}",
                 p.speed_rpm
             );
-            let lin = p.linear.as_ref().unwrap().as_ref().unwrap();
+            let lin = p.linear.as_ref().unwrap();
             assert_eq!(lin.probes.len(), model.probes.len());
             assert_eq!(p.nonlinear.probes.len(), model.probes.len());
             let mut worst = 0.0_f64;
@@ -208,7 +208,7 @@ fn film_stiffening_bends_the_resonance_and_gives_a_jump() {
             .map(|p| {
                 (
                     p.speed_rpm,
-                    p.linear.as_ref().unwrap().as_ref().unwrap().probes[0].pp,
+                    p.linear.as_ref().unwrap().probes[0].pp,
                 )
             })
             .collect(),

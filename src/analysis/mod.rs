@@ -39,7 +39,7 @@ pub use film_sweep::FilmSweepModel;
 pub use unbalance_response::{
     ellipse_max_radius, linear_unbalance_amplitudes, unbalance_response, BearingOrbit,
     DeflectedShape, HarmonicBalance, HarmonicSolution, LinearBearingResponse, LinearPoint,
-    LinearReference, NonlinearPoint, ProbeOrbit, SolveStatus, UnbalanceResponse,
+    LinearReference, NonlinearPoint, ProbeOrbit, ShapeAt, SolveStatus, UnbalanceResponse,
     UnbalanceResponseOptions, UnbalanceResponsePoint, C64,
 };
 pub use linearise::{

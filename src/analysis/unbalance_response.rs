@@ -92,8 +92,8 @@ pub struct UnbalanceResponseOptions {
     /// Gravity of the linear static equilibrium [m/s^2] (the nonlinear model has none).
     pub gravity: f64,
     pub linear: LinearReference,
-    /// Speed of the deflected shape [rad/s]; None = no shape.
-    pub shape_speed: Option<f64>,
+    /// Where the deflected shape is computed.
+    pub shape: ShapeAt,
     /// Newton iterations per speed.
     pub max_iterations: usize,
     /// Converged when every force residual is below this fraction of the total unbalance force
@@ -108,11 +108,21 @@ impl Default for UnbalanceResponseOptions {
             unbalance_scale: 1.0,
             gravity: 9.80665,
             linear: LinearReference::StaticEquilibrium,
-            shape_speed: None,
+            shape: ShapeAt::None,
             max_iterations: 60,
             tolerance: 1e-10,
         }
     }
+}
+
+/// Speed of the deflected shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShapeAt {
+    None,
+    /// At this speed [rad/s, > 0].
+    Speed(f64),
+    /// At the sweep speed with the largest converged nonlinear probe amplitude.
+    LargestResponse,
 }
 
 /// Outcome of the nonlinear solve at one speed.
@@ -190,8 +200,10 @@ pub struct UnbalanceResponsePoint {
     pub speed_rad_s: f64,
     pub speed_rpm: f64,
     pub nonlinear: NonlinearPoint,
-    /// None when switched off; `Err` text when the linear solve failed at this speed.
-    pub linear: Option<Result<LinearPoint, String>>,
+    /// None when switched off or failed at this speed (see `linear_error`).
+    pub linear: Option<LinearPoint>,
+    /// Why the linear response failed at this speed (e.g. no static equilibrium).
+    pub linear_error: Option<String>,
 }
 
 /// Deflected shape (orbit radius and phase at every station) at one speed.
@@ -1104,7 +1116,7 @@ pub fn unbalance_response(
             "speed = {w} rad/s is out of range: expected > 0 for fluid-film bearings"
         )));
     }
-    if let Some(w) = opts.shape_speed {
+    if let ShapeAt::Speed(w) = opts.shape {
         if !(w.is_finite() && w > 0.0) {
             return Err(AnalysisError::new(format!(
                 "shape_speed = {w} rad/s is out of range: expected > 0"
@@ -1155,19 +1167,36 @@ pub fn unbalance_response(
                 vec![]
             },
         };
-        let lin = match opts.linear {
-            LinearReference::Off => None,
-            _ => Some(linear.at(w).map(|p| p.0).map_err(|e| e.message)),
+        let (lin, linear_error) = match opts.linear {
+            LinearReference::Off => (None, None),
+            _ => match linear.at(w) {
+                Ok(p) => (Some(p.0), None),
+                Err(e) => (None, Some(e.message)),
+            },
         };
         points.push(UnbalanceResponsePoint {
             speed_rad_s: w,
             speed_rpm: w * 30.0 / std::f64::consts::PI,
             nonlinear,
             linear: lin,
+            linear_error,
         });
         solutions.push(sol);
     }
-    let shape = match opts.shape_speed {
+    let shape_speed = match opts.shape {
+        ShapeAt::None => None,
+        ShapeAt::Speed(w) => Some(w),
+        ShapeAt::LargestResponse => points
+            .iter()
+            .filter(|p| !p.nonlinear.probes.is_empty())
+            .map(|p| {
+                let pp = p.nonlinear.probes.iter().map(|o| o.pp).fold(0.0, f64::max);
+                (p.speed_rad_s, pp)
+            })
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(w, _)| w),
+    };
+    let shape = match shape_speed {
         None => None,
         Some(w) => {
             // Continue from the nearest sweep speed that converged.

@@ -124,7 +124,7 @@ const EQUILIBRIUM_OPTIONS: [OptionSpec; 5] = [
     SEIZE,
 ];
 
-pub const COMMANDS: [Command; 8] = [
+pub const COMMANDS: [Command; 9] = [
     Command {
         name: "critical-speeds",
         summary: "undamped critical speeds, strain-energy distribution and mode shapes",
@@ -192,6 +192,17 @@ pub const COMMANDS: [Command; 8] = [
                       whirl spectrum of the probe nearest the compressor end. The plot is a waterfall.",
         options: &super::study::RUNUP_OPTIONS,
         run: super::study::run_runup,
+    },
+    Command {
+        name: "unbalance-response",
+        summary: "nonlinear and linear synchronous unbalance response against speed: orbits, film eccentricities, transmitted forces",
+        description: "Nonlinear: every station, journal and ring on a synchronous circular forward orbit (harmonic\n\
+                      balance, exact without gravity), films evaluated on the whirling orbit, ring speeds\n\
+                      prescribed or from the torque balance, damped Newton continued along the speed sweep;\n\
+                      speeds where it fails or a film leaves its range are flagged. Linear: films linearised at\n\
+                      the static equilibrium (or centred), complex solve. pp is the maximum orbit diameter.",
+        options: &super::unbalance_report::UNBALANCE_RESPONSE_OPTIONS,
+        run: super::unbalance_report::run_unbalance_response,
     },
 ];
 

@@ -12,6 +12,7 @@ mod report;
 mod stability_report;
 mod study;
 mod table;
+mod unbalance_report;
 mod wiring;
 
 use std::io::Write;
@@ -25,6 +26,7 @@ pub use report::{
 };
 pub use study::{runup_options, transient_options, RunupOptions, TransientOptions};
 pub use table::{fixed, percent, Align, Table};
+pub use unbalance_report::{unbalance_options, UnbalanceCliOptions};
 
 /// Options every subcommand accepts.
 pub const COMMON_OPTIONS: [OptionSpec; 3] = [

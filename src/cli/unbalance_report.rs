@@ -1,0 +1,600 @@
+//! `unbalance-response`: the nonlinear (harmonic balance) and linear synchronous unbalance response
+//! over a speed sweep from `crate::analysis`, reported as tables, JSON (docs/cli.md), CSV and SVG.
+//! Option parsing, formatting and unit conversion only.
+
+use serde_json::{json, Value};
+
+use super::args::{quantity, sweep, OptionSpec, ParsedArgs, Spacing};
+use super::commands::{load_model, Report};
+use super::error::CliError;
+use super::overrides::{self, INNER_CLEARANCE, OUTER_CLEARANCE, RING_SPEED, SEIZE};
+use super::report::{num, rpm};
+use super::table::{fixed, Align, Table};
+use crate::analysis::{
+    unbalance_response, BearingOrbit, LinearReference, ProbeOrbit, ShapeAt, SolveStatus,
+    UnbalanceResponse, UnbalanceResponseOptions,
+};
+use crate::model::RotorModel;
+use crate::plot::{palette, panels_svg, Axis, Dash, Figure, LegendPosition, LineSeries, Marker};
+use crate::study::{Study, M_PER_MIL};
+use crate::units::Quantity;
+
+const SPEEDS_DEFAULT: &str = "10000rpm:150000rpm:29";
+const SPEEDS_MAX: usize = 1001;
+/// Largest unbalance scale accepted (a thousand times the model's unbalance is far beyond any
+/// film's range already).
+const SCALE_MAX: f64 = 1e3;
+
+pub const UNBALANCE_RESPONSE_OPTIONS: [OptionSpec; 11] = [
+    OptionSpec {
+        name: "speeds",
+        value: Some("START:STOP:COUNT"),
+        default: SPEEDS_DEFAULT,
+        help: "linear speed sweep (START > 0, COUNT 2 to 1001); the nonlinear solution is continued along it",
+    },
+    OptionSpec {
+        name: "study",
+        value: Some("NAME"),
+        default: "none (the model as given)",
+        help: "paper study applied to the model first: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
+    },
+    OptionSpec {
+        name: "unbalance-scale",
+        value: Some("K"),
+        default: "1",
+        help: "factor on every unbalance of the model, 0 to 1000 (large values show the film nonlinearity)",
+    },
+    OptionSpec {
+        name: "shape-speed",
+        value: Some("SPEED"),
+        default: "speed of the largest nonlinear response",
+        help: "speed of the deflected shape (orbit radius and phase along the shaft)",
+    },
+    OptionSpec {
+        name: "linear",
+        value: Some("equilibrium|centred|off"),
+        default: "equilibrium",
+        help: "linear response beside the nonlinear one: films linearised at the static equilibrium under gravity, about the centred films without gravity, or none",
+    },
+    OptionSpec {
+        name: "csv",
+        value: Some("FILE"),
+        default: "",
+        help: "also write the per-speed results (SI units) to FILE",
+    },
+    INNER_CLEARANCE,
+    OUTER_CLEARANCE,
+    RING_SPEED,
+    SEIZE,
+    OptionSpec {
+        name: "gravity",
+        value: Some("ACCELERATION"),
+        default: "9.80665m/s^2",
+        help: "gravity of the linear model's static equilibrium (the nonlinear model has none)",
+    },
+];
+
+fn invalid(option: &str, value: &str, expected: &str) -> CliError {
+    CliError::Usage(format!(
+        "invalid value '{value}' for '--{option}': {expected}"
+    ))
+}
+
+/// Options of `unbalance-response`, in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnbalanceCliOptions {
+    pub speeds: Vec<f64>,
+    pub study: Option<Study>,
+    pub unbalance_scale: f64,
+    pub shape: ShapeAt,
+    pub linear: LinearReference,
+    pub csv: Option<String>,
+    pub gravity: f64,
+}
+
+pub fn unbalance_options(parsed: &ParsedArgs) -> Result<UnbalanceCliOptions, CliError> {
+    let speeds = sweep(
+        "speeds",
+        parsed.value("speeds").unwrap_or(SPEEDS_DEFAULT),
+        Quantity::AngularSpeed,
+        Spacing::Linear,
+        SPEEDS_DEFAULT,
+        SPEEDS_MAX,
+    )?;
+    if speeds[0] <= 0.0 {
+        return Err(invalid(
+            "speeds",
+            parsed.value("speeds").unwrap_or(SPEEDS_DEFAULT),
+            "the start must be greater than 0 (a film has no load capacity at rest), e.g. 10000rpm:150000rpm:29",
+        ));
+    }
+    let study = match parsed.value("study") {
+        None => None,
+        Some(name) => Some(Study::from_name(name).ok_or_else(|| {
+            invalid(
+                "study",
+                name,
+                &format!("expected one of {}", Study::names()),
+            )
+        })?),
+    };
+    let unbalance_scale = match parsed.value("unbalance-scale") {
+        None => 1.0,
+        Some(text) => match text.trim().parse::<f64>() {
+            Ok(k) if k.is_finite() && (0.0..=SCALE_MAX).contains(&k) => k,
+            _ => {
+                return Err(invalid(
+                    "unbalance-scale",
+                    text,
+                    &format!("expected a number from 0 to {SCALE_MAX} (factor on every unbalance of the model)"),
+                ))
+            }
+        },
+    };
+    let shape = match parsed.value("shape-speed") {
+        None => ShapeAt::LargestResponse,
+        Some(text) => ShapeAt::Speed(quantity(
+            "shape-speed",
+            text,
+            Quantity::AngularSpeed,
+            0.0,
+            true,
+            "100000rpm",
+        )?),
+    };
+    let linear = match parsed.value("linear").unwrap_or("equilibrium") {
+        "equilibrium" => LinearReference::StaticEquilibrium,
+        "centred" | "centered" => LinearReference::Centred,
+        "off" => LinearReference::Off,
+        other => {
+            return Err(invalid(
+                "linear",
+                other,
+                "expected equilibrium, centred or off",
+            ))
+        }
+    };
+    let csv = match parsed.value("csv") {
+        Some("") => return Err(invalid("csv", "", "expected a file name")),
+        Some(p) => Some(p.to_string()),
+        None => None,
+    };
+    let gravity = match parsed.value("gravity") {
+        None => 9.80665,
+        Some(text) => quantity(
+            "gravity",
+            text,
+            Quantity::Acceleration,
+            0.0,
+            false,
+            "9.81m/s^2",
+        )?,
+    };
+    Ok(UnbalanceCliOptions {
+        speeds,
+        study,
+        unbalance_scale,
+        shape,
+        linear,
+        csv,
+        gravity,
+    })
+}
+
+pub fn run_unbalance_response(parsed: &ParsedArgs) -> Result<Report, CliError> {
+    let o = unbalance_options(parsed)?;
+    let mut model = load_model(parsed)?;
+    if let Some(study) = o.study {
+        model = study
+            .apply(&model)
+            .map_err(|e| CliError::Model(e.to_string()))?;
+    }
+    let model = overrides::apply(model, parsed)?;
+    if model.unbalances.is_empty() {
+        return Err(CliError::Model(format!(
+            "model '{}' has no unbalance: add [[unbalance]] entries or use --study baseline",
+            model.name
+        )));
+    }
+    let result = unbalance_response(
+        &model,
+        &o.speeds,
+        &UnbalanceResponseOptions {
+            unbalance_scale: o.unbalance_scale,
+            gravity: o.gravity,
+            linear: o.linear,
+            shape: o.shape,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| CliError::Analysis(e.to_string()))?;
+    if let Some(path) = &o.csv {
+        std::fs::write(path, csv(&model, &result))
+            .map_err(|e| CliError::Output(format!("cannot write CSV to '{path}': {e}")))?;
+    }
+    Ok(unbalance_report(&model, &result, o.study))
+}
+
+fn status_name(s: SolveStatus) -> &'static str {
+    match s {
+        SolveStatus::Converged => "converged",
+        SolveStatus::NoConvergence => "no convergence",
+        SolveStatus::BeyondFilmRange => "beyond film range",
+    }
+}
+
+fn status_key(s: SolveStatus) -> &'static str {
+    match s {
+        SolveStatus::Converged => "converged",
+        SolveStatus::NoConvergence => "no_convergence",
+        SolveStatus::BeyondFilmRange => "beyond_film_range",
+    }
+}
+
+fn linear_name(l: LinearReference) -> &'static str {
+    match l {
+        LinearReference::StaticEquilibrium => "static equilibrium",
+        LinearReference::Centred => "centred films, no gravity",
+        LinearReference::Off => "off",
+    }
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("-".into(), |v| fixed(v, digits))
+}
+
+fn probe_json(p: &ProbeOrbit) -> Value {
+    json!({
+        "name": p.name,
+        "z": num(p.z),
+        "radius": num(p.radius),
+        "pp": num(p.pp),
+        "pp_mil": num(p.pp_mil),
+        "phase": num(p.phase),
+    })
+}
+
+fn bearing_json(b: &BearingOrbit) -> Value {
+    json!({
+        "name": b.name,
+        "inner_eccentricity": b.inner_eccentricity.map(num),
+        "outer_eccentricity": b.outer_eccentricity.map(num),
+        "ring_speed_ratio": b.ring_speed_ratio.map(num),
+        "transmitted_force": num(b.transmitted_force),
+        "friction_power": num(b.friction_power),
+        "beyond_film_range": b.beyond_film_range,
+    })
+}
+
+pub fn unbalance_report(model: &RotorModel, r: &UnbalanceResponse, study: Option<Study>) -> Report {
+    let study_text = study.map_or(String::new(), |s| format!(", study {}", s.name()));
+    let mut text = format!(
+        "Synchronous unbalance response of '{}'{study_text}, unbalance x {}\n\
+         nonlinear: harmonic balance on the circular forward orbit, no gravity; linear: {}\n\
+         pp = maximum orbit diameter [mil], nonlinear / linear\n\n",
+        model.name,
+        r.unbalance_scale,
+        linear_name(r.linear_reference),
+    );
+    let probes: Vec<String> = model.probes.iter().map(|p| p.name.clone()).collect();
+    let headers: Vec<String> = probes.iter().map(|n| format!("{n} pp")).collect();
+    let mut columns = vec![("speed rpm", Align::Right), ("nonlinear", Align::Left)];
+    columns.extend(headers.iter().map(|h| (h.as_str(), Align::Right)));
+    let mut t = Table::new(&columns);
+    for p in &r.points {
+        let mut cells = vec![
+            fixed(p.speed_rpm, 0),
+            status_name(p.nonlinear.status).into(),
+        ];
+        for i in 0..probes.len() {
+            let nl = p.nonlinear.probes.get(i).map(|o| o.pp_mil);
+            let lin = p
+                .linear
+                .as_ref()
+                .and_then(|l| l.probes.get(i))
+                .map(|o| o.pp_mil);
+            cells.push(format!("{} / {}", opt(nl, 3), opt(lin, 3)));
+        }
+        t.row(cells);
+    }
+    text.push_str(&t.render());
+
+    let bearings: Vec<String> = model.bearings.iter().map(|b| b.name.clone()).collect();
+    text.push_str(
+        "\nBearings on the nonlinear orbit: eccentricity ratio inner/outer film, ring speed ratio,\n\
+         force to the housing [N] nonlinear / linear, friction power [W]\n",
+    );
+    let bh: Vec<String> = bearings
+        .iter()
+        .flat_map(|n| {
+            [
+                format!("{n} ecc"),
+                format!("{n} RSR"),
+                format!("{n} force"),
+                format!("{n} W"),
+            ]
+        })
+        .collect();
+    let mut columns = vec![("speed rpm", Align::Right)];
+    columns.extend(bh.iter().map(|h| (h.as_str(), Align::Right)));
+    let mut t = Table::new(&columns);
+    for p in &r.points {
+        let mut cells = vec![fixed(p.speed_rpm, 0)];
+        for i in 0..bearings.len() {
+            let b = p.nonlinear.bearings.get(i);
+            let lin = p
+                .linear
+                .as_ref()
+                .and_then(|l| l.bearings.get(i))
+                .map(|b| b.transmitted_force);
+            cells.push(match b {
+                Some(b) => format!(
+                    "{}/{}",
+                    opt(b.inner_eccentricity, 3),
+                    opt(b.outer_eccentricity, 3)
+                ),
+                None => "-".into(),
+            });
+            cells.push(opt(b.and_then(|b| b.ring_speed_ratio), 3));
+            cells.push(format!(
+                "{} / {}",
+                opt(b.map(|b| b.transmitted_force), 1),
+                opt(lin, 1)
+            ));
+            cells.push(opt(b.map(|b| b.friction_power), 1));
+        }
+        t.row(cells);
+    }
+    text.push_str(&t.render());
+    let failed: Vec<String> = r
+        .points
+        .iter()
+        .filter(|p| p.nonlinear.status != SolveStatus::Converged)
+        .map(|p| {
+            format!(
+                "{:.0} rpm ({})",
+                p.speed_rpm,
+                status_name(p.nonlinear.status)
+            )
+        })
+        .collect();
+    if !failed.is_empty() {
+        text.push_str(&format!(
+            "\nwarning: no nonlinear amplitudes at {}\n",
+            failed.join(", ")
+        ));
+    }
+    for p in r.points.iter().filter(|p| p.linear_error.is_some()) {
+        text.push_str(&format!(
+            "warning: linear response failed at {:.0} rpm: {}\n",
+            p.speed_rpm,
+            p.linear_error.as_deref().unwrap_or("")
+        ));
+    }
+    if let Some(s) = &r.shape {
+        text.push_str(&format!(
+            "\nDeflected shape at {:.0} rpm: nonlinear {}",
+            rpm(s.speed_rad_s),
+            status_name(s.status)
+        ));
+        if let Some((i, rmax)) = s
+            .radius
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+        {
+            text.push_str(&format!(
+                ", largest orbit radius {:.3} mil at z = {:.1} mm",
+                rmax / M_PER_MIL,
+                s.station_z[i] * 1e3
+            ));
+        }
+        text.push('\n');
+    }
+
+    let json = json!({
+        "model": model.name,
+        "study": study.map(|s| s.name()),
+        "unbalance_scale": num(r.unbalance_scale),
+        "nonlinear_model": "harmonic balance, circular synchronous forward orbit",
+        "nonlinear_gravity": num(r.nonlinear_gravity),
+        "linear_reference": match r.linear_reference {
+            LinearReference::StaticEquilibrium => "static_equilibrium",
+            LinearReference::Centred => "centred",
+            LinearReference::Off => "off",
+        },
+        "linear_gravity": num(r.linear_gravity),
+        "units": {"length": "m", "pp_mil": "mil", "force": "N", "power": "W", "angle": "rad",
+                  "speed": "rad/s"},
+        "points": r.points.iter().map(|p| json!({
+            "speed_rpm": num(p.speed_rpm),
+            "speed_rad_s": num(p.speed_rad_s),
+            "nonlinear": {
+                "status": status_key(p.nonlinear.status),
+                "converged": p.nonlinear.status == SolveStatus::Converged,
+                "iterations": p.nonlinear.iterations,
+                "residual": num(p.nonlinear.residual),
+                "probes": p.nonlinear.probes.iter().map(probe_json).collect::<Vec<_>>(),
+                "bearings": p.nonlinear.bearings.iter().map(bearing_json).collect::<Vec<_>>(),
+            },
+            "linear": p.linear.as_ref().map(|l| json!({
+                "probes": l.probes.iter().map(probe_json).collect::<Vec<_>>(),
+                "bearings": l.bearings.iter().map(|b| json!({
+                    "name": b.name,
+                    "transmitted_force": num(b.transmitted_force),
+                })).collect::<Vec<_>>(),
+            })),
+            "linear_error": p.linear_error,
+        })).collect::<Vec<_>>(),
+        "shape": r.shape.as_ref().map(|s| json!({
+            "speed_rpm": num(rpm(s.speed_rad_s)),
+            "speed_rad_s": num(s.speed_rad_s),
+            "status": status_key(s.status),
+            "station_z": s.station_z.iter().copied().map(num).collect::<Vec<_>>(),
+            "radius": s.radius.iter().copied().map(num).collect::<Vec<_>>(),
+            "phase": s.phase.iter().copied().map(num).collect::<Vec<_>>(),
+            "linear_radius": s.linear_radius.iter().copied().map(num).collect::<Vec<_>>(),
+        })),
+    });
+
+    Report {
+        text,
+        json,
+        plot: Some(plot(model, r)),
+    }
+}
+
+fn plot(model: &RotorModel, r: &UnbalanceResponse) -> String {
+    let mut amp = Figure::new(
+        "Unbalance response",
+        Axis::linear("Rotor speed", "rpm"),
+        Axis::linear("Max orbit diameter pp", "mil"),
+    )
+    .subtitle("solid: nonlinear (harmonic balance); dashed: linear")
+    .legend(LegendPosition::TopLeft);
+    for (i, probe) in model.probes.iter().enumerate() {
+        let (x, y): (Vec<f64>, Vec<f64>) = r
+            .points
+            .iter()
+            .filter_map(|p| p.nonlinear.probes.get(i).map(|o| (p.speed_rpm, o.pp_mil)))
+            .unzip();
+        if !x.is_empty() {
+            amp.line(
+                LineSeries::new(&probe.name, x, y)
+                    .colour(palette(i))
+                    .marker(Marker::Circle, 3.0),
+            );
+        }
+        let (x, y): (Vec<f64>, Vec<f64>) = r
+            .points
+            .iter()
+            .filter_map(|p| {
+                p.linear
+                    .as_ref()
+                    .and_then(|l| l.probes.get(i))
+                    .map(|o| (p.speed_rpm, o.pp_mil))
+            })
+            .unzip();
+        if !x.is_empty() {
+            amp.line(
+                LineSeries::new(&format!("{} linear", probe.name), x, y)
+                    .colour(palette(i))
+                    .dash(Dash::Dashed),
+            );
+        }
+    }
+    let mut figures = vec![amp];
+    if let Some(s) = &r.shape {
+        let mut fig = Figure::new(
+            "Deflected shape",
+            Axis::linear("Axial position", "mm"),
+            Axis::linear("Orbit radius", "mil"),
+        )
+        .subtitle(&format!("{:.0} rpm", rpm(s.speed_rad_s)))
+        .legend(LegendPosition::TopRight);
+        let z: Vec<f64> = s.station_z.iter().map(|z| z * 1e3).collect();
+        if !s.radius.is_empty() {
+            fig.line(
+                LineSeries::new(
+                    "nonlinear",
+                    z.clone(),
+                    s.radius.iter().map(|v| v / M_PER_MIL).collect(),
+                )
+                .colour(palette(0))
+                .marker(Marker::Circle, 3.0),
+            );
+        }
+        if !s.linear_radius.is_empty() {
+            fig.line(
+                LineSeries::new(
+                    "linear",
+                    z.clone(),
+                    s.linear_radius.iter().map(|v| v / M_PER_MIL).collect(),
+                )
+                .colour(palette(1))
+                .dash(Dash::Dashed),
+            );
+        }
+        if !s.phase.is_empty() {
+            let mut ph = Figure::new(
+                "Orbit phase",
+                Axis::linear("Axial position", "mm"),
+                Axis::linear("Phase (nonlinear)", "deg"),
+            )
+            .subtitle(&format!(
+                "{:.0} rpm, relative to the rotor angle",
+                rpm(s.speed_rad_s)
+            ));
+            ph.line(
+                LineSeries::new("phase", z, s.phase.iter().map(|p| p.to_degrees()).collect())
+                    .colour(palette(2)),
+            );
+            figures.push(fig);
+            figures.push(ph);
+        } else {
+            figures.push(fig);
+        }
+    }
+    panels_svg(
+        &format!("{}: synchronous unbalance response", model.name),
+        &figures,
+        figures.len().min(3),
+    )
+}
+
+/// Per-speed results as CSV, SI units (pp in m, forces in N, power in W).
+fn csv(model: &RotorModel, r: &UnbalanceResponse) -> String {
+    let mut head = vec!["speed_rpm".to_string(), "status".to_string()];
+    for p in &model.probes {
+        head.push(format!("{}_pp_nonlinear_m", p.name));
+        head.push(format!("{}_pp_linear_m", p.name));
+    }
+    for b in &model.bearings {
+        for k in [
+            "inner_eccentricity",
+            "outer_eccentricity",
+            "ring_speed_ratio",
+            "force_nonlinear_n",
+            "force_linear_n",
+            "friction_power_w",
+        ] {
+            head.push(format!("{}_{k}", b.name));
+        }
+    }
+    let cell = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
+    let mut out = head.join(",");
+    out.push('\n');
+    for p in &r.points {
+        let mut row = vec![
+            format!("{}", p.speed_rpm),
+            status_key(p.nonlinear.status).into(),
+        ];
+        for i in 0..model.probes.len() {
+            row.push(cell(p.nonlinear.probes.get(i).map(|o| o.pp)));
+            row.push(cell(
+                p.linear
+                    .as_ref()
+                    .and_then(|l| l.probes.get(i))
+                    .map(|o| o.pp),
+            ));
+        }
+        for i in 0..model.bearings.len() {
+            let b = p.nonlinear.bearings.get(i);
+            row.push(cell(b.and_then(|b| b.inner_eccentricity)));
+            row.push(cell(b.and_then(|b| b.outer_eccentricity)));
+            row.push(cell(b.and_then(|b| b.ring_speed_ratio)));
+            row.push(cell(b.map(|b| b.transmitted_force)));
+            row.push(cell(
+                p.linear
+                    .as_ref()
+                    .and_then(|l| l.bearings.get(i))
+                    .map(|b| b.transmitted_force),
+            ));
+            row.push(cell(b.map(|b| b.friction_power)));
+        }
+        out.push_str(&row.join(","));
+        out.push('\n');
+    }
+    out
+}
