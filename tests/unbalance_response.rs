@@ -205,12 +205,7 @@ fn film_stiffening_bends_the_resonance_and_gives_a_jump() {
     let (lin_speed, lin_pp) = peak(
         r_up.points
             .iter()
-            .map(|p| {
-                (
-                    p.speed_rpm,
-                    p.linear.as_ref().unwrap().probes[0].pp,
-                )
-            })
+            .map(|p| (p.speed_rpm, p.linear.as_ref().unwrap().probes[0].pp))
             .collect(),
     );
     assert!(
@@ -252,4 +247,120 @@ fn film_stiffening_bends_the_resonance_and_gives_a_jump() {
     let mut bad = sol.clone();
     bad.unknowns[0] *= 1.01;
     assert!(hb.force_residual(&bad) > 1e-4);
+}
+
+/// `unbalance-response --json`: per speed the nonlinear status, probe orbits and bearing quantities,
+/// the linear response beside them, numbers consistent with the library, CSV and SVG written; bad
+/// input named with its option and range.
+#[test]
+fn cli_json_has_every_field_and_bad_input_is_named() {
+    let dir = std::env::temp_dir().join(format!("turborotor-unb-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, svg) = (dir.join("unb.csv"), dir.join("unb.svg"));
+    let (code, out, err) = turborotor(&[
+        "unbalance-response",
+        "--json",
+        "--speeds",
+        "40000rpm:100000rpm:4",
+        "--shape-speed",
+        "90000rpm",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["nonlinear_gravity"], 0.0);
+    assert_eq!(v["linear_reference"], "static_equilibrium");
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 4);
+    let model = reference_model();
+    let lib = unbalance_response(
+        &model,
+        &rpm(&[40000.0, 60000.0, 80000.0, 100000.0]),
+        &UnbalanceResponseOptions {
+            linear: LinearReference::Off,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    for (p, l) in points.iter().zip(&lib.points) {
+        assert!((p["speed_rpm"].as_f64().unwrap() - l.speed_rpm).abs() < 1e-6);
+        let nl = &p["nonlinear"];
+        assert_eq!(nl["status"], "converged");
+        assert_eq!(nl["converged"], true);
+        assert!(nl["residual"].as_f64().unwrap() < 1e-8);
+        let probes = nl["probes"].as_array().unwrap();
+        assert_eq!(probes.len(), model.probes.len());
+        for (jp, lp) in probes.iter().zip(&l.nonlinear.probes) {
+            assert_eq!(jp["name"], lp.name.as_str());
+            for key in ["z", "radius", "pp", "pp_mil", "phase"] {
+                assert!(jp[key].is_number(), "{key}");
+            }
+            assert!(rel(jp["pp"].as_f64().unwrap(), lp.pp) < 1e-8);
+            assert!(
+                rel(
+                    jp["pp_mil"].as_f64().unwrap(),
+                    jp["pp"].as_f64().unwrap() / 25.4e-6
+                ) < 1e-12
+            );
+        }
+        for b in nl["bearings"].as_array().unwrap() {
+            for key in [
+                "inner_eccentricity",
+                "outer_eccentricity",
+                "ring_speed_ratio",
+                "transmitted_force",
+                "friction_power",
+            ] {
+                assert!(b[key].as_f64().unwrap() >= 0.0, "{key}");
+            }
+            assert_eq!(b["beyond_film_range"], false);
+        }
+        let lin = &p["linear"];
+        assert_eq!(lin["probes"].as_array().unwrap().len(), model.probes.len());
+        assert!(lin["bearings"][0]["transmitted_force"].as_f64().unwrap() > 0.0);
+    }
+    let shape = &v["shape"];
+    assert!((shape["speed_rpm"].as_f64().unwrap() - 90000.0).abs() < 1e-6);
+    let n_st = model.station_positions().len();
+    for key in ["station_z", "radius", "phase", "linear_radius"] {
+        assert_eq!(shape[key].as_array().unwrap().len(), n_st, "{key}");
+    }
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), 5);
+    assert!(text.starts_with("speed_rpm,status,compressor_nut_pp_nonlinear_m"));
+    let plot = std::fs::read_to_string(&svg).unwrap();
+    assert!(plot.starts_with("<svg") && plot.contains("Deflected shape"));
+    std::fs::remove_dir_all(&dir).ok();
+
+    expect_usage_error(
+        &["unbalance-response", "--speeds", "5:1:0"],
+        &["'--speeds'", "unit"],
+    );
+    expect_usage_error(
+        &["unbalance-response", "--speeds", "5rpm:1rpm:0"],
+        &["'--speeds'", "from 2 to 1001"],
+    );
+    expect_usage_error(
+        &["unbalance-response", "--speeds", "100rpm:10rpm:5"],
+        &["'--speeds'", "stop must be greater than the start"],
+    );
+    expect_usage_error(
+        &["unbalance-response", "--speeds", "0rpm:100rpm:5"],
+        &["'--speeds'", "greater than 0"],
+    );
+    expect_usage_error(
+        &["unbalance-response", "--unbalance-scale", "-1"],
+        &["'--unbalance-scale'", "from 0 to 1000"],
+    );
+    expect_usage_error(
+        &["unbalance-response", "--linear", "sideways"],
+        &["'--linear'", "equilibrium, centred or off"],
+    );
+    expect_usage_error(
+        &["unbalance-response", "--study", "nope"],
+        &["'--study'", "baseline"],
+    );
 }
