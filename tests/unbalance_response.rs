@@ -87,6 +87,62 @@ fn small_unbalance_limit_is_the_centred_linear_response() {
     assert!(milli[0] < 1e-3 && milli[1] < 1e-3, "{milli:?}");
 }
 
+/// On isotropic linear bearings (with cross-coupled stiffness and damping) the harmonic balance
+/// is linear, and must reproduce the real-DOF linear response (rotor + bearings from the tables,
+/// complex solve) to rounding at every probe and in the bearing force: this checks the complex
+/// circular-orbit form of the shaft (gyroscopics, tilts, Alford) with no film involved.
+#[test]
+fn isotropic_linear_bearings_reproduce_the_linear_response() {
+    use turborotor::model::{LinearBearing, LinearCoefficients};
+    let mut model = reference_model();
+    for b in &mut model.bearings {
+        b.kind = BearingKind::Linear(LinearBearing {
+            table: vec![LinearCoefficients {
+                speed: 0.0,
+                k: [[2.0e6, 3.0e5], [-3.0e5, 2.0e6]],
+                c: [[150.0, 20.0], [-20.0, 150.0]],
+            }],
+        });
+    }
+    let speeds = rpm(&[20000.0, 70000.0, 120000.0]);
+    let r = unbalance_response(
+        &model,
+        &speeds,
+        &UnbalanceResponseOptions {
+            linear: LinearReference::Centred,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    for p in &r.points {
+        assert_eq!(p.nonlinear.status, SolveStatus::Converged);
+        let lin = p.linear.as_ref().unwrap();
+        for (n, l) in p.nonlinear.probes.iter().zip(&lin.probes) {
+            assert!(
+                rel(n.pp, l.pp) < 1e-8,
+                "{} rpm {}: {:e} vs {:e}",
+                p.speed_rpm,
+                n.name,
+                n.pp,
+                l.pp
+            );
+        }
+        for (n, l) in p.nonlinear.bearings.iter().zip(&lin.bearings) {
+            assert!(rel(n.transmitted_force, l.transmitted_force) < 1e-8);
+        }
+    }
+    // An anisotropic bearing breaks the circular orbit and is refused by name.
+    let mut aniso = model.clone();
+    if let BearingKind::Linear(lb) = &mut aniso.bearings[0].kind {
+        lb.table[0].k[1][1] = 1.0e6;
+    }
+    let e = unbalance_response(&aniso, &speeds, &UnbalanceResponseOptions::default()).unwrap_err();
+    assert!(
+        e.message.contains(&aniso.bearings[0].name) && e.message.contains("isotropic"),
+        "{e}"
+    );
+}
+
 /// The reference turbo with both bushes seized (plain bearings with the outer film) and five times
 /// the paper's unbalance settles, without gravity, to a synchronous circular orbit at 50,000 rpm.
 /// The nonlinear transient run to steady state gives the orbit radius at every probe; the

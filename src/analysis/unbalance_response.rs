@@ -378,7 +378,7 @@ fn linear_impedance(
     }
     Ok(C64::new(
         k[0][0] + speed * c[0][1],
-        k[0][1] * -1.0 + speed * c[0][0],
+        -k[0][1] + speed * c[0][0],
     ))
 }
 
@@ -447,7 +447,11 @@ impl HarmonicBalance {
                         .map_err(|e| AnalysisError::new(format!("bearing '{}': {e}", sb.name)))?,
                 ),
                 BearingKind::Linear(lb) => {
+                    // Every row must be isotropic (interpolation keeps that).
                     linear_impedance(&sb.name, lb, 0.0)?;
+                    for row in &lb.table {
+                        linear_impedance(&sb.name, lb, row.speed)?;
+                    }
                     Element::Linear(lb.clone())
                 }
             };
