@@ -526,10 +526,7 @@ fn plot(model: &RotorModel, r: &UnbalanceResponse) -> String {
                 "{:.0} rpm, relative to the rotor angle",
                 rpm(s.speed_rad_s)
             ));
-            ph.line(
-                LineSeries::new("phase", z, s.phase.iter().map(|p| p.to_degrees()).collect())
-                    .colour(palette(2)),
-            );
+            ph.line(LineSeries::new("phase", z, unwrapped_degrees(&s.phase)).colour(palette(2)));
             figures.push(fig);
             figures.push(ph);
         } else {
@@ -541,6 +538,19 @@ fn plot(model: &RotorModel, r: &UnbalanceResponse) -> String {
         &figures,
         figures.len().min(3),
     )
+}
+
+/// Phase along the shaft in degrees without the +-180 deg jumps (continuous for the plot).
+fn unwrapped_degrees(phase: &[f64]) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::with_capacity(phase.len());
+    for &p in phase {
+        let mut d = p.to_degrees();
+        if let Some(&prev) = out.last() {
+            d += 360.0 * ((prev - d) / 360.0).round();
+        }
+        out.push(d);
+    }
+    out
 }
 
 /// Per-speed results as CSV, SI units (pp in m, forces in N, power in W).
