@@ -217,6 +217,41 @@ fn runup_json_has_a_1x_line_per_block() {
         assert!((sync["order"].as_f64().unwrap() - 1.0).abs() < 0.01, "{b}");
         assert_eq!(sync["direction"], "forward");
     }
+    assert_eq!(j["profile"], "stepped");
+}
+
+/// On one continuous ramp each block still shows its 1x line at the block's mean speed (the
+/// line is smeared over the speed change inside the block, 1/4 of a block step here).
+#[test]
+fn runup_on_a_ramp_tracks_1x_at_the_block_mean_speed() {
+    let (code, out, err) = turborotor(&[
+        "runup",
+        "--speeds",
+        "60000rpm:100000rpm:3",
+        "--duration",
+        "0.06s",
+        "--profile",
+        "ramp",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["profile"], "ramp");
+    let blocks = j["blocks"].as_array().unwrap();
+    assert_eq!(blocks.len(), 3);
+    let mut last = 0.0;
+    for b in blocks {
+        let rpm = b["speed_rpm"].as_f64().unwrap();
+        assert!(rpm > last && (60000.0..=100000.0).contains(&rpm), "{b}");
+        last = rpm;
+        let sync = &b["synchronous"];
+        assert!((sync["order"].as_f64().unwrap() - 1.0).abs() < 0.02, "{b}");
+        assert_eq!(sync["direction"], "forward");
+    }
+    expect_usage_error(
+        &["runup", "--profile", "jump"],
+        &["'--profile'", "'jump'", "stepped or ramp"],
+    );
 }
 
 #[test]

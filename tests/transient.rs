@@ -288,3 +288,67 @@ fn seized_bush_runs_as_plain_bearing_with_ring_at_shaft_speed() {
     );
     assert!((sim.outputs().bearings[0].ring_speed_ratio - 0.2).abs() < 1e-12);
 }
+
+/// A speed ramp (30,000 -> 60,000 rpm in 20 ms, unbalance with its speed-change terms): the
+/// Rosenbrock solutions (with their df/dt terms) converge to a tight explicit solution as the
+/// tolerance tightens; the rotor angle is the exact integral of the linear speed profile.
+#[test]
+fn speed_ramp_agrees_across_solvers_and_integrates_the_angle_exactly() {
+    use turborotor::transient::SolverKind;
+    let rpm = std::f64::consts::PI / 30.0;
+    let (w0, w1, span) = (30_000.0 * rpm, 60_000.0 * rpm, 0.02);
+    let run = |settings: SimSettings| {
+        let mut sim = Simulator::new(&reference_model(), &settings, 0.0).unwrap();
+        sim.set_shaft_speed(w0).unwrap();
+        sim.advance_to(0.01).unwrap();
+        // Ramped in communication steps, like an FMU master with interpolated input.
+        let n = 40;
+        for k in 1..=n {
+            let t = 0.01 + span * k as f64 / n as f64;
+            sim.advance_ramp_to(t, w0 + (w1 - w0) * k as f64 / n as f64).unwrap();
+        }
+        let theta = *sim.state().y.last().unwrap();
+        (sim.outputs().clone(), theta)
+    };
+    let (reference, theta_ref) = run(SimSettings {
+        solver: SolverKind::Explicit,
+        relative_tolerance: 1e-9,
+        ..SimSettings::default()
+    });
+    let exact_theta = w0 * 0.01 + 0.5 * (w0 + w1) * span;
+    assert!((theta_ref / exact_theta - 1.0).abs() < 1e-9, "{theta_ref} vs {exact_theta}");
+    let scale = reference
+        .probes
+        .iter()
+        .map(|p| p.x.hypot(p.y))
+        .fold(0.0, f64::max);
+    // Instantaneous states of a start-up transient are phase sensitive: compare at tolerances
+    // tight enough to converge (the default ones keep the orbit measures, not the phase).
+    for (solver, rtol, bound) in [
+        (SolverKind::Rosenbrock, 1e-4, 0.02),
+        (SolverKind::Rosenbrock4, 1e-4, 2e-3),
+        (SolverKind::Rosenbrock4, 1e-5, 2e-4),
+    ] {
+        let (out, theta) = run(SimSettings {
+            solver,
+            relative_tolerance: rtol,
+            ..SimSettings::default()
+        });
+        assert!((theta / exact_theta - 1.0).abs() < 1e-9, "{solver:?}: angle {theta}");
+        for (a, b) in out.probes.iter().zip(&reference.probes) {
+            let d = (a.x - b.x).hypot(a.y - b.y);
+            assert!(
+                d < bound * scale,
+                "{solver:?} rtol {rtol}: probe off by {d} m (scale {scale} m)"
+            );
+        }
+        for (a, b) in out.bearings.iter().zip(&reference.bearings) {
+            assert!(
+                (a.ring_speed_ratio - b.ring_speed_ratio).abs() < 0.01 * b.ring_speed_ratio,
+                "{solver:?}: ring speed ratio {} vs {}",
+                a.ring_speed_ratio,
+                b.ring_speed_ratio
+            );
+        }
+    }
+}

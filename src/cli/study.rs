@@ -11,7 +11,7 @@ use crate::model::RotorModel;
 use crate::plot::{panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall};
 use crate::results::AnalysisOptions;
 use crate::study::{
-    run_constant_speed, run_up, LineSummary, RunSettings, StartPoint, RunSummary, RunupResult, RunupSettings,
+    run_constant_speed, run_up, LineSummary, RunSettings, StartPoint, RunSummary, RunupResult, RunupSettings, SpeedProfile,
     Study, StudyError, TransientRun, MIN_REVOLUTIONS, M_PER_MIL,
 };
 use crate::transient::{SimSettings, MAX_SHAFT_SPEED};
@@ -62,7 +62,7 @@ pub const TRANSIENT_OPTIONS: [OptionSpec; 6] = [
     },
 ];
 
-pub const RUNUP_OPTIONS: [OptionSpec; 4] = [
+pub const RUNUP_OPTIONS: [OptionSpec; 5] = [
     OptionSpec {
         name: "speeds",
         value: Some("START:STOP:BLOCKS"),
@@ -86,6 +86,12 @@ pub const RUNUP_OPTIONS: [OptionSpec; 4] = [
         value: Some("NAME"),
         default: "baseline",
         help: "paper study applied to the model: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
+    },
+    OptionSpec {
+        name: "profile",
+        value: Some("PROFILE"),
+        default: "stepped",
+        help: "stepped (constant speed per block, a step between blocks) or ramp (one linear ramp over the duration, blocks labelled with their mean speed)",
     },
 ];
 
@@ -523,6 +529,7 @@ pub struct RunupOptions {
     pub duration: f64,
     pub sample: f64,
     pub study: Study,
+    pub profile: SpeedProfile,
 }
 
 pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
@@ -571,11 +578,17 @@ pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
             ),
         ));
     }
+    let profile = match parsed.value("profile").unwrap_or("stepped") {
+        "stepped" => SpeedProfile::Stepped,
+        "ramp" => SpeedProfile::Ramp,
+        other => return Err(invalid("profile", other, "expected stepped or ramp")),
+    };
     Ok(RunupOptions {
         speeds,
         duration,
         sample,
         study: study_option(parsed)?,
+        profile,
     })
 }
 
@@ -595,6 +608,7 @@ pub fn run_runup(parsed: &ParsedArgs) -> Result<Report, CliError> {
                 ..Default::default()
             },
             lines: Default::default(),
+            profile: o.profile,
         },
     )
     .map_err(study_error)?;
@@ -603,10 +617,14 @@ pub fn run_runup(parsed: &ParsedArgs) -> Result<Report, CliError> {
 
 pub fn runup_report(r: &RunupResult, study: Study) -> Report {
     let mut text = format!(
-        "Run-up of '{}', study '{}': {} constant-speed blocks over {} s, spectra at {} (last 75 % of each block)\n\n",
+        "Run-up of '{}', study '{}': {} {} over {} s, spectra at {} (last 75 % of each block)\n\n",
         r.model,
         study.name(),
         r.blocks.len(),
+        match r.profile {
+            SpeedProfile::Stepped => "constant-speed blocks",
+            SpeedProfile::Ramp => "blocks of one linear ramp (speeds: block means)",
+        },
         r.duration_s,
         r.probe
     );

@@ -12,7 +12,7 @@ pub use run::{
     run_constant_speed, BearingSummary, LineSummary, ProbeSummary, RunSettings, StartPoint, RunSummary,
     TransientRun, MIN_REVOLUTIONS,
 };
-pub use runup::{run_up, RunupBlock, RunupResult, RunupSettings, MIN_BLOCK_REVOLUTIONS};
+pub use runup::{run_up, RunupBlock, RunupResult, RunupSettings, SpeedProfile, MIN_BLOCK_REVOLUTIONS};
 pub use series::{BearingSeries, TimeSeries};
 
 use crate::results::ResultsError;

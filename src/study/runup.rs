@@ -28,6 +28,19 @@ pub struct RunupSettings {
     pub skip_fraction: f64,
     pub sim: SimSettings,
     pub lines: LineOptions,
+    pub profile: SpeedProfile,
+}
+
+/// How the speed goes from the start to the end speed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpeedProfile {
+    /// Constant speed in each block, a step between blocks (each block a steady state).
+    #[default]
+    Stepped,
+    /// One linear ramp over the whole duration (speed-change terms included); each block's
+    /// spectrum is labelled with the mean speed of its analysed part.
+    Ramp,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -53,6 +66,7 @@ pub struct RunupResult {
     pub probe: String,
     pub duration_s: f64,
     pub sample_s: f64,
+    pub profile: SpeedProfile,
     /// Spectrum frequencies shared by all blocks [Hz] (not serialised).
     #[serde(skip)]
     pub frequency_hz: Vec<f64>,
@@ -115,14 +129,31 @@ pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, Stud
     let mut blocks = Vec::with_capacity(s.blocks);
     let mut frequency_hz = Vec::new();
     let mut k_total = 0usize;
+    let ramp_speed = |t: f64| s.start_speed + (s.end_speed - s.start_speed) * t / s.duration;
+    if s.profile == SpeedProfile::Ramp {
+        sim.set_shaft_speed(s.start_speed)?;
+    }
     for b in 0..s.blocks {
-        let speed =
-            s.start_speed + (s.end_speed - s.start_speed) * b as f64 / (s.blocks - 1) as f64;
-        sim.set_shaft_speed(speed)?;
+        let speed = match s.profile {
+            SpeedProfile::Stepped => {
+                let w = s.start_speed
+                    + (s.end_speed - s.start_speed) * b as f64 / (s.blocks - 1) as f64;
+                sim.set_shaft_speed(w)?;
+                w
+            }
+            // Mean speed over the analysed samples (skip + 1 ..= per_block).
+            SpeedProfile::Ramp => ramp_speed(
+                (k_total as f64 + 0.5 * ((skip + 1) as f64 + per_block as f64)) * s.sample,
+            ),
+        };
         let start = sim.time();
         let (mut x, mut y) = (Vec::with_capacity(per_block), Vec::with_capacity(per_block));
         for k in 1..=per_block {
-            sim.advance_to((k_total + k) as f64 * s.sample)?;
+            let t = (k_total + k) as f64 * s.sample;
+            match s.profile {
+                SpeedProfile::Stepped => sim.advance_to(t)?,
+                SpeedProfile::Ramp => sim.advance_ramp_to(t, ramp_speed(t))?,
+            }
             if k > skip {
                 let p = sim.outputs().probes[probe];
                 x.push(p.x);
@@ -163,6 +194,7 @@ pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, Stud
         probe: model.probes[probe].name.clone(),
         duration_s: s.duration,
         sample_s: s.sample,
+        profile: s.profile,
         frequency_hz,
         blocks,
     })

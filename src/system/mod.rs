@@ -762,6 +762,28 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         self.nr
     }
 
+    /// Autonomous at constant speed; under a speed ramp, forward differences in t (the speed
+    /// enters through the unbalance, the gyroscopic forces and the film spins).
+    fn time_derivative(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        f: &[f64],
+        dfdt: &mut [f64],
+    ) -> Result<bool, String> {
+        if self.omega_dot == 0.0 {
+            return Ok(false);
+        }
+        // A step that changes the speed by about 1e-7 of itself (or 1e-3 rad/s from rest).
+        let dt = (1e-7 * self.omega.abs().max(1e4) / self.omega_dot.abs()).min(1e-6);
+        // (The quasi-static ring's warm start moves along; it is only a Newton start.)
+        self.rhs(t + dt, y, dfdt)?;
+        for (d, f0) in dfdt.iter_mut().zip(f) {
+            *d = (*d - f0) / dt;
+        }
+        Ok(true)
+    }
+
     /// q_r' = v_r; ring x' = v_x, y' = v_y (dynamic ring only: the quasi-static ring velocity
     /// is a function of the state); the rotor angle is a clock (theta' = Omega(t)).
     fn state_kind(&self, i: usize) -> StateKind {

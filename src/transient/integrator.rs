@@ -24,6 +24,18 @@ pub trait OdeSystem {
     fn second_order_states(&self) -> usize {
         0
     }
+    /// Write the explicit time derivative df/dt at (t, y), given f = f(t, y), into `dfdt` and
+    /// return true; false (the default) for an autonomous system. Rosenbrock methods need it
+    /// for their order when f depends on t (a speed ramp).
+    fn time_derivative(
+        &mut self,
+        _t: f64,
+        _y: &[f64],
+        _f: &[f64],
+        _dfdt: &mut [f64],
+    ) -> Result<bool, String> {
+        Ok(false)
+    }
     /// Structural role of state i in the Jacobian, which lets an implicit integrator eliminate
     /// trivial rows from its linear systems. Only used together with an analytic `jacobian`;
     /// the default derives it from `second_order_states`.

@@ -51,6 +51,11 @@ mod ros4 {
     /// Stage times as fractions of h.
     pub const T2: f64 = 1.0;
     pub const T3: f64 = 3.0 / 5.0;
+    /// Weights of h df/dt in the four stage equations (non-autonomous systems).
+    pub const D1: f64 = 1.0 / 2.0;
+    pub const D2: f64 = -3.0 / 2.0;
+    pub const D3: f64 = 121.0 / 50.0;
+    pub const D4: f64 = 29.0 / 250.0;
 }
 
 /// Which Rosenbrock scheme `Rosenbrock` runs.
@@ -98,6 +103,9 @@ pub struct Rosenbrock {
     lu: Vec<f64>,
     piv: Vec<usize>,
     reduced: Vec<f64>,
+    /// df/dt at the Jacobian's point (`has_dfdt`: the system is not autonomous there).
+    dfdt: Vec<f64>,
+    has_dfdt: bool,
     f0: Vec<f64>,
     f1: Vec<f64>,
     f2: Vec<f64>,
@@ -151,6 +159,8 @@ impl Rosenbrock {
             lu: vec![0.0; dim * dim],
             piv: vec![0; dim],
             reduced: v(),
+            dfdt: v(),
+            has_dfdt: false,
             f0: v(),
             f1: v(),
             f2: v(),
@@ -396,7 +406,10 @@ impl Rosenbrock {
         h: f64,
     ) -> Result<f64, String> {
         let n = self.n;
-        self.k1.copy_from_slice(&self.f0);
+        let hdt = if self.has_dfdt { h * D } else { 0.0 };
+        for i in 0..n {
+            self.k1[i] = self.f0[i] + hdt * self.dfdt[i];
+        }
         self.solve_stage(Stage::K1);
         for i in 0..n {
             self.y_stage[i] = y[i] + 0.5 * h * self.k1[i];
@@ -412,8 +425,9 @@ impl Rosenbrock {
         }
         sys.rhs(t + h, &self.y_new, &mut self.f2)?;
         for i in 0..n {
-            self.k3[i] =
-                self.f2[i] - E32 * (self.k2[i] - self.f1[i]) - 2.0 * (self.k1[i] - self.f0[i]);
+            self.k3[i] = self.f2[i] - E32 * (self.k2[i] - self.f1[i])
+                - 2.0 * (self.k1[i] - self.f0[i])
+                + hdt * self.dfdt[i];
         }
         self.solve_stage(Stage::K3);
         let (k1, k2, k3) = (&self.k1, &self.k2, &self.k3);
@@ -432,7 +446,10 @@ impl Rosenbrock {
         let n = self.n;
         let gh = GAMMA * h;
         let ih = 1.0 / h;
-        self.k1.copy_from_slice(&self.f0);
+        let ht = if self.has_dfdt { h } else { 0.0 };
+        for i in 0..n {
+            self.k1[i] = self.f0[i] + ht * D1 * self.dfdt[i];
+        }
         self.solve_stage(Stage::K1);
         for i in 0..n {
             self.k1[i] *= gh;
@@ -440,7 +457,7 @@ impl Rosenbrock {
         }
         sys.rhs(t + T2 * h, &self.y_stage, &mut self.f1)?;
         for i in 0..n {
-            self.k2[i] = self.f1[i] + C21 * ih * self.k1[i];
+            self.k2[i] = self.f1[i] + C21 * ih * self.k1[i] + ht * D2 * self.dfdt[i];
         }
         self.solve_stage(Stage::K2);
         for i in 0..n {
@@ -449,13 +466,16 @@ impl Rosenbrock {
         }
         sys.rhs(t + T3 * h, &self.y_stage, &mut self.f2)?;
         for i in 0..n {
-            self.k3[i] = self.f2[i] + ih * (C31 * self.k1[i] + C32 * self.k2[i]);
+            self.k3[i] = self.f2[i]
+                + ih * (C31 * self.k1[i] + C32 * self.k2[i])
+                + ht * D3 * self.dfdt[i];
         }
         self.solve_stage(Stage::K3);
         for i in 0..n {
             self.k3[i] *= gh;
-            self.k4[i] =
-                self.f2[i] + ih * (C41 * self.k1[i] + C42 * self.k2[i] + C43 * self.k3[i]);
+            self.k4[i] = self.f2[i]
+                + ih * (C41 * self.k1[i] + C42 * self.k2[i] + C43 * self.k3[i])
+                + ht * D4 * self.dfdt[i];
         }
         self.solve_stage(Stage::K4);
         for i in 0..n {
@@ -511,6 +531,9 @@ impl Rosenbrock {
         };
         if !w.jac_valid || w.jac_age >= reuse {
             self.jacobian(sys, t, y)
+                .map_err(|m| IntegrationError::Rhs { t, message: m })?;
+            self.has_dfdt = sys
+                .time_derivative(t, y, &self.f0, &mut self.dfdt)
                 .map_err(|m| IntegrationError::Rhs { t, message: m })?;
             (w.jac_valid, w.jac_age, w.h) = (true, 0, 0.0);
         }
@@ -759,6 +782,69 @@ mod tests {
                 worst
             })
             .collect()
+    }
+
+    /// Non-autonomous test: y'' + y = cos(2 t), y(0) = 1, y'(0) = 0, with or without df/dt.
+    struct Forced {
+        with_dfdt: bool,
+    }
+    impl OdeSystem for Forced {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+            jac.copy_from_slice(&[0.0, 1.0, -1.0, 0.0]);
+            Ok(true)
+        }
+        fn second_order_states(&self) -> usize {
+            1
+        }
+        fn time_derivative(
+            &mut self,
+            t: f64,
+            _y: &[f64],
+            _f: &[f64],
+            dfdt: &mut [f64],
+        ) -> Result<bool, String> {
+            dfdt[0] = 0.0;
+            dfdt[1] = -2.0 * (2.0 * t).sin();
+            Ok(self.with_dfdt)
+        }
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+            dy[0] = y[1];
+            dy[1] = -y[0] + (2.0 * t).cos();
+            Ok(())
+        }
+    }
+
+    fn forced_error(method: Method, h: f64, with_dfdt: bool) -> f64 {
+        // Exact: y = (4/3) cos t - (1/3) cos 2t.
+        let mut sys = Forced { with_dfdt };
+        let mut ros = Rosenbrock::with_method(method, 2, 1e-6, vec![1e-9; 2], 1.0);
+        let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
+        let mut worst: f64 = 0.0;
+        for k in 1..=8 {
+            ros.advance_fixed(&mut sys, &mut t, &mut y, k as f64 * 0.5, h, &mut ctl)
+                .unwrap();
+            let exact = 4.0 / 3.0 * t.cos() - (2.0 * t).cos() / 3.0;
+            worst = worst.max((y[0] - exact).abs());
+        }
+        worst
+    }
+
+    /// With the explicit time derivative both schemes keep their order on a forced system;
+    /// without it the fourth-order one falls back to a low order.
+    #[test]
+    fn time_dependent_systems_keep_the_order_with_df_dt() {
+        let r4 = [0.05, 0.025].map(|h| forced_error(Method::Ros4, h, true));
+        let w23 = [0.05, 0.025].map(|h| forced_error(Method::W23, h, true));
+        let r4_ratio = r4[0] / r4[1];
+        let w23_ratio = w23[0] / w23[1];
+        assert!(r4_ratio > 13.0 && r4_ratio < 19.0, "{r4:?}");
+        assert!(w23_ratio > 3.2 && w23_ratio < 4.8, "{w23:?}");
+        let r4_blind = [0.05, 0.025].map(|h| forced_error(Method::Ros4, h, false));
+        assert!(r4_blind[0] / r4_blind[1] < 9.0, "{r4_blind:?}");
+        assert!(r4_blind[1] > 10.0 * r4[1], "{r4_blind:?} vs {r4:?}");
     }
 
     #[test]

@@ -201,6 +201,8 @@ pub struct Simulator {
     rosenbrock: Rosenbrock,
     settings: SimSettings,
     state: SimState,
+    /// Speed ramp of the running `advance_ramp_to` call: (speed at its start, rate, start time).
+    ramp: Option<(f64, f64, f64)>,
 }
 
 /// Upper bound of the shaft speed input [rad/s] (about 477,000 rpm).
@@ -246,6 +248,7 @@ impl Simulator {
             integrator,
             rosenbrock,
             settings: settings.clone(),
+            ramp: None,
             state: SimState {
                 time: start_time,
                 shaft_speed: 0.0,
@@ -315,6 +318,35 @@ impl Simulator {
         self.update_outputs();
     }
 
+    /// Integrate to `t_end` with the shaft speed ramping linearly from its current value to
+    /// `speed_end` [rad/s] over the interval (speed change terms of the unbalance and of the
+    /// gyroscopic forces included); the speed is `speed_end` from then on.
+    pub fn advance_ramp_to(&mut self, t_end: f64, speed_end: f64) -> Result<(), SimError> {
+        let t0 = self.state.time;
+        if !speed_end.is_finite() || !(0.0..=MAX_SHAFT_SPEED).contains(&speed_end) {
+            return Err(SimError::InvalidInput {
+                field: "speed_end".into(),
+                value: speed_end,
+                expected: format!("a finite speed in [0, {MAX_SHAFT_SPEED}] rad/s"),
+            });
+        }
+        if !(t_end.is_finite() && t_end > t0) {
+            return Err(SimError::InvalidInput {
+                field: "t_end".into(),
+                value: t_end,
+                expected: format!("a finite time after the current time {t0} s"),
+            });
+        }
+        let w0 = self.state.shaft_speed;
+        let rate = (speed_end - w0) / (t_end - t0);
+        self.ramp = Some((w0, rate, t0));
+        let res = self.advance_to(t_end);
+        self.ramp = None;
+        self.state.shaft_speed = speed_end;
+        self.apply_speed();
+        res
+    }
+
     /// Integrate from the current time to `t_end` (>= current time), landing exactly on it.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
         let t0 = self.state.time;
@@ -329,8 +361,16 @@ impl Simulator {
                 ),
             });
         }
-        // The speed input is held over the interval; re-anchor the speed profile at t0.
-        self.system.set_speed(self.state.shaft_speed, 0.0, t0);
+        // The speed input is held over the interval (or ramps, `advance_ramp_to`); re-anchor
+        // the speed profile at t0.
+        match self.ramp {
+            Some((w0, rate, t_start)) => {
+                self.system.set_speed(w0, rate, t_start);
+                self.rosenbrock.invalidate();
+                self.integrator.invalidate();
+            }
+            None => self.system.set_speed(self.state.shaft_speed, 0.0, t0),
+        }
         let st = &mut self.state;
         let mut t = st.time;
         let res = match self.settings.effective_solver() {
