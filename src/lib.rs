@@ -12,6 +12,7 @@ pub mod bearing;
 pub mod cli;
 pub mod fe;
 pub mod fmi;
+pub mod linalg;
 pub mod model;
 pub mod plot;
 pub mod results;

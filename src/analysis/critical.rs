@@ -8,7 +8,8 @@
 //! K W = omega^2 (M - G_p) W. M - G_p is indefinite when disks have Ip > Id, so we solve
 //! (M - G_p) W = mu K W with K positive definite and keep mu = 1/omega^2 > 0.
 
-use faer::{c64, Mat, Side};
+use crate::linalg::{congruence_eigen, CongruenceError};
+use faer::{c64, Mat};
 
 use super::energy::{energy_split, EnergySplit};
 use super::linear::isotropic_bearing_system;
@@ -76,34 +77,17 @@ fn reverse_symmetric_eigen(
     bp: &Mat<f64>,
     want_vectors: bool,
 ) -> Result<(Vec<f64>, Option<Mat<f64>>), AnalysisError> {
-    let n = kp.nrows();
-    let llt = kp.llt(Side::Lower).map_err(|_| {
-        AnalysisError::new("stiffness with bearings is not positive definite: the rotor needs bearings that restrain both translation and tilt (bearing stiffness > 0 at >= 2 stations)".to_string())
+    let e = congruence_eigen(kp, bp, want_vectors).map_err(|e| match e {
+        CongruenceError::NotPositiveDefinite => AnalysisError::new("stiffness with bearings is not positive definite: the rotor needs bearings that restrain both translation and tilt (bearing stiffness > 0 at >= 2 stations)".to_string()),
+        CongruenceError::Eigen(m) => AnalysisError::new(format!("symmetric eigen solver failed: {m}")),
     })?;
-    let l = llt.L();
-    // C = L^-1 B L^-T, computed as L^-1 (L^-1 B)^T using the symmetry of B.
-    let mut x = bp.clone();
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut c = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(c.as_mut());
-    // Symmetrise against round-off.
-    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-    let evd = c
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| AnalysisError::new(format!("symmetric eigen solver failed: {e:?}")))?;
-    let s = evd.S();
-    let mut order: Vec<usize> = (0..n).collect();
+    let s = &e.values;
+    let mut order: Vec<usize> = (0..s.len()).collect();
     order.sort_by(|&a, &b| s[b].partial_cmp(&s[a]).unwrap_or(std::cmp::Ordering::Equal));
     let mu: Vec<f64> = order.iter().map(|&i| s[i]).collect();
-    let vectors = if want_vectors {
-        // W = L^-T y.
-        let u = evd.U();
-        let mut w = Mat::from_fn(n, n, |i, j| u[(i, order[j])]);
-        l.transpose().solve_upper_triangular_in_place(w.as_mut());
-        Some(w)
-    } else {
-        None
-    };
+    let vectors = e
+        .vectors
+        .map(|v| Mat::from_fn(v.nrows(), v.ncols(), |i, j| v[(i, order[j])]));
     Ok((mu, vectors))
 }
 

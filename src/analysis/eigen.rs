@@ -1,6 +1,7 @@
 //! Damped complex eigen-analysis of a linear system at a speed (physics.md F): whirl frequency,
 //! log decrement, damping ratio, whirl direction, complex mode shapes, strain-energy split.
 
+use crate::linalg::{congruence_eigen, CongruenceError};
 use faer::{c64, Mat, Side};
 
 use super::energy::{energy_split, EnergySplit};
@@ -130,19 +131,13 @@ fn reverse_shifted(
     let ks = Mat::from_fn(n, n, |i, j| {
         0.5 * (k[(i, j)] + k[(j, i)]) + shift * m[(i, j)]
     });
-    let llt = ks
-        .llt(Side::Lower)
-        .map_err(|_| AnalysisError::new("stiffness not positive definite".into()))?;
-    let l = llt.L();
-    let mut x = m.clone();
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut c = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(c.as_mut());
-    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-    let evd = c
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| AnalysisError::new(format!("symmetric eigen solver failed: {e:?}")))?;
-    let s = evd.S();
+    let e = congruence_eigen(&ks, m, true).map_err(|e| match e {
+        CongruenceError::NotPositiveDefinite => {
+            AnalysisError::new("stiffness not positive definite".into())
+        }
+        CongruenceError::Eigen(m) => AnalysisError::new(format!("symmetric eigen solver failed: {m}")),
+    })?;
+    let s = &e.values;
     // mu > 0 for every mode of a positive definite M; descending mu = ascending w2.
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| s[b].partial_cmp(&s[a]).unwrap_or(std::cmp::Ordering::Equal));
@@ -152,9 +147,8 @@ fn reverse_shifted(
         ));
     }
     let w2: Vec<f64> = order.iter().map(|&i| 1.0 / s[i] - shift).collect();
-    let u = evd.U();
-    let mut v = Mat::from_fn(n, n, |i, j| u[(i, order[j])]);
-    l.transpose().solve_upper_triangular_in_place(v.as_mut());
+    let vectors = e.vectors.unwrap_or_else(|| Mat::zeros(n, n));
+    let mut v = Mat::from_fn(n, n, |i, j| vectors[(i, order[j])]);
     // (K + sM)-normalised -> M-normalised: v^T M v = mu.
     for (j, &i) in order.iter().enumerate() {
         let f = 1.0 / s[i].sqrt();
@@ -167,24 +161,13 @@ fn reverse_shifted(
 
 fn cholesky_form(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>), AnalysisError> {
     let n = k.nrows();
-    let llt = m.llt(Side::Lower).map_err(|_| {
-        AnalysisError::new(
+    let e = congruence_eigen(m, k, true).map_err(|e| match e {
+        CongruenceError::NotPositiveDefinite => AnalysisError::new(
             "mass matrix is not positive definite (every DOF needs mass or inertia)".into(),
-        )
+        ),
+        CongruenceError::Eigen(m) => AnalysisError::new(format!("symmetric eigen solver failed: {m}")),
     })?;
-    let l = llt.L();
-    let mut x = k.clone();
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut c = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(c.as_mut());
-    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-    let evd = c
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| AnalysisError::new(format!("symmetric eigen solver failed: {e:?}")))?;
-    let w2: Vec<f64> = (0..n).map(|i| evd.S()[i]).collect();
-    let mut v = evd.U().to_owned();
-    l.transpose().solve_upper_triangular_in_place(v.as_mut());
-    Ok((w2, v))
+    Ok((e.values, e.vectors.unwrap_or_else(|| Mat::zeros(n, n))))
 }
 
 /// Undamped natural frequencies [rad/s] of K v = w^2 M v with the DOFs `fixed` removed (ascending;

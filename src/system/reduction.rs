@@ -7,6 +7,7 @@
 //! static loads at the boundary DOFs and converges with the number of modes; the time integrator
 //! then no longer resolves the shaft's very high bending and shear modes.
 
+use crate::linalg::{congruence_eigen, CongruenceError};
 use faer::{Mat, Side};
 
 #[derive(Debug, Clone)]
@@ -91,22 +92,16 @@ pub fn craig_bampton(
     lk.transpose()
         .solve_upper_triangular_in_place(psi_i.as_mut());
 
-    // Fixed-interface modes: K_ii phi = w^2 M_ii phi via M_ii = L L^T.
-    let m_llt = mii
-        .llt(Side::Lower)
-        .map_err(|_| ReductionError("interior mass matrix is not positive definite".into()))?;
-    let lm = m_llt.L();
-    let mut x = kii.clone();
-    lm.solve_lower_triangular_in_place(x.as_mut()); // L^-1 K
-    let mut a = x.transpose().to_owned(); // K L^-T
-    lm.solve_lower_triangular_in_place(a.as_mut()); // L^-1 K L^-T
-    let a = Mat::from_fn(ni, ni, |r, c| 0.5 * (a[(r, c)] + a[(c, r)]));
-    let evd = a
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| ReductionError("eigen solver did not converge".into()))?;
-    let mut phi = evd.U().subcols(0, n_modes).to_owned();
-    lm.transpose().solve_upper_triangular_in_place(phi.as_mut());
-    let s = evd.S().column_vector();
+    // Fixed-interface modes: K_ii phi = w^2 M_ii phi (ascending), M_ii-orthonormal.
+    let e = congruence_eigen(&mii, &kii, true).map_err(|e| match e {
+        CongruenceError::NotPositiveDefinite => {
+            ReductionError("interior mass matrix is not positive definite".into())
+        }
+        CongruenceError::Eigen(_) => ReductionError("eigen solver did not converge".into()),
+    })?;
+    let all = e.vectors.unwrap_or_else(|| Mat::zeros(ni, ni));
+    let phi = all.subcols(0, n_modes).to_owned();
+    let s = &e.values;
     let mode_frequencies: Vec<f64> = (0..n_modes).map(|j| s[j].max(0.0).sqrt()).collect();
 
     let nr = nb + n_modes;
