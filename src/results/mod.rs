@@ -12,6 +12,7 @@ mod orbit;
 mod probe;
 mod settle;
 mod spectrum;
+pub mod streaming;
 
 pub use fft::{dtft_at, fft_in_place, hann, next_power_of_two, Complex};
 pub use limit_cycle::{classify, LimitCycle, OrbitState};

@@ -1,0 +1,715 @@
+//! Trailing-window estimators for a running simulation (the FMU's running outputs): fed one sample
+//! at a time, with every buffer allocated when the estimator is built, so that feeding and
+//! reading allocate nothing.
+//!
+//! - `HermiteResampler`: turns knots (t, position, velocity) at arbitrary times (the integrator's
+//!   landing points) into samples on a uniform grid by cubic Hermite interpolation;
+//! - `SampleRing`: the last `capacity` uniform samples of a few channels (the estimators' state);
+//! - `SlidingExtent`: running peak-to-peak of planar orbits along a fan of directions
+//!   (monotonic deques: amortised O(1) per sample), giving p-p x, p-p y and the orbit diameter;
+//! - `WhirlEstimator`: dominant forward sub-synchronous line of z = x + i y over the ring
+//!   (Hann-windowed, zero-padded FFT, peak refined on the windowed DTFT).
+//!
+//! Pure numerics: no simulator, no FMI types.
+
+use super::fft::{fft_in_place, Complex};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Cubic Hermite resampling onto the grid t_k = origin + k dt (k = 0, 1, ...). Knots must come
+/// in increasing time; every grid time in (previous knot, new knot] is emitted once, the first
+/// knot emits the grid point it sits on (if any).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HermiteResampler {
+    origin: f64,
+    dt: f64,
+    /// Index of the next grid time to emit.
+    next: u64,
+    channels: usize,
+    has_knot: bool,
+    last_t: f64,
+    last_p: Vec<f64>,
+    last_v: Vec<f64>,
+    #[serde(skip)]
+    scratch: Vec<f64>,
+}
+
+impl HermiteResampler {
+    pub fn new(origin: f64, dt: f64, channels: usize) -> Self {
+        HermiteResampler {
+            origin,
+            dt,
+            next: 0,
+            channels,
+            has_knot: false,
+            last_t: origin,
+            last_p: vec![0.0; channels],
+            last_v: vec![0.0; channels],
+            scratch: vec![0.0; channels],
+        }
+    }
+
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Grid time of sample `k`.
+    pub fn grid_time(&self, k: u64) -> f64 {
+        self.origin + k as f64 * self.dt
+    }
+
+    /// Re-create the scratch buffer after deserialization (allocates; not for the hot path).
+    pub fn restore_buffers(&mut self) {
+        self.scratch.resize(self.channels, 0.0);
+    }
+
+    /// Add a knot; `emit` receives every new uniform sample (values per channel) in order.
+    /// `p` and `v` must have `channels` entries (extra entries are ignored).
+    pub fn push_knot(&mut self, t: f64, p: &[f64], v: &[f64], mut emit: impl FnMut(&[f64])) {
+        let n = self.channels.min(p.len()).min(v.len());
+        // Grid points within this tolerance of a knot are taken at the knot.
+        let tol = 1e-6 * self.dt;
+        if !self.has_knot {
+            let k0 = ((t - self.origin) / self.dt - 1e-6).ceil().max(0.0) as u64;
+            self.next = k0;
+            if (self.grid_time(k0) - t).abs() <= tol {
+                emit(&p[..n]);
+                self.next += 1;
+            }
+        } else {
+            let (t0, h) = (self.last_t, t - self.last_t);
+            while self.grid_time(self.next) <= t + tol {
+                let tk = self.grid_time(self.next);
+                if h <= 0.0 || (tk - t).abs() <= tol {
+                    self.scratch[..n].copy_from_slice(&p[..n]);
+                } else {
+                    let s = ((tk - t0) / h).clamp(0.0, 1.0);
+                    let (s2, s3) = (s * s, s * s * s);
+                    let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+                    let h10 = s3 - 2.0 * s2 + s;
+                    let h01 = -2.0 * s3 + 3.0 * s2;
+                    let h11 = s3 - s2;
+                    for c in 0..n {
+                        self.scratch[c] = h00 * self.last_p[c]
+                            + h * h10 * self.last_v[c]
+                            + h01 * p[c]
+                            + h * h11 * v[c];
+                    }
+                }
+                emit(&self.scratch[..n]);
+                self.next += 1;
+            }
+        }
+        self.has_knot = true;
+        self.last_t = t;
+        self.last_p[..n].copy_from_slice(&p[..n]);
+        self.last_v[..n].copy_from_slice(&v[..n]);
+    }
+}
+
+/// The last `capacity` samples of `channels` channels, oldest overwritten first. Samples are
+/// numbered by a running sequence number (0 for the first ever pushed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SampleRing {
+    channels: usize,
+    capacity: usize,
+    /// Slot-major: slot s holds channels at [s * channels, (s + 1) * channels).
+    data: Vec<f64>,
+    /// Sequence number of the next sample.
+    next: u64,
+}
+
+impl SampleRing {
+    pub fn new(capacity: usize, channels: usize) -> Self {
+        let capacity = capacity.max(1);
+        SampleRing {
+            channels,
+            capacity,
+            data: vec![0.0; capacity * channels],
+            next: 0,
+        }
+    }
+
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    pub fn channels(&self) -> usize {
+        self.channels
+    }
+
+    /// Samples held (at most the capacity).
+    pub fn len(&self) -> usize {
+        (self.next.min(self.capacity as u64)) as usize
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.next == 0
+    }
+
+    pub fn is_full(&self) -> bool {
+        self.next >= self.capacity as u64
+    }
+
+    /// Sequence number of the next sample (= samples pushed so far).
+    pub fn next_sequence(&self) -> u64 {
+        self.next
+    }
+
+    /// Sequence number of the oldest sample held.
+    pub fn oldest_sequence(&self) -> u64 {
+        self.next - self.len() as u64
+    }
+
+    /// Append one sample (`values` has one entry per channel; missing ones read as 0).
+    pub fn push(&mut self, values: &[f64]) {
+        let slot = (self.next % self.capacity as u64) as usize;
+        let row = &mut self.data[slot * self.channels..(slot + 1) * self.channels];
+        for (i, r) in row.iter_mut().enumerate() {
+            *r = values.get(i).copied().unwrap_or(0.0);
+        }
+        self.next += 1;
+    }
+
+    /// Channel `c` of sample `seq` (must be held: oldest_sequence() <= seq < next_sequence()).
+    pub fn value(&self, seq: u64, c: usize) -> f64 {
+        let slot = (seq % self.capacity as u64) as usize;
+        self.data[slot * self.channels + c]
+    }
+
+    /// The held samples of channel `c`, oldest first.
+    pub fn channel(&self, c: usize) -> impl Iterator<Item = f64> + '_ {
+        (self.oldest_sequence()..self.next).map(move |s| self.value(s, c))
+    }
+
+    pub fn clear(&mut self) {
+        self.next = 0;
+    }
+}
+
+/// Fixed-capacity double-ended queue of sequence numbers (a circular buffer).
+#[derive(Debug, Clone)]
+struct SeqDeque {
+    buf: Vec<u64>,
+    head: usize,
+    len: usize,
+}
+
+impl SeqDeque {
+    fn new(capacity: usize) -> Self {
+        SeqDeque {
+            buf: vec![0; capacity.max(1)],
+            head: 0,
+            len: 0,
+        }
+    }
+    fn front(&self) -> Option<u64> {
+        (self.len > 0).then(|| self.buf[self.head])
+    }
+    fn back(&self) -> Option<u64> {
+        (self.len > 0).then(|| self.buf[(self.head + self.len - 1) % self.buf.len()])
+    }
+    fn pop_front(&mut self) {
+        if self.len > 0 {
+            self.head = (self.head + 1) % self.buf.len();
+            self.len -= 1;
+        }
+    }
+    fn pop_back(&mut self) {
+        self.len = self.len.saturating_sub(1);
+    }
+    /// The caller keeps len < capacity by popping samples that left the window first.
+    fn push_back(&mut self, s: u64) {
+        if self.len == self.buf.len() {
+            self.pop_front();
+        }
+        let i = (self.head + self.len) % self.buf.len();
+        self.buf[i] = s;
+        self.len += 1;
+    }
+    fn clear(&mut self) {
+        self.head = 0;
+        self.len = 0;
+    }
+}
+
+/// Running extent (max - min over the samples of a `SampleRing`) of planar orbits projected on
+/// `directions` directions theta_j = j pi / directions (j = 0 is x; with an even count,
+/// j = directions / 2 is y). The largest projected extent is the orbit diameter (the largest
+/// distance between two samples) from below, within the factor cos(pi / (2 directions)).
+#[derive(Debug, Clone)]
+pub struct SlidingExtent {
+    /// (x channel, y channel) of each orbit in the ring.
+    pairs: Vec<(usize, usize)>,
+    /// (cos, sin) of each direction.
+    dirs: Vec<(f64, f64)>,
+    /// Per (pair, direction): deques of candidates for the max and for the min.
+    max_q: Vec<SeqDeque>,
+    min_q: Vec<SeqDeque>,
+}
+
+impl SlidingExtent {
+    /// For orbits `pairs` of a ring with `capacity` samples (`directions` >= 2).
+    pub fn new(pairs: &[(usize, usize)], directions: usize, capacity: usize) -> Self {
+        let d = directions.max(2);
+        let dirs = (0..d)
+            .map(|j| {
+                let a = j as f64 * PI / d as f64;
+                // Exact axes: the p-p of x and y must be exactly max - min.
+                if 2 * j == d {
+                    (0.0, 1.0)
+                } else if j == 0 {
+                    (1.0, 0.0)
+                } else {
+                    (a.cos(), a.sin())
+                }
+            })
+            .collect();
+        let n = pairs.len() * d;
+        SlidingExtent {
+            pairs: pairs.to_vec(),
+            dirs,
+            max_q: (0..n).map(|_| SeqDeque::new(capacity + 1)).collect(),
+            min_q: (0..n).map(|_| SeqDeque::new(capacity + 1)).collect(),
+        }
+    }
+
+    pub fn directions(&self) -> usize {
+        self.dirs.len()
+    }
+
+    fn projection(&self, ring: &SampleRing, pair: usize, dir: usize, seq: u64) -> f64 {
+        let (cx, cy) = self.pairs[pair];
+        let (c, s) = self.dirs[dir];
+        ring.value(seq, cx) * c + ring.value(seq, cy) * s
+    }
+
+    /// Take in the newest sample of `ring` (call after every `ring.push`).
+    pub fn update(&mut self, ring: &SampleRing) {
+        if !ring.is_empty() {
+            self.insert(ring, ring.next_sequence() - 1, ring.oldest_sequence());
+        }
+    }
+
+    /// Rebuild from the samples held in `ring` (after restoring a saved ring).
+    pub fn rebuild(&mut self, ring: &SampleRing) {
+        for q in self.max_q.iter_mut().chain(self.min_q.iter_mut()) {
+            q.clear();
+        }
+        // Replay: every held sample is inside the window that ends at the newest one.
+        let first = ring.oldest_sequence();
+        for seq in first..ring.next_sequence() {
+            self.insert(ring, seq, first);
+        }
+    }
+
+    /// Insert sample `seq`; samples before `oldest` have left the window.
+    fn insert(&mut self, ring: &SampleRing, seq: u64, oldest: u64) {
+        let d = self.dirs.len();
+        for pair in 0..self.pairs.len() {
+            for dir in 0..d {
+                let i = pair * d + dir;
+                let v = self.projection(ring, pair, dir, seq);
+                // Max deque: values strictly decreasing from front to back; min: increasing.
+                while let Some(b) = self.max_q[i].back() {
+                    if b >= oldest && self.projection(ring, pair, dir, b) > v {
+                        break;
+                    }
+                    self.max_q[i].pop_back();
+                }
+                self.max_q[i].push_back(seq);
+                while let Some(b) = self.min_q[i].back() {
+                    if b >= oldest && self.projection(ring, pair, dir, b) < v {
+                        break;
+                    }
+                    self.min_q[i].pop_back();
+                }
+                self.min_q[i].push_back(seq);
+                for q in [&mut self.max_q[i], &mut self.min_q[i]] {
+                    while q.front().is_some_and(|f| f < oldest) {
+                        q.pop_front();
+                    }
+                }
+            }
+        }
+    }
+
+    /// max - min of orbit `pair` along direction `dir` over the ring's samples (0 when empty).
+    pub fn extent(&self, ring: &SampleRing, pair: usize, dir: usize) -> f64 {
+        let i = pair * self.dirs.len() + dir;
+        match (self.max_q[i].front(), self.min_q[i].front()) {
+            (Some(a), Some(b)) if !ring.is_empty() => {
+                self.projection(ring, pair, dir, a) - self.projection(ring, pair, dir, b)
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Peak-to-peak of the x channel of orbit `pair`.
+    pub fn peak_to_peak_x(&self, ring: &SampleRing, pair: usize) -> f64 {
+        self.extent(ring, pair, 0)
+    }
+
+    /// Peak-to-peak of the y channel (needs an even direction count).
+    pub fn peak_to_peak_y(&self, ring: &SampleRing, pair: usize) -> f64 {
+        self.extent(ring, pair, self.dirs.len() / 2)
+    }
+
+    /// Largest projected extent: the orbit diameter within cos(pi / (2 directions)) below.
+    pub fn diameter(&self, ring: &SampleRing, pair: usize) -> f64 {
+        (0..self.dirs.len())
+            .map(|d| self.extent(ring, pair, d))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Settings of the sub-synchronous whirl search.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct WhirlSearch {
+    /// Band searched, as fractions of the running speed.
+    pub min_ratio: f64,
+    pub max_ratio: f64,
+    /// A line counts when its amplitude is at least `threshold` x the synchronous (1x) amplitude
+    /// ...
+    pub threshold: f64,
+    /// ... and at least this absolute amplitude [signal unit].
+    pub floor: f64,
+}
+
+impl Default for WhirlSearch {
+    fn default() -> Self {
+        WhirlSearch {
+            min_ratio: 0.05,
+            max_ratio: 0.95,
+            threshold: 0.1,
+            floor: 1e-9,
+        }
+    }
+}
+
+/// Result of one whirl estimate. `frequency` and `ratio` are 0 when no forward sub-synchronous
+/// line passes the thresholds (`amplitude` is then the largest candidate's amplitude, or 0).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct WhirlEstimate {
+    /// Frequency of the dominant forward sub-synchronous line [Hz].
+    pub frequency: f64,
+    /// frequency / running frequency.
+    pub ratio: f64,
+    /// Radius of that forward circular whirl component [signal unit].
+    pub amplitude: f64,
+    /// Radius of the forward synchronous (1x) component [signal unit].
+    pub synchronous_amplitude: f64,
+}
+
+/// Whirl line search over the samples of two channels (x, y) of a full `SampleRing`.
+#[derive(Debug, Clone)]
+pub struct WhirlEstimator {
+    pub search: WhirlSearch,
+    window: Vec<f64>,
+    window_sum: f64,
+    /// Windowed, mean-free samples (length = ring capacity).
+    z: Vec<Complex>,
+    /// Zero-padded spectrum (power of two >= 2 x capacity).
+    spectrum: Vec<Complex>,
+}
+
+impl WhirlEstimator {
+    /// For rings of `capacity` samples (>= 8).
+    pub fn new(capacity: usize, search: WhirlSearch) -> Self {
+        let n = capacity.max(8);
+        // Periodic-free symmetric Hann over the n samples.
+        let window: Vec<f64> = (0..n)
+            .map(|k| 0.5 - 0.5 * (2.0 * PI * (k as f64 + 0.5) / n as f64).cos())
+            .collect();
+        let window_sum = window.iter().sum();
+        WhirlEstimator {
+            search,
+            window,
+            window_sum,
+            z: vec![(0.0, 0.0); n],
+            spectrum: vec![(0.0, 0.0); (2 * n).next_power_of_two()],
+        }
+    }
+
+    /// |windowed DTFT| / window sum of the stored samples at `f` [Hz]: the radius of a forward
+    /// circular component at exactly f (negative f: backward).
+    fn amplitude_at(&self, f: f64, dt: f64) -> f64 {
+        let step = -2.0 * PI * f * dt;
+        let (sr, si) = (step.cos(), step.sin());
+        let (mut c, mut s) = (1.0, 0.0);
+        let (mut re, mut im) = (0.0, 0.0);
+        for (k, zk) in self.z.iter().enumerate() {
+            re += zk.0 * c - zk.1 * s;
+            im += zk.0 * s + zk.1 * c;
+            // Re-seed the phasor now and then to bound round-off.
+            if k % 256 == 255 {
+                let a = step * (k + 1) as f64;
+                (c, s) = (a.cos(), a.sin());
+            } else {
+                (c, s) = (c * sr - s * si, c * si + s * sr);
+            }
+        }
+        re.hypot(im) / self.window_sum
+    }
+
+    /// Dominant forward sub-synchronous whirl of z = x + i y (channels `cx`, `cy`), sampled every
+    /// `dt` [s], at running frequency `running_hz` [Hz]. Needs a full ring of the capacity given
+    /// to `new` and running_hz > 0; otherwise (or with non-finite samples) returns all zeros.
+    pub fn estimate(
+        &mut self,
+        ring: &SampleRing,
+        cx: usize,
+        cy: usize,
+        dt: f64,
+        running_hz: f64,
+    ) -> WhirlEstimate {
+        let n = self.z.len();
+        if ring.len() != n || !(running_hz > 0.0 && running_hz.is_finite()) || !(dt > 0.0) {
+            return WhirlEstimate::default();
+        }
+        let first = ring.oldest_sequence();
+        let (mut mx, mut my) = (0.0, 0.0);
+        for k in 0..n as u64 {
+            mx += ring.value(first + k, cx);
+            my += ring.value(first + k, cy);
+        }
+        (mx, my) = (mx / n as f64, my / n as f64);
+        if !(mx.is_finite() && my.is_finite()) {
+            return WhirlEstimate::default();
+        }
+        for k in 0..n {
+            let w = self.window[k];
+            let s = first + k as u64;
+            self.z[k] = (w * (ring.value(s, cx) - mx), w * (ring.value(s, cy) - my));
+        }
+        let sync = self.amplitude_at(running_hz, dt);
+        let mut result = WhirlEstimate {
+            synchronous_amplitude: sync,
+            ..WhirlEstimate::default()
+        };
+
+        self.spectrum[..n].copy_from_slice(&self.z);
+        for v in &mut self.spectrum[n..] {
+            *v = (0.0, 0.0);
+        }
+        fft_in_place(&mut self.spectrum);
+        let m = self.spectrum.len();
+        let df = 1.0 / (m as f64 * dt);
+        // Hann main lobe half width: 2 / T. Stay clear of the mean (DC) and of the 1x line.
+        let lobe = 2.0 / (n as f64 * dt);
+        let f_lo = (self.search.min_ratio * running_hz).max(lobe);
+        let f_hi = (self.search.max_ratio * running_hz)
+            .min(running_hz - lobe)
+            .min(0.5 / dt - lobe);
+        if f_hi <= f_lo {
+            return result;
+        }
+        let mag = |k: usize| -> f64 {
+            let (re, im) = self.spectrum[k];
+            re.hypot(im)
+        };
+        let k_lo = ((f_lo / df).ceil() as usize).max(1);
+        let k_hi = ((f_hi / df).floor() as usize).min(m / 2 - 1);
+        let mut best: Option<(usize, f64)> = None;
+        for k in k_lo..=k_hi {
+            let a = mag(k);
+            if a >= mag(k - 1) && a >= mag(k + 1) && best.is_none_or(|(_, b)| a > b) {
+                best = Some((k, a));
+            }
+        }
+        let Some((k, _)) = best else {
+            return result;
+        };
+        // Parabola through the log magnitudes of the three bins, then on the DTFT itself with
+        // shrinking spacing (the windowed tone's |DTFT| peaks exactly at its frequency).
+        let (a, b, c) = (
+            mag(k - 1).max(1e-300).ln(),
+            mag(k).max(1e-300).ln(),
+            mag(k + 1).max(1e-300).ln(),
+        );
+        let den = a - 2.0 * b + c;
+        let delta = if den < 0.0 {
+            (0.5 * (a - c) / den).clamp(-0.5, 0.5)
+        } else {
+            0.0
+        };
+        let mut f = (k as f64 + delta) * df;
+        let mut h = 0.25 * df;
+        for _ in 0..3 {
+            let (a, b, c) = (
+                self.amplitude_at(f - h, dt),
+                self.amplitude_at(f, dt),
+                self.amplitude_at(f + h, dt),
+            );
+            let den = a - 2.0 * b + c;
+            if den < 0.0 {
+                f += h * (0.5 * (a - c) / den).clamp(-1.0, 1.0);
+            }
+            h *= 0.25;
+        }
+        let amplitude = self.amplitude_at(f, dt);
+        result.amplitude = amplitude;
+        if amplitude >= self.search.threshold * sync && amplitude >= self.search.floor {
+            result.frequency = f;
+            result.ratio = f / running_hz;
+        }
+        result
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ring_of(n: usize, dt: f64, z: impl Fn(f64) -> (f64, f64)) -> SampleRing {
+        let mut ring = SampleRing::new(n, 2);
+        // Push more than the capacity: the ring must keep the last n in order.
+        for k in 0..n + n / 3 {
+            let (x, y) = z(k as f64 * dt);
+            ring.push(&[x, y]);
+        }
+        ring
+    }
+
+    #[test]
+    fn ring_keeps_the_last_samples_in_order() {
+        let mut ring = SampleRing::new(4, 1);
+        for k in 0..10 {
+            ring.push(&[k as f64]);
+        }
+        assert_eq!(ring.len(), 4);
+        assert_eq!(
+            ring.channel(0).collect::<Vec<_>>(),
+            vec![6.0, 7.0, 8.0, 9.0]
+        );
+    }
+
+    #[test]
+    fn sliding_extent_equals_brute_force_max_minus_min() {
+        let (n, dt) = (50, 1e-4);
+        let mut ring = SampleRing::new(n, 2);
+        let mut ext = SlidingExtent::new(&[(0, 1)], 8, n);
+        for k in 0..400 {
+            let t = k as f64 * dt;
+            // Drift plus two tones: deques see rising, falling and oscillating stretches.
+            let x = 3.0 * t + (2.0 * PI * 310.0 * t).sin() + 0.3 * (2.0 * PI * 47.0 * t).cos();
+            let y = -t + 0.5 * (2.0 * PI * 130.0 * t).cos();
+            ring.push(&[x, y]);
+            ext.update(&ring);
+            let xs: Vec<f64> = ring.channel(0).collect();
+            let ys: Vec<f64> = ring.channel(1).collect();
+            let pp = |v: &[f64]| {
+                v.iter().cloned().fold(f64::MIN, f64::max)
+                    - v.iter().cloned().fold(f64::MAX, f64::min)
+            };
+            assert_eq!(ext.peak_to_peak_x(&ring, 0), pp(&xs), "k = {k}");
+            assert_eq!(ext.peak_to_peak_y(&ring, 0), pp(&ys), "k = {k}");
+        }
+        // A rebuilt tracker agrees with the incrementally updated one.
+        let mut rebuilt = SlidingExtent::new(&[(0, 1)], 8, n);
+        rebuilt.rebuild(&ring);
+        for d in 0..8 {
+            assert_eq!(rebuilt.extent(&ring, 0, d), ext.extent(&ring, 0, d));
+        }
+    }
+
+    #[test]
+    fn diameter_of_circle_and_ellipse_within_the_direction_bound() {
+        // Circle of radius r sampled densely: diameter 2 r; ellipse a > b: diameter 2 a.
+        let (n, dt, f) = (2000, 1e-5, 500.0);
+        let dirs = 12;
+        let bound = (PI / (2.0 * dirs as f64)).cos();
+        for (a, b, tilt) in [(1.0, 1.0, 0.0), (2.0, 0.5, 0.3), (1.5, 0.2, 1.0)] {
+            let ring = ring_of(n, dt, |t| {
+                let (u, v) = (a * (2.0 * PI * f * t).cos(), b * (2.0 * PI * f * t).sin());
+                let (c, s) = (f64::cos(tilt), f64::sin(tilt));
+                (c * u - s * v, s * u + c * v)
+            });
+            let mut ext = SlidingExtent::new(&[(0, 1)], dirs, n);
+            ext.rebuild(&ring);
+            let d = ext.diameter(&ring, 0);
+            assert!(d <= 2.0 * a * (1.0 + 1e-9), "{d}");
+            assert!(d >= 2.0 * a * bound * (1.0 - 1e-6), "{d} vs {}", 2.0 * a);
+        }
+    }
+
+    #[test]
+    fn hermite_resampling_is_exact_for_cubics() {
+        let p = |t: f64| 1.0 + 2.0 * t - 3.0 * t * t + 0.5 * t * t * t;
+        let v = |t: f64| 2.0 - 6.0 * t + 1.5 * t * t;
+        let mut r = HermiteResampler::new(0.0, 0.1, 1);
+        let mut out = vec![];
+        // Irregular knots, some on the grid, some between.
+        for t in [0.0, 0.13, 0.3, 0.31, 0.77, 1.0, 1.45] {
+            r.push_knot(t, &[p(t)], &[v(t)], |s| out.push(s[0]));
+        }
+        assert_eq!(out.len(), 15); // grid 0.0, 0.1, ..., 1.4
+        for (k, s) in out.iter().enumerate() {
+            let t = k as f64 * 0.1;
+            assert!((s - p(t)).abs() < 1e-12, "t = {t}: {s} vs {}", p(t));
+        }
+    }
+
+    /// z = sync e^{i w1 t} + sub e^{i (w2 t + 0.7)} + backward e^{-i w2 t} + offset.
+    fn two_line_ring(n: usize, dt: f64, f1: f64, f2: f64, sync: f64, sub: f64) -> SampleRing {
+        ring_of(n, dt, |t| {
+            let (a1, a2) = (2.0 * PI * f1 * t, 2.0 * PI * f2 * t + 0.7);
+            let back = -2.0 * PI * f2 * t;
+            (
+                3e-6 + sync * a1.cos() + sub * a2.cos() + 0.5 * sub * back.cos(),
+                -8e-6 + sync * a1.sin() + sub * a2.sin() + 0.5 * sub * back.sin(),
+            )
+        })
+    }
+
+    #[test]
+    fn whirl_frequency_and_amplitudes_of_a_two_line_signal() {
+        // 100,000 rpm (1666.7 Hz), 20 ms window at 20 us, sub-synchronous line at 0.437 x.
+        let (n, dt) = (1000, 2e-5);
+        let f1 = 100_000.0 / 60.0;
+        for (ratio, sub) in [(0.437, 3e-6), (0.2, 1e-5), (0.81, 2e-6)] {
+            let f2 = ratio * f1;
+            let ring = two_line_ring(n, dt, f1, f2, 5e-6, sub);
+            let mut est = WhirlEstimator::new(n, WhirlSearch::default());
+            let w = est.estimate(&ring, 0, 1, dt, f1);
+            assert!(
+                (w.frequency - f2).abs() < 1e-3 * f2,
+                "{ratio}: {} vs {f2}",
+                w.frequency
+            );
+            assert!((w.ratio - ratio).abs() < 1e-3, "{}", w.ratio);
+            assert!(
+                (w.amplitude - sub).abs() < 0.01 * sub,
+                "{} vs {sub}",
+                w.amplitude
+            );
+            assert!((w.synchronous_amplitude - 5e-6).abs() < 0.01 * 5e-6);
+        }
+    }
+
+    #[test]
+    fn no_line_below_threshold_and_backward_lines_do_not_count() {
+        let (n, dt) = (1000, 2e-5);
+        let f1 = 1500.0;
+        // Sub-synchronous line at 5 % of 1x: below the default 10 % threshold.
+        let ring = two_line_ring(n, dt, f1, 0.4 * f1, 1e-5, 5e-7);
+        let mut est = WhirlEstimator::new(n, WhirlSearch::default());
+        let w = est.estimate(&ring, 0, 1, dt, f1);
+        assert_eq!((w.frequency, w.ratio), (0.0, 0.0));
+        assert!((w.synchronous_amplitude - 1e-5).abs() < 1e-7);
+        // A strong backward-only line at -0.4 x: the forward band holds nothing above threshold.
+        let ring = ring_of(n, dt, |t| {
+            let (a1, b) = (2.0 * PI * f1 * t, -2.0 * PI * 0.4 * f1 * t);
+            (
+                1e-5 * a1.cos() + 1e-5 * b.cos(),
+                1e-5 * a1.sin() + 1e-5 * b.sin(),
+            )
+        });
+        let w = est.estimate(&ring, 0, 1, dt, f1);
+        assert_eq!(w.frequency, 0.0, "{w:?}");
+        // Not full yet: zeros.
+        let mut short = SampleRing::new(n, 2);
+        short.push(&[1.0, 0.0]);
+        assert_eq!(est.estimate(&short, 0, 1, dt, f1), WhirlEstimate::default());
+    }
+}
