@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="7bea725c-a940-bee2-2e77-6268a9a7d30b"
+  guid="015aa364-97ce-af7f-9675-cb4e397768d8"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -54,6 +54,10 @@
       <BaseUnit K="1"/>
       <DisplayUnit name="degC" factor="1.0" offset="-273.15"/>
     </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+      <DisplayUnit name="cpm" factor="60.0"/>
+    </Unit>
     <Unit name="kg.m">
       <BaseUnit kg="1" m="1"/>
       <DisplayUnit name="oz*in" factor="1388.7386594322995"/>
@@ -86,6 +90,12 @@
     </SimpleType>
     <SimpleType name="Ratio">
       <Real quantity="Dimensionless" unit="1"/>
+    </SimpleType>
+    <SimpleType name="Frequency">
+      <Real quantity="Frequency" unit="Hz" displayUnit="cpm"/>
+    </SimpleType>
+    <SimpleType name="Temperature">
+      <Real quantity="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -152,158 +162,273 @@
       <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
     <!-- 12 -->
+    <ScalarVariable name="oil.supply_temperature" valueReference="8" causality="input" variability="continuous"
+        description="Oil supply temperature. With an [oil] in the model file, every film given by a temperature runs at that temperature plus (supply - 90 degC), i.e. keeps its rise over the supply, and takes the Walther viscosity of the oil there; a film given by a viscosity is scaled by mu(supply) / mu(90 degC). Without an [oil]: no effect">
+      <Real declaredType="Temperature" unit="K" displayUnit="degC" min="223.15" max="473.15" start="363.15"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="oil.viscosity_scale" valueReference="9" causality="input" variability="continuous"
+        description="Factor applied to every film viscosity (after the oil temperature law, if any)">
+      <Real declaredType="Ratio" unit="1" min="0.01" max="100.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="outputs.pp_window" valueReference="10" causality="parameter" variability="fixed" initial="exact"
+        description="Trailing window of the running outputs (p-p amplitudes, orbit diameters, whirl)">
+      <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="outputs.sample_interval" valueReference="11" causality="parameter" variability="fixed" initial="exact"
+        description="Uniform sample interval of the running outputs (samples interpolated between integrator landing points); the window must hold 16 to 131072 samples">
+      <Real declaredType="Time" unit="s" min="1e-6" max="0.001" start="2e-5"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="outputs.whirl_threshold" valueReference="12" causality="parameter" variability="fixed" initial="exact"
+        description="A sub-synchronous line is reported when its amplitude is at least this fraction of the synchronous (1x) amplitude (and at least 1 nm)">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 17 -->
     <ScalarVariable name="probe[1].x" valueReference="100" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 1 (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 13 -->
+    <!-- 18 -->
     <ScalarVariable name="probe[1].y" valueReference="101" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 1 (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 19 -->
     <ScalarVariable name="probe[2].x" valueReference="102" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 2 (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 20 -->
     <ScalarVariable name="probe[2].y" valueReference="103" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 2 (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 21 -->
     <ScalarVariable name="probe[3].x" valueReference="104" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 3 (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 17 -->
+    <!-- 22 -->
     <ScalarVariable name="probe[3].y" valueReference="105" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 3 (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 23 -->
     <ScalarVariable name="probe[4].x" valueReference="106" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 4 (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 24 -->
     <ScalarVariable name="probe[4].y" valueReference="107" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 4 (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 25 -->
     <ScalarVariable name="probe[5].x" valueReference="108" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 5 (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 26 -->
     <ScalarVariable name="probe[5].y" valueReference="109" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 5 (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 27 -->
+    <ScalarVariable name="probe[1].pp_x" valueReference="110" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak horizontal displacement at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="probe[1].pp_y" valueReference="111" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak vertical displacement at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="probe[1].orbit_diameter" valueReference="112" causality="output" variability="continuous" initial="calculated"
+        description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="probe[2].pp_x" valueReference="113" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak horizontal displacement at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="probe[2].pp_y" valueReference="114" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak vertical displacement at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="probe[2].orbit_diameter" valueReference="115" causality="output" variability="continuous" initial="calculated"
+        description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="probe[3].pp_x" valueReference="116" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak horizontal displacement at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="probe[3].pp_y" valueReference="117" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak vertical displacement at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="probe[3].orbit_diameter" valueReference="118" causality="output" variability="continuous" initial="calculated"
+        description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="probe[4].pp_x" valueReference="119" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak horizontal displacement at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="probe[4].pp_y" valueReference="120" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak vertical displacement at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="probe[4].orbit_diameter" valueReference="121" causality="output" variability="continuous" initial="calculated"
+        description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="probe[5].pp_x" valueReference="122" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak horizontal displacement at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="probe[5].pp_y" valueReference="123" causality="output" variability="continuous" initial="calculated"
+        description="Peak-to-peak vertical displacement at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="probe[5].orbit_diameter" valueReference="124" causality="output" variability="continuous" initial="calculated"
+        description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 42 -->
     <ScalarVariable name="compressor_bearing.ring_speed" valueReference="200" causality="output" variability="continuous" initial="calculated"
         description="Ring spin speed of the compressor bearing">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 43 -->
     <ScalarVariable name="compressor_bearing.ring_speed_ratio_actual" valueReference="201" causality="output" variability="continuous" initial="calculated"
         description="Ring speed / shaft speed of the compressor bearing (0 at rest)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 44 -->
     <ScalarVariable name="compressor_bearing.inner_eccentricity" valueReference="202" causality="output" variability="continuous" initial="calculated"
         description="Inner film eccentricity ratio of the compressor bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 45 -->
     <ScalarVariable name="compressor_bearing.outer_eccentricity" valueReference="203" causality="output" variability="continuous" initial="calculated"
         description="Outer film eccentricity ratio of the compressor bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 46 -->
     <ScalarVariable name="compressor_bearing.inner_min_film" valueReference="204" causality="output" variability="continuous" initial="calculated"
         description="Minimum inner film thickness of the compressor bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 47 -->
     <ScalarVariable name="compressor_bearing.outer_min_film" valueReference="205" causality="output" variability="continuous" initial="calculated"
         description="Minimum outer film thickness of the compressor bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 48 -->
     <ScalarVariable name="compressor_bearing.force_x" valueReference="206" causality="output" variability="continuous" initial="calculated"
         description="Horizontal force transmitted by the compressor bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 49 -->
     <ScalarVariable name="compressor_bearing.force_y" valueReference="207" causality="output" variability="continuous" initial="calculated"
         description="Vertical force transmitted by the compressor bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 50 -->
     <ScalarVariable name="compressor_bearing.friction_power" valueReference="208" causality="output" variability="continuous" initial="calculated"
         description="Friction power dissipated in both films of the compressor bearing">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 51 -->
     <ScalarVariable name="turbine_bearing.ring_speed" valueReference="300" causality="output" variability="continuous" initial="calculated"
         description="Ring spin speed of the turbine bearing">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 52 -->
     <ScalarVariable name="turbine_bearing.ring_speed_ratio_actual" valueReference="301" causality="output" variability="continuous" initial="calculated"
         description="Ring speed / shaft speed of the turbine bearing (0 at rest)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 53 -->
     <ScalarVariable name="turbine_bearing.inner_eccentricity" valueReference="302" causality="output" variability="continuous" initial="calculated"
         description="Inner film eccentricity ratio of the turbine bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 54 -->
     <ScalarVariable name="turbine_bearing.outer_eccentricity" valueReference="303" causality="output" variability="continuous" initial="calculated"
         description="Outer film eccentricity ratio of the turbine bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 55 -->
     <ScalarVariable name="turbine_bearing.inner_min_film" valueReference="304" causality="output" variability="continuous" initial="calculated"
         description="Minimum inner film thickness of the turbine bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 56 -->
     <ScalarVariable name="turbine_bearing.outer_min_film" valueReference="305" causality="output" variability="continuous" initial="calculated"
         description="Minimum outer film thickness of the turbine bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 57 -->
     <ScalarVariable name="turbine_bearing.force_x" valueReference="306" causality="output" variability="continuous" initial="calculated"
         description="Horizontal force transmitted by the turbine bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 58 -->
     <ScalarVariable name="turbine_bearing.force_y" valueReference="307" causality="output" variability="continuous" initial="calculated"
         description="Vertical force transmitted by the turbine bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 59 -->
     <ScalarVariable name="turbine_bearing.friction_power" valueReference="308" causality="output" variability="continuous" initial="calculated"
         description="Friction power dissipated in both films of the turbine bearing">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 60 -->
     <ScalarVariable name="total_friction_power" valueReference="400" causality="output" variability="continuous" initial="calculated"
         description="Friction power of both bearings">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="whirl.frequency" valueReference="500" causality="output" variability="continuous" initial="calculated"
+        description="Dominant forward sub-synchronous whirl frequency at probe 1 over the trailing window (0.05 to 0.95 of the running speed, synchronous line excluded); 0 when no line exceeds outputs.whirl_threshold x the 1x amplitude; updated every quarter window once a full window is sampled">
+      <Real declaredType="Frequency" unit="Hz" displayUnit="cpm"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="whirl.frequency_ratio" valueReference="501" causality="output" variability="continuous" initial="calculated"
+        description="whirl.frequency / running frequency (0 when no sub-synchronous line)">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="whirl.amplitude" valueReference="502" causality="output" variability="continuous" initial="calculated"
+        description="Radius of the forward circular whirl of the strongest sub-synchronous candidate line at probe 1 (also when below the threshold)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="whirl.synchronous_amplitude" valueReference="503" causality="output" variability="continuous" initial="calculated"
+        description="Radius of the forward synchronous (1x) whirl at probe 1 over the trailing window">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
@@ -328,13 +453,32 @@
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
@@ -359,6 +503,30 @@
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

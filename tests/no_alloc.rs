@@ -1,7 +1,9 @@
 //! Steady stepping allocates nothing: a counting global allocator wraps the system allocator, and
 //! after a warm-up the simulator (every solver) and the FMU instance (`do_step` plus output reads,
 //! the path `fmi2DoStep`/`fmi2GetReal` take) are driven for many communication steps with the
-//! counter watched.
+//! counter watched. The FMU part runs past one full trailing window, so the running outputs
+//! (p-p, orbit diameters, whirl estimates) are fed and estimated inside the counted steps, and
+//! changes the oil inputs (film viscosities reset in place) while counting.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::CString;
@@ -9,7 +11,7 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use turborotor::fmi::instance::Instance;
 use turborotor::fmi::logging::Logger;
-use turborotor::fmi::variables::{BaseType, Causality, VARIABLES};
+use turborotor::fmi::variables::{self, BaseType, Causality, Setting, VARIABLES};
 use turborotor::model::{reference_model, BearingKind, RingSpeed};
 use turborotor::transient::{SimSettings, Simulator, SolverKind};
 
@@ -107,19 +109,48 @@ fn steady_stepping_allocates_nothing() {
         .map(|v| v.value_reference)
         .collect();
     let mut values = vec![0.0; outputs.len()];
+    let vr = |setting: Setting| variables::setting_variable(setting).value_reference;
+    let oil_inputs = [
+        vr(Setting::OilSupplyTemperature),
+        vr(Setting::ViscosityScale),
+    ];
     let mut t = 0.0;
     for _ in 0..40 {
         fmu.do_step(t, comm).unwrap();
         t += comm;
         fmu.get_real(&outputs, &mut values).unwrap();
     }
+    // 0.02 s default window: 600 steps of 50 us fill it and take several whirl estimates; a
+    // 1 ms step (20 landing points) and oil input changes run in the counted stretch too.
+    let mut steps = 0;
     let n = allocations_in(|| {
-        for _ in 0..60 {
-            fmu.do_step(t, comm).unwrap();
-            t += comm;
+        for k in 0..600 {
+            if k == 300 {
+                fmu.set_real(&oil_inputs[..1], &[380.0]).unwrap();
+            }
+            if k == 400 {
+                fmu.set_real(&oil_inputs[1..], &[1.3]).unwrap();
+            }
+            let h = if k == 500 { 1e-3 } else { comm };
+            fmu.do_step(t, h).unwrap();
+            t += h;
+            steps += 1;
             fmu.get_real(&outputs, &mut values).unwrap();
         }
     });
     assert!(values.iter().all(|v| v.is_finite()));
-    assert_eq!(n, 0, "FMU: {n} allocations in 60 doStep + getReal calls");
+    assert_eq!(steps, 600);
+    assert_eq!(
+        n, 0,
+        "FMU: {n} allocations in 600 doStep + getReal calls (with oil input changes)"
+    );
+    // The running outputs were live: the p-p of probe 1 x is positive and the window full.
+    let pp = variables::VARIABLES
+        .iter()
+        .find(|v| v.name == "probe[1].pp_x")
+        .unwrap()
+        .value_reference;
+    let mut x = [0.0];
+    fmu.get_real(&[pp], &mut x).unwrap();
+    assert!(x[0] > 0.0, "p-p {}", x[0]);
 }

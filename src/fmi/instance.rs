@@ -5,10 +5,12 @@
 
 use super::error::FmuError;
 use super::logging::Logger;
+use super::running_outputs::{PeakToPeak, RunningOutputs, RunningSettings, RunningState};
 use super::variables::{
-    self, BaseType, BearingQuantity, BearingSlot, Binding, Causality, Setting, Start, Variable,
-    PROBE_COUNT,
+    self, BaseType, BearingQuantity, BearingSlot, Binding, Causality, PeakToPeakKind, Setting,
+    Start, Variable, WhirlQuantity, NOMINAL_SUPPLY_TEMPERATURE, PROBE_COUNT,
 };
+use crate::bearing::viscosity::WaltherOil;
 use crate::model::{load_model_file, BearingKind, RingSpeed, RotorModel};
 use crate::transient::{BearingOutput, SimOutputs, SimSettings, SimState, Simulator};
 use serde::{Deserialize, Serialize};
@@ -41,6 +43,10 @@ pub struct Parameters {
     pub ring_speed_ratio: [f64; 2],
     pub alford_scale: f64,
     pub unbalance_scale: f64,
+    /// Running outputs: trailing window [s], sample interval [s], whirl line threshold.
+    pub pp_window: f64,
+    pub sample_interval: f64,
+    pub whirl_threshold: f64,
 }
 
 fn slot_index(slot: BearingSlot) -> usize {
@@ -85,6 +91,9 @@ impl Default for Parameters {
             ],
             alford_scale: real_start(Setting::AlfordScale),
             unbalance_scale: real_start(Setting::UnbalanceScale),
+            pp_window: real_start(Setting::RunningWindow),
+            sample_interval: real_start(Setting::SampleInterval),
+            whirl_threshold: real_start(Setting::WhirlThreshold),
         }
     }
 }
@@ -115,12 +124,19 @@ pub struct InstanceState {
     pub parameters: Parameters,
     /// Input `shaft.speed` [rad/s].
     pub shaft_speed: f64,
+    /// Input `oil.supply_temperature` [K].
+    pub oil_supply_temperature: f64,
+    /// Input `oil.viscosity_scale` [-].
+    pub viscosity_scale: f64,
     pub experiment: Experiment,
     /// Current communication time (the master's, adopted at every step).
     pub time: f64,
     pub last_successful_time: f64,
     /// The simulator's state; filled when a snapshot is taken after initialization.
     pub simulator: Option<SimState>,
+    /// The running outputs' samples; filled with `simulator`.
+    #[serde(default)]
+    pub running: Option<RunningState>,
 }
 
 impl Default for InstanceState {
@@ -129,10 +145,13 @@ impl Default for InstanceState {
             phase: Phase::Instantiated,
             parameters: Parameters::default(),
             shaft_speed: real_start(Setting::ShaftSpeed),
+            oil_supply_temperature: real_start(Setting::OilSupplyTemperature),
+            viscosity_scale: real_start(Setting::ViscosityScale),
             experiment: Experiment::default(),
             time: 0.0,
             last_successful_time: 0.0,
             simulator: None,
+            running: None,
         }
     }
 }
@@ -197,6 +216,70 @@ pub fn apply_parameters(model: &RotorModel, layout: BearingLayout, p: &Parameter
     model
 }
 
+/// How a film's viscosity follows the oil inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum FilmLaw {
+    /// The model gives the film temperature [K] (at the nominal supply temperature).
+    Temperature(f64),
+    /// The model gives the viscosity directly.
+    Viscosity,
+}
+
+/// The film viscosity scales of the model's two bearings as functions of the oil inputs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ViscosityLaw {
+    oil: Option<WaltherOil>,
+    /// Per model bearing: [inner, outer] (a plain journal's one film is inner).
+    films: [[FilmLaw; 2]; 2],
+}
+
+impl ViscosityLaw {
+    /// From the model's `oil` and `film_temperatures` (films matched by bearing name).
+    pub fn new(model: &RotorModel) -> Result<Self, FmuError> {
+        let oil = match &model.oil {
+            Some(o) => Some(o.walther().map_err(|e| {
+                FmuError::Model(format!("oil '{}' of model '{}': {e}", o.name, model.name))
+            })?),
+            None => None,
+        };
+        let mut films = [[FilmLaw::Viscosity; 2]; 2];
+        for ft in &model.film_temperatures {
+            if let Some(i) = model.bearings.iter().position(|b| b.name == ft.bearing) {
+                if i < 2 {
+                    for (k, t) in [ft.inner, ft.outer].into_iter().enumerate() {
+                        if let Some(t) = t {
+                            films[i][k] = FilmLaw::Temperature(t);
+                        }
+                    }
+                }
+            }
+        }
+        Ok(ViscosityLaw { oil, films })
+    }
+
+    /// Viscosity scales [bearing][inner, outer] at supply temperature `supply` [K] and the
+    /// viscosity scale input `scale`: with an oil, a film given by temperature T runs at
+    /// T + (supply - nominal) and scales by mu(that) / mu(T); a film given by viscosity scales by
+    /// mu(supply) / mu(nominal); everything times `scale`. Without an oil: `scale`.
+    pub fn scales(&self, supply: f64, scale: f64) -> [[f64; 2]; 2] {
+        const C: f64 = 273.15;
+        let Some(oil) = &self.oil else {
+            return [[scale; 2]; 2];
+        };
+        let rise = supply - NOMINAL_SUPPLY_TEMPERATURE;
+        let direct = oil.dynamic_viscosity(supply - C)
+            / oil.dynamic_viscosity(NOMINAL_SUPPLY_TEMPERATURE - C);
+        self.films.map(|bearing| {
+            bearing.map(|law| match law {
+                FilmLaw::Temperature(t) => {
+                    scale * oil.dynamic_viscosity(t + rise - C) / oil.dynamic_viscosity(t - C)
+                }
+                FilmLaw::Viscosity => scale * direct,
+            })
+        })
+    }
+}
+
 /// What the live simulator was built from; a different key means "rebuild".
 #[derive(Debug, Clone, PartialEq)]
 struct BuildKey {
@@ -208,6 +291,41 @@ struct LiveSimulator {
     key: BuildKey,
     layout: BearingLayout,
     simulator: Simulator,
+    running: RunningOutputs,
+    viscosity: ViscosityLaw,
+    /// Oil inputs (supply temperature, viscosity scale) the film viscosities were set from.
+    applied_oil: (f64, f64),
+}
+
+impl LiveSimulator {
+    /// Set the film viscosities from the oil inputs unless they were set from these already.
+    /// All scales are checked before any is applied. Allocates nothing on success.
+    fn apply_oil(&mut self, supply: f64, scale: f64, force: bool) -> Result<(), FmuError> {
+        if !force && self.applied_oil == (supply, scale) {
+            return Ok(());
+        }
+        let scales = self.viscosity.scales(supply, scale);
+        if let Some(bad) = scales
+            .iter()
+            .flatten()
+            .find(|s| !(s.is_finite() && **s > 0.0))
+        {
+            return Err(FmuError::InvalidValue {
+                name: "oil.supply_temperature".into(),
+                value: supply.to_string(),
+                expected: format!(
+                    "a temperature at which the model's oil gives a finite film viscosity (scale {bad})"
+                ),
+            });
+        }
+        for (i, [inner, outer]) in scales.into_iter().enumerate() {
+            self.simulator
+                .set_viscosity_scales(i, inner, outer)
+                .map_err(|e| FmuError::Simulation(e.to_string()))?;
+        }
+        self.applied_oil = (supply, scale);
+        Ok(())
+    }
 }
 
 pub struct Instance {
@@ -332,6 +450,15 @@ impl Instance {
             simulator
                 .set_shaft_speed(self.state.shaft_speed)
                 .map_err(|e| FmuError::Simulation(e.to_string()))?;
+            let running = RunningOutputs::new(
+                &RunningSettings {
+                    window: key.parameters.pp_window,
+                    sample_interval: key.parameters.sample_interval,
+                    whirl_threshold: key.parameters.whirl_threshold,
+                },
+                &simulator,
+            )?;
+            let viscosity = ViscosityLaw::new(&model)?;
             self.logger.event(&format!(
                 "simulator built for model '{}' ({} bearings, {} probes) at t = {}",
                 model.name,
@@ -339,11 +466,20 @@ impl Instance {
                 model.probes.len(),
                 key.experiment.start_time
             ));
-            self.live = Some(LiveSimulator {
+            let mut live = LiveSimulator {
                 key,
                 layout,
                 simulator,
-            });
+                running,
+                viscosity,
+                applied_oil: (f64::NAN, f64::NAN),
+            };
+            live.apply_oil(
+                self.state.oil_supply_temperature,
+                self.state.viscosity_scale,
+                true,
+            )?;
+            self.live = Some(live);
         }
         self.live
             .as_mut()
@@ -457,12 +593,29 @@ impl Instance {
             }
         }
         let shaft_speed = self.state.shaft_speed;
+        let (supply, viscosity_scale) = (
+            self.state.oil_supply_temperature,
+            self.state.viscosity_scale,
+        );
         let live = self.ensure_simulator()?;
-        let target = t_end.max(live.simulator.time());
-        let result = live
-            .simulator
-            .set_shaft_speed(shaft_speed)
-            .and_then(|_| live.simulator.advance_to(target));
+        live.apply_oil(supply, viscosity_scale, false)?;
+        let t0 = live.simulator.time();
+        let target = t_end.max(t0);
+        // Landing points no farther apart than the running outputs' resampler allows.
+        let knot = RunningOutputs::max_knot_interval(shaft_speed);
+        let pieces = (((target - t0) / knot) * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        let result = live.simulator.set_shaft_speed(shaft_speed).and_then(|_| {
+            for j in 1..=pieces {
+                let t = if j == pieces {
+                    target
+                } else {
+                    t0 + (target - t0) * (j as f64 / pieces as f64)
+                };
+                live.simulator.advance_to(t)?;
+                live.running.feed(&live.simulator);
+            }
+            Ok(())
+        });
         if let Err(e) = result {
             self.state.phase = Phase::Error;
             return Err(FmuError::Simulation(format!(
@@ -478,24 +631,39 @@ impl Instance {
 
     pub fn snapshot(&self) -> InstanceState {
         let mut snapshot = self.state.clone();
-        snapshot.simulator = match self.state.phase {
-            Phase::StepComplete | Phase::Terminated | Phase::Error => self
-                .live
-                .as_ref()
-                .map(|live| live.simulator.state().clone()),
+        let live = match self.state.phase {
+            Phase::StepComplete | Phase::Terminated | Phase::Error => self.live.as_ref(),
             Phase::Instantiated | Phase::InitializationMode => None,
         };
+        snapshot.simulator = live.map(|live| live.simulator.state().clone());
+        snapshot.running = live.map(|live| live.running.state().clone());
         snapshot
     }
 
     pub fn restore(&mut self, snapshot: &InstanceState) -> Result<(), FmuError> {
         let previous = std::mem::replace(&mut self.state, snapshot.clone());
         self.state.simulator = None;
+        self.state.running = None;
+        let (supply, scale) = (snapshot.oil_supply_temperature, snapshot.viscosity_scale);
         if let Some(sim_state) = &snapshot.simulator {
             let rebuilt = self.ensure_simulator().and_then(|live| {
                 live.simulator
                     .restore(sim_state)
-                    .map_err(|e| FmuError::State(e.to_string()))
+                    .map_err(|e| FmuError::State(e.to_string()))?;
+                live.apply_oil(supply, scale, true)?;
+                match &snapshot.running {
+                    Some(running) => live.running.restore(running),
+                    // A state without running outputs: a fresh window from here.
+                    None => {
+                        let settings = RunningSettings {
+                            window: live.key.parameters.pp_window,
+                            sample_interval: live.key.parameters.sample_interval,
+                            whirl_threshold: live.key.parameters.whirl_threshold,
+                        };
+                        live.running = RunningOutputs::new(&settings, &live.simulator)?;
+                        Ok(())
+                    }
+                }
             });
             if let Err(e) = rebuilt {
                 self.state = previous;
@@ -545,6 +713,14 @@ impl Instance {
         Ok((live.simulator.outputs(), live.layout))
     }
 
+    fn running(&mut self) -> Result<&RunningOutputs, FmuError> {
+        self.outputs()?;
+        self.live
+            .as_ref()
+            .map(|live| &live.running)
+            .ok_or_else(|| FmuError::Simulation("running outputs are not available".into()))
+    }
+
     fn real_value(&mut self, v: &Variable) -> Result<f64, FmuError> {
         let p = &self.state.parameters;
         Ok(match v.binding {
@@ -555,6 +731,11 @@ impl Instance {
             Binding::Setting(Setting::RingSpeedRatio(s)) => p.ring_speed_ratio[slot_index(s)],
             Binding::Setting(Setting::AlfordScale) => p.alford_scale,
             Binding::Setting(Setting::UnbalanceScale) => p.unbalance_scale,
+            Binding::Setting(Setting::OilSupplyTemperature) => self.state.oil_supply_temperature,
+            Binding::Setting(Setting::ViscosityScale) => self.state.viscosity_scale,
+            Binding::Setting(Setting::RunningWindow) => p.pp_window,
+            Binding::Setting(Setting::SampleInterval) => p.sample_interval,
+            Binding::Setting(Setting::WhirlThreshold) => p.whirl_threshold,
             Binding::Setting(s @ (Setting::ModelFile | Setting::Seized(_))) => {
                 unreachable!("{s:?} is not Real")
             }
@@ -595,6 +776,23 @@ impl Instance {
                 }
             }
             Binding::TotalFrictionPower => self.outputs()?.0.total_friction_power,
+            Binding::PeakToPeak { index, kind } => {
+                let kind = match kind {
+                    PeakToPeakKind::X => PeakToPeak::X,
+                    PeakToPeakKind::Y => PeakToPeak::Y,
+                    PeakToPeakKind::Diameter => PeakToPeak::Diameter,
+                };
+                self.running()?.peak_to_peak(index, kind)
+            }
+            Binding::Whirl(q) => {
+                let w = self.running()?.whirl();
+                match q {
+                    WhirlQuantity::Frequency => w.frequency,
+                    WhirlQuantity::Ratio => w.ratio,
+                    WhirlQuantity::Amplitude => w.amplitude,
+                    WhirlQuantity::SynchronousAmplitude => w.synchronous_amplitude,
+                }
+            }
         })
     }
 
@@ -685,15 +883,15 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
-        // Validate everything first: a rejected call changes nothing.
-        let mut rows = Vec::with_capacity(vrs.len());
+        // Validate everything first: a rejected call changes nothing. Two passes instead of a
+        // list of rows: masters set inputs every step, and this path allocates nothing.
         for (vr, x) in vrs.iter().zip(values) {
             let v = Self::lookup(BaseType::Real, *vr)?;
             self.check_settable(v)?;
             Self::check_real_range(v, *x)?;
-            rows.push((v, *x));
         }
-        for (v, x) in rows {
+        for (vr, &x) in vrs.iter().zip(values) {
+            let v = Self::lookup(BaseType::Real, *vr)?;
             let p = &mut self.state.parameters;
             match v.binding {
                 Binding::Setting(Setting::ShaftSpeed) => self.state.shaft_speed = x,
@@ -704,6 +902,13 @@ impl Instance {
                 }
                 Binding::Setting(Setting::AlfordScale) => p.alford_scale = x,
                 Binding::Setting(Setting::UnbalanceScale) => p.unbalance_scale = x,
+                Binding::Setting(Setting::OilSupplyTemperature) => {
+                    self.state.oil_supply_temperature = x
+                }
+                Binding::Setting(Setting::ViscosityScale) => self.state.viscosity_scale = x,
+                Binding::Setting(Setting::RunningWindow) => p.pp_window = x,
+                Binding::Setting(Setting::SampleInterval) => p.sample_interval = x,
+                Binding::Setting(Setting::WhirlThreshold) => p.whirl_threshold = x,
                 other => unreachable!("settable Real bound to {other:?}"),
             }
         }

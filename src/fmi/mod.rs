@@ -17,4 +17,5 @@ pub mod instance;
 pub mod logging;
 pub mod model_description;
 pub mod resource_uri;
+pub mod running_outputs;
 pub mod variables;

@@ -45,10 +45,12 @@ pub enum Quantity {
     Power,
     /// Dimensionless (unit "1").
     Ratio,
+    Frequency,
+    Temperature,
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 8] = [
+    pub const ALL: [Quantity; 10] = [
         Quantity::Time,
         Quantity::AngularVelocity,
         Quantity::Acceleration,
@@ -57,6 +59,8 @@ impl Quantity {
         Quantity::Force,
         Quantity::Power,
         Quantity::Ratio,
+        Quantity::Frequency,
+        Quantity::Temperature,
     ];
 
     /// Name of the SimpleType in `<TypeDefinitions>`.
@@ -70,6 +74,8 @@ impl Quantity {
             Quantity::Force => "Force",
             Quantity::Power => "Power",
             Quantity::Ratio => "Ratio",
+            Quantity::Frequency => "Frequency",
+            Quantity::Temperature => "Temperature",
         }
     }
 
@@ -84,6 +90,8 @@ impl Quantity {
             Quantity::Force => "Force",
             Quantity::Power => "Power",
             Quantity::Ratio => "Dimensionless",
+            Quantity::Frequency => "Frequency",
+            Quantity::Temperature => "ThermodynamicTemperature",
         }
     }
 
@@ -96,6 +104,8 @@ impl Quantity {
             Quantity::Force => "N",
             Quantity::Power => "W",
             Quantity::Ratio => "1",
+            Quantity::Frequency => "Hz",
+            Quantity::Temperature => "K",
         }
     }
 
@@ -106,6 +116,8 @@ impl Quantity {
             Quantity::FilmThickness => Some("um"),
             Quantity::Force => Some("lbf"),
             Quantity::Power => Some("kW"),
+            Quantity::Frequency => Some("cpm"),
+            Quantity::Temperature => Some("degC"),
             _ => None,
         }
     }
@@ -198,6 +210,15 @@ pub static UNITS: &[UnitDefinition] = &[
         display_units: &[("degC", 1.0, -273.15)],
     },
     UnitDefinition {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        k: 0,
+        rad: 0,
+        display_units: &[("cpm", 60.0, 0.0)],
+    },
+    UnitDefinition {
         name: "kg.m",
         kg: 1,
         m: 1,
@@ -258,6 +279,33 @@ pub enum Setting {
     RingSpeedRatio(BearingSlot),
     AlfordScale,
     UnbalanceScale,
+    /// Input: oil supply temperature [K].
+    OilSupplyTemperature,
+    /// Input: factor on every film viscosity.
+    ViscosityScale,
+    /// Trailing window of the running outputs [s].
+    RunningWindow,
+    /// Uniform sample interval of the running outputs [s].
+    SampleInterval,
+    /// Sub-synchronous line threshold relative to the 1x line.
+    WhirlThreshold,
+}
+
+/// Running amplitude of a probe over the trailing window.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PeakToPeakKind {
+    X,
+    Y,
+    Diameter,
+}
+
+/// A quantity of the sub-synchronous whirl estimate at probe 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WhirlQuantity {
+    Frequency,
+    Ratio,
+    Amplitude,
+    SynchronousAmplitude,
 }
 
 /// Where a variable's value comes from.
@@ -272,6 +320,12 @@ pub enum Binding {
     },
     Bearing(BearingSlot, BearingQuantity),
     TotalFrictionPower,
+    /// Running amplitude of probe `index` (0-based).
+    PeakToPeak {
+        index: usize,
+        kind: PeakToPeakKind,
+    },
+    Whirl(WhirlQuantity),
 }
 
 /// Start value of a variable (by base type).
@@ -412,6 +466,56 @@ use BearingSlot::{Compressor as C, Turbine as T};
 pub const DEFAULT_SHAFT_SPEED: f64 = 10471.975511965977;
 /// Upper bound of the shaft speed input [rad/s] (the simulator's accepted range).
 pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
+/// Start value (nominal) of the oil supply temperature input: 90 degC in K. The film
+/// temperatures of a model file are read as the film temperatures at this supply temperature.
+pub const NOMINAL_SUPPLY_TEMPERATURE: f64 = 363.15;
+/// Range of the oil supply temperature input [K]: -50 to 200 degC.
+pub const MIN_SUPPLY_TEMPERATURE: f64 = 223.15;
+pub const MAX_SUPPLY_TEMPERATURE: f64 = 473.15;
+
+const fn continuous_input(
+    name: &'static str,
+    vr: u32,
+    quantity: Quantity,
+    start: f64,
+    min: f64,
+    max: f64,
+    description: &'static str,
+    setting: Setting,
+) -> Variable {
+    Variable {
+        name,
+        value_reference: vr,
+        base_type: BaseType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: Initial::None,
+        quantity: Some(quantity),
+        start: Start::Real(start),
+        min: Some(min),
+        max: Some(max),
+        open_interval: false,
+        description,
+        binding: Binding::Setting(setting),
+    }
+}
+
+const fn running(
+    name: &'static str,
+    vr: u32,
+    index: usize,
+    kind: PeakToPeakKind,
+    description: &'static str,
+) -> Variable {
+    output(
+        name,
+        vr,
+        Quantity::Displacement,
+        description,
+        Binding::PeakToPeak { index, kind },
+    )
+}
+
 /// Number of probes the FMU reports (the model may have more; the first five are used).
 pub const PROBE_COUNT: usize = 5;
 
@@ -542,6 +646,59 @@ pub static VARIABLES: &[Variable] = &[
         "Factor applied to every unbalance magnitude of the model",
         Setting::UnbalanceScale,
     ),
+    continuous_input(
+        "oil.supply_temperature",
+        8,
+        Quantity::Temperature,
+        NOMINAL_SUPPLY_TEMPERATURE,
+        MIN_SUPPLY_TEMPERATURE,
+        MAX_SUPPLY_TEMPERATURE,
+        "Oil supply temperature. With an [oil] in the model file, every film given by a temperature runs at that temperature plus (supply - 90 degC), i.e. keeps its rise over the supply, and takes the Walther viscosity of the oil there; a film given by a viscosity is scaled by mu(supply) / mu(90 degC). Without an [oil]: no effect",
+        Setting::OilSupplyTemperature,
+    ),
+    continuous_input(
+        "oil.viscosity_scale",
+        9,
+        Quantity::Ratio,
+        1.0,
+        0.01,
+        100.0,
+        "Factor applied to every film viscosity (after the oil temperature law, if any)",
+        Setting::ViscosityScale,
+    ),
+    real_parameter(
+        "outputs.pp_window",
+        10,
+        Quantity::Time,
+        0.02,
+        1e-3,
+        1.0,
+        false,
+        "Trailing window of the running outputs (p-p amplitudes, orbit diameters, whirl)",
+        Setting::RunningWindow,
+    ),
+    real_parameter(
+        "outputs.sample_interval",
+        11,
+        Quantity::Time,
+        2e-5,
+        1e-6,
+        1e-3,
+        false,
+        "Uniform sample interval of the running outputs (samples interpolated between integrator landing points); the window must hold 16 to 131072 samples",
+        Setting::SampleInterval,
+    ),
+    real_parameter(
+        "outputs.whirl_threshold",
+        12,
+        Quantity::Ratio,
+        0.1,
+        0.0,
+        1000.0,
+        false,
+        "A sub-synchronous line is reported when its amplitude is at least this fraction of the synchronous (1x) amplitude (and at least 1 nm)",
+        Setting::WhirlThreshold,
+    ),
     probe(
         "probe[1].x",
         100,
@@ -611,6 +768,111 @@ pub static VARIABLES: &[Variable] = &[
         4,
         true,
         "Vertical displacement at probe 5 (reference model: turbine_wheel)",
+    ),
+    running(
+        "probe[1].pp_x",
+        110,
+        0,
+        PeakToPeakKind::X,
+        "Peak-to-peak horizontal displacement at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)",
+    ),
+    running(
+        "probe[1].pp_y",
+        111,
+        0,
+        PeakToPeakKind::Y,
+        "Peak-to-peak vertical displacement at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)",
+    ),
+    running(
+        "probe[1].orbit_diameter",
+        112,
+        0,
+        PeakToPeakKind::Diameter,
+        "Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)",
+    ),
+    running(
+        "probe[2].pp_x",
+        113,
+        1,
+        PeakToPeakKind::X,
+        "Peak-to-peak horizontal displacement at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)",
+    ),
+    running(
+        "probe[2].pp_y",
+        114,
+        1,
+        PeakToPeakKind::Y,
+        "Peak-to-peak vertical displacement at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)",
+    ),
+    running(
+        "probe[2].orbit_diameter",
+        115,
+        1,
+        PeakToPeakKind::Diameter,
+        "Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)",
+    ),
+    running(
+        "probe[3].pp_x",
+        116,
+        2,
+        PeakToPeakKind::X,
+        "Peak-to-peak horizontal displacement at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)",
+    ),
+    running(
+        "probe[3].pp_y",
+        117,
+        2,
+        PeakToPeakKind::Y,
+        "Peak-to-peak vertical displacement at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)",
+    ),
+    running(
+        "probe[3].orbit_diameter",
+        118,
+        2,
+        PeakToPeakKind::Diameter,
+        "Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)",
+    ),
+    running(
+        "probe[4].pp_x",
+        119,
+        3,
+        PeakToPeakKind::X,
+        "Peak-to-peak horizontal displacement at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)",
+    ),
+    running(
+        "probe[4].pp_y",
+        120,
+        3,
+        PeakToPeakKind::Y,
+        "Peak-to-peak vertical displacement at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)",
+    ),
+    running(
+        "probe[4].orbit_diameter",
+        121,
+        3,
+        PeakToPeakKind::Diameter,
+        "Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)",
+    ),
+    running(
+        "probe[5].pp_x",
+        122,
+        4,
+        PeakToPeakKind::X,
+        "Peak-to-peak horizontal displacement at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)",
+    ),
+    running(
+        "probe[5].pp_y",
+        123,
+        4,
+        PeakToPeakKind::Y,
+        "Peak-to-peak vertical displacement at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)",
+    ),
+    running(
+        "probe[5].orbit_diameter",
+        124,
+        4,
+        PeakToPeakKind::Diameter,
+        "Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)",
     ),
     bearing(
         "compressor_bearing.ring_speed",
@@ -763,6 +1025,34 @@ pub static VARIABLES: &[Variable] = &[
         "Friction power of both bearings",
         Binding::TotalFrictionPower,
     ),
+    output(
+        "whirl.frequency",
+        500,
+        Quantity::Frequency,
+        "Dominant forward sub-synchronous whirl frequency at probe 1 over the trailing window (0.05 to 0.95 of the running speed, synchronous line excluded); 0 when no line exceeds outputs.whirl_threshold x the 1x amplitude; updated every quarter window once a full window is sampled",
+        Binding::Whirl(WhirlQuantity::Frequency),
+    ),
+    output(
+        "whirl.frequency_ratio",
+        501,
+        Quantity::Ratio,
+        "whirl.frequency / running frequency (0 when no sub-synchronous line)",
+        Binding::Whirl(WhirlQuantity::Ratio),
+    ),
+    output(
+        "whirl.amplitude",
+        502,
+        Quantity::Displacement,
+        "Radius of the forward circular whirl of the strongest sub-synchronous candidate line at probe 1 (also when below the threshold)",
+        Binding::Whirl(WhirlQuantity::Amplitude),
+    ),
+    output(
+        "whirl.synchronous_amplitude",
+        503,
+        Quantity::Displacement,
+        "Radius of the forward synchronous (1x) whirl at probe 1 over the trailing window",
+        Binding::Whirl(WhirlQuantity::SynchronousAmplitude),
+    ),
 ];
 
 /// The variable of a base type with this value reference.
@@ -813,6 +1103,11 @@ mod tests {
             Setting::RingSpeedRatio(T),
             Setting::AlfordScale,
             Setting::UnbalanceScale,
+            Setting::OilSupplyTemperature,
+            Setting::ViscosityScale,
+            Setting::RunningWindow,
+            Setting::SampleInterval,
+            Setting::WhirlThreshold,
         ];
         for s in settings {
             let n = VARIABLES

@@ -85,6 +85,11 @@ struct BearingSlot {
     jx: usize,
     jy: usize,
     element: BearingElement,
+    /// Film viscosities as built, [inner, outer] (a plain film is "inner", a seized bush's film
+    /// "outer"): `set_viscosity_scales` scales from these.
+    base_viscosity: [f64; 2],
+    /// A seized floating bush (its Plain film is the outer one).
+    seized_bush: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -298,11 +303,21 @@ impl RotorBearingSystem {
                     }
                 }
             };
+            let base_viscosity = match &element {
+                BearingElement::FloatingBush { bush, .. } => {
+                    [bush.inner.viscosity, bush.outer.viscosity]
+                }
+                BearingElement::Plain { film } => [film.viscosity, film.viscosity],
+                BearingElement::Linear { .. } => [0.0, 0.0],
+            };
+            let seized_bush = matches!(&b.kind, BearingKind::FloatingBush(fb) if fb.seized);
             bearings.push(BearingSlot {
                 name: b.name.clone(),
                 jx,
                 jy,
                 element,
+                base_viscosity,
+                seized_bush,
             });
         }
         let theta = n_state;
@@ -385,6 +400,47 @@ impl RotorBearingSystem {
                 (*k, *c) = (co.k, co.c);
             }
         }
+    }
+
+    /// Film viscosities of bearing `i` from now on: the built (model) viscosities times `inner`
+    /// and `outer` (a plain journal's film takes `inner`, a seized bush's film `outer`; linear
+    /// bearings have no film). Forces and Jacobian read the film viscosity, so both follow.
+    /// Scales must be finite and > 0. Allocates nothing.
+    pub fn set_viscosity_scales(
+        &mut self,
+        i: usize,
+        inner: f64,
+        outer: f64,
+    ) -> Result<(), SystemError> {
+        for (what, s) in [("inner", inner), ("outer", outer)] {
+            if !(s.is_finite() && s > 0.0) {
+                return Err(SystemError(format!(
+                    "{what} viscosity scale = {s} is invalid: expected a finite value > 0"
+                )));
+            }
+        }
+        let n = self.bearings.len();
+        let b = self.bearings.get_mut(i).ok_or_else(|| {
+            SystemError(format!(
+                "bearing index {i} is out of range: the system has {n} bearings"
+            ))
+        })?;
+        let [mu_i, mu_o] = b.base_viscosity;
+        match &mut b.element {
+            BearingElement::FloatingBush { bush, .. } => {
+                bush.inner.viscosity = mu_i * inner;
+                bush.outer.viscosity = mu_o * outer;
+            }
+            BearingElement::Plain { film } => {
+                film.viscosity = if b.seized_bush {
+                    mu_o * outer
+                } else {
+                    mu_i * inner
+                };
+            }
+            BearingElement::Linear { .. } => {}
+        }
+        Ok(())
     }
 
     fn speed_at(&self, t: f64) -> (f64, f64) {

@@ -307,6 +307,37 @@ impl Simulator {
         self.update_outputs();
     }
 
+    /// Film viscosities of bearing `i` (model order) from now on: the model's viscosities times
+    /// `inner` and `outer` (see `RotorBearingSystem::set_viscosity_scales`). Takes effect at the
+    /// current time without rebuilding anything; allocates nothing.
+    pub fn set_viscosity_scales(
+        &mut self,
+        i: usize,
+        inner: f64,
+        outer: f64,
+    ) -> Result<(), SimError> {
+        for (field, value) in [
+            ("inner viscosity scale", inner),
+            ("outer viscosity scale", outer),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SimError::InvalidInput {
+                    field: format!("bearing {i} {field}"),
+                    value,
+                    expected: "a finite value > 0".into(),
+                });
+            }
+        }
+        self.system
+            .set_viscosity_scales(i, inner, outer)
+            .map_err(|e| SimError::Model(e.to_string()))?;
+        // The right-hand side changed: no FSAL derivative or Jacobian from before may be reused.
+        self.integrator.invalidate();
+        self.rosenbrock.invalidate();
+        self.update_outputs();
+        Ok(())
+    }
+
     /// Integrate from the current time to `t_end` (>= current time), landing exactly on it.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
         let t0 = self.state.time;

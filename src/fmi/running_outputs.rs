@@ -1,0 +1,201 @@
+//! The FMU's running (trailing-window) outputs: p-p amplitude and orbit diameter at every probe,
+//! dominant forward sub-synchronous whirl at probe 1. Adapts `results::streaming` to the
+//! simulator: after every landing point of the integrator the probe positions and velocities are
+//! handed to a cubic Hermite resampler, which feeds a uniform sample ring (`outputs.sample_interval`)
+//! over the trailing window (`outputs.pp_window`). Everything is allocated when the instance's
+//! simulator is built; feeding and reading allocate nothing.
+
+use super::error::FmuError;
+use super::variables::PROBE_COUNT;
+use crate::results::streaming::{
+    HermiteResampler, SampleRing, SlidingExtent, WhirlEstimate, WhirlEstimator, WhirlSearch,
+};
+use crate::transient::Simulator;
+use serde::{Deserialize, Serialize};
+
+/// Directions of the orbit-diameter fan (15 degrees apart: diameter within 0.86 % below).
+pub const DIAMETER_DIRECTIONS: usize = 12;
+/// Smallest and largest sample count of the trailing window.
+pub const MIN_WINDOW_SAMPLES: usize = 16;
+pub const MAX_WINDOW_SAMPLES: usize = 1 << 17;
+/// Longest interval between two integrator landing points (the resampler's knots) [s] ...
+pub const MAX_KNOT_INTERVAL: f64 = 1e-4;
+/// ... and at most this fraction of a revolution (cubic Hermite error ~ (w h)^4 / 384 < 2e-4).
+pub const KNOT_REVOLUTION_FRACTION: f64 = 1.0 / 12.0;
+/// Smallest sub-synchronous amplitude reported [m] (below: numerical noise).
+pub const WHIRL_FLOOR: f64 = 1e-9;
+
+/// What the running outputs are configured with (FMU parameters).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunningSettings {
+    /// Trailing window [s].
+    pub window: f64,
+    /// Uniform sample interval [s].
+    pub sample_interval: f64,
+    /// Sub-synchronous line threshold relative to the 1x line.
+    pub whirl_threshold: f64,
+}
+
+impl RunningSettings {
+    /// Samples in the window (checked range).
+    pub fn window_samples(&self) -> Result<usize, FmuError> {
+        let n = (self.window / self.sample_interval).round();
+        if !(n >= MIN_WINDOW_SAMPLES as f64 && n <= MAX_WINDOW_SAMPLES as f64) {
+            return Err(FmuError::InvalidValue {
+                name: "outputs.pp_window / outputs.sample_interval".into(),
+                value: format!("{} s / {} s = {n}", self.window, self.sample_interval),
+                expected: format!(
+                    "between {MIN_WINDOW_SAMPLES} and {MAX_WINDOW_SAMPLES} samples in the window"
+                ),
+            });
+        }
+        Ok(n as usize)
+    }
+}
+
+/// The evolving part (saved with the FMU state).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunningState {
+    resampler: HermiteResampler,
+    ring: SampleRing,
+    whirl: WhirlEstimate,
+    /// Samples since the last whirl estimate.
+    since_whirl: u64,
+}
+
+pub struct RunningOutputs {
+    state: RunningState,
+    extent: SlidingExtent,
+    estimator: WhirlEstimator,
+    /// Knot scratch: positions and velocities (x, y per probe).
+    p: [f64; 2 * PROBE_COUNT],
+    v: [f64; 2 * PROBE_COUNT],
+}
+
+fn pairs() -> [(usize, usize); PROBE_COUNT] {
+    std::array::from_fn(|i| (2 * i, 2 * i + 1))
+}
+
+impl RunningOutputs {
+    /// Buffers for `settings`; the first knot is the simulator's current state.
+    pub fn new(settings: &RunningSettings, sim: &Simulator) -> Result<Self, FmuError> {
+        let n = settings.window_samples()?;
+        let channels = 2 * PROBE_COUNT;
+        let mut out = RunningOutputs {
+            state: RunningState {
+                resampler: HermiteResampler::new(sim.time(), settings.sample_interval, channels),
+                ring: SampleRing::new(n, channels),
+                whirl: WhirlEstimate::default(),
+                since_whirl: 0,
+            },
+            extent: SlidingExtent::new(&pairs(), DIAMETER_DIRECTIONS, n),
+            estimator: WhirlEstimator::new(
+                n,
+                WhirlSearch {
+                    threshold: settings.whirl_threshold,
+                    floor: WHIRL_FLOOR,
+                    ..WhirlSearch::default()
+                },
+            ),
+            p: [0.0; 2 * PROBE_COUNT],
+            v: [0.0; 2 * PROBE_COUNT],
+        };
+        out.feed(sim);
+        Ok(out)
+    }
+
+    /// Longest integrator interval between two knots at shaft speed `omega` [rad/s].
+    pub fn max_knot_interval(omega: f64) -> f64 {
+        if omega > 0.0 {
+            MAX_KNOT_INTERVAL.min(KNOT_REVOLUTION_FRACTION * std::f64::consts::TAU / omega)
+        } else {
+            MAX_KNOT_INTERVAL
+        }
+    }
+
+    /// Take in the simulator's current state as a knot (call after every `advance_to`).
+    pub fn feed(&mut self, sim: &Simulator) {
+        let sys = sim.system();
+        let y = &sim.state().y;
+        let nr = sys.reduced_dofs();
+        for i in 0..PROBE_COUNT.min(sys.probe_count()) {
+            let (px, py) = sys.probe_position(i, y);
+            let (vx, vy) = sys.probe_position(i, &y[nr..2 * nr]);
+            (self.p[2 * i], self.p[2 * i + 1]) = (px, py);
+            (self.v[2 * i], self.v[2 * i + 1]) = (vx, vy);
+        }
+        let RunningState {
+            resampler,
+            ring,
+            whirl,
+            since_whirl,
+        } = &mut self.state;
+        let extent = &mut self.extent;
+        let mut new_samples = 0u64;
+        resampler.push_knot(sim.time(), &self.p, &self.v, |sample| {
+            ring.push(sample);
+            extent.update(ring);
+            new_samples += 1;
+        });
+        *since_whirl += new_samples;
+        // A fresh whirl estimate every quarter window once the window is full.
+        if ring.is_full() && *since_whirl >= (ring.capacity() as u64).div_ceil(4) {
+            let running_hz = outputs_running_hz(sim);
+            *whirl = self
+                .estimator
+                .estimate(ring, 0, 1, resampler.dt(), running_hz);
+            *since_whirl = 0;
+        }
+    }
+
+    /// p-p of x (dir = 0), y or the orbit diameter of probe `i` over the trailing window [m].
+    pub fn peak_to_peak(&self, i: usize, kind: PeakToPeak) -> f64 {
+        let ring = &self.state.ring;
+        match kind {
+            PeakToPeak::X => self.extent.peak_to_peak_x(ring, i),
+            PeakToPeak::Y => self.extent.peak_to_peak_y(ring, i),
+            PeakToPeak::Diameter => self.extent.diameter(ring, i),
+        }
+    }
+
+    pub fn whirl(&self) -> &WhirlEstimate {
+        &self.state.whirl
+    }
+
+    pub fn state(&self) -> &RunningState {
+        &self.state
+    }
+
+    /// Continue from a saved state (taken with the same settings).
+    pub fn restore(&mut self, saved: &RunningState) -> Result<(), FmuError> {
+        if saved.ring.capacity() != self.state.ring.capacity()
+            || saved.ring.channels() != self.state.ring.channels()
+        {
+            return Err(FmuError::State(format!(
+                "the saved running outputs hold {} samples of {} channels; this instance needs {} of {}",
+                saved.ring.capacity(),
+                saved.ring.channels(),
+                self.state.ring.capacity(),
+                self.state.ring.channels()
+            )));
+        }
+        self.state = saved.clone();
+        self.state.resampler.restore_buffers();
+        self.extent.rebuild(&self.state.ring);
+        Ok(())
+    }
+}
+
+/// Running frequency [Hz] of the simulator's prescribed shaft speed.
+fn outputs_running_hz(sim: &Simulator) -> f64 {
+    sim.state().shaft_speed / std::f64::consts::TAU
+}
+
+/// Which running amplitude of a probe.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PeakToPeak {
+    X,
+    Y,
+    /// Largest extent over the direction fan (orbit diameter).
+    Diameter,
+}
