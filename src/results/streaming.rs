@@ -449,7 +449,7 @@ impl WhirlEstimator {
                 (c, s) = (c * sr - s * si, c * si + s * sr);
             }
         }
-        re.hypot(im) / self.window_sum
+        (re * re + im * im).sqrt() / self.window_sum
     }
 
     /// Dominant forward sub-synchronous whirl of z = x + i y (channels `cx`, `cy`), sampled every
@@ -506,7 +506,7 @@ impl WhirlEstimator {
         }
         let mag = |k: usize| -> f64 {
             let (re, im) = self.spectrum[k];
-            re.hypot(im)
+            (re * re + im * im).sqrt()
         };
         let k_lo = ((f_lo / df).ceil() as usize).max(1);
         let k_hi = ((f_hi / df).floor() as usize).min(m / 2 - 1);
