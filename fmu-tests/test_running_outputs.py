@@ -126,3 +126,24 @@ def test_whirl_output_is_finite_below_running_speed_and_matches_a_spectrum(run):
     # The amplitude outputs are radii of forward circular components: non-negative, finite.
     assert out["whirl.synchronous_amplitude"][-1] > 0
     assert out["whirl.amplitude"][-1] >= 0
+
+
+def test_saved_state_restores_the_running_window_and_oil_inputs(slave_factory, vrs, output_vrs):
+    # Past one full window (whirl estimated) with an oil input change, then save, diverge
+    # (other oil input), restore: the continuation is bit-identical, running outputs included.
+    s = slave_factory()
+    s.init(reals={vrs["shaft.speed"]: SPEED})
+    h = 5e-5
+    s.run(output_vrs, 0.0, h, 300)
+    s.fmu.setReal([vrs["oil.viscosity_scale"]], [1.2])
+    s.run(output_vrs, 300 * h, h, 150)
+    state = s.fmu.getFMUstate()
+    first = s.run(output_vrs, 450 * h, h, 120)
+    s.fmu.setReal([vrs["oil.viscosity_scale"]], [0.7])
+    s.run(output_vrs, 570 * h, h, 10)
+    s.fmu.setFMUstate(state)
+    assert s.fmu.getReal([vrs["oil.viscosity_scale"]])[0] == 1.2
+    second = s.run(output_vrs, 450 * h, h, 120)
+    s.fmu.freeFMUstate(state)
+    assert np.array_equal(first, second)
+    assert np.all(first[:, output_vrs.index(vrs["probe[1].pp_x"])] > 0)

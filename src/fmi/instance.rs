@@ -1012,6 +1012,31 @@ mod tests {
     }
 
     #[test]
+    fn viscosity_law_follows_walther_from_the_film_temperatures() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples/models/reference-turbo-oil-temperature.toml");
+        let model = load_model_file(&path).unwrap();
+        let law = ViscosityLaw::new(&model).unwrap();
+        // At the nominal supply temperature the model's viscosities hold exactly.
+        assert_eq!(law.scales(NOMINAL_SUPPLY_TEMPERATURE, 1.0), [[1.0; 2]; 2]);
+        // 30 K hotter oil: every film 30 K hotter (film temperatures 130/110 and 150/120 degC),
+        // viscosity ratio from the Walther law fitted here through the file's catalogue points.
+        let oil = WaltherOil::fit(40.0, 64.0, 100.0, 11.0, 855.0, 6.5e-4).unwrap();
+        let ratio = |t: f64| oil.dynamic_viscosity(t + 30.0) / oil.dynamic_viscosity(t);
+        let s = law.scales(NOMINAL_SUPPLY_TEMPERATURE + 30.0, 2.0);
+        let want = [[ratio(130.0), ratio(110.0)], [ratio(150.0), ratio(120.0)]];
+        for b in 0..2 {
+            for f in 0..2 {
+                assert!((s[b][f] - 2.0 * want[b][f]).abs() < 1e-9, "{s:?} vs {want:?}");
+                assert!(s[b][f] < 2.0);
+            }
+        }
+        // Without an oil: the scale alone.
+        let plain = ViscosityLaw::new(&reference_model()).unwrap();
+        assert_eq!(plain.scales(400.0, 0.5), [[0.5; 2]; 2]);
+    }
+
+    #[test]
     fn default_parameters_are_the_table_start_values() {
         let p = Parameters::default();
         assert_eq!(p.gravity, 9.80665);
