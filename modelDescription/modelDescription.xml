@@ -3,8 +3,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="015aa364-97ce-af7f-9675-cb4e397768d8"
-  description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film eccentricities and thicknesses, transmitted forces and friction power out"
+  guid="056b8556-1f5e-7fef-d046-4381f1bd071a"
+  description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
   copyright="Copyright (c) 2026 TurboRotor contributors"

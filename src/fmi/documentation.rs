@@ -63,6 +63,26 @@ multiply the model's Alford stiffnesses and unbalances. All parameters are fixed
 fmi2ExitInitializationMode. The solver uses the smaller of solver.relative_tolerance and the \
 tolerance given in fmi2SetupExperiment.";
 
+const RUNNING_NOTES: &str = "Running outputs. After every integrator landing point (the \
+communication points, plus intermediate points no more than 0.1 ms or 1/12 revolution apart) the \
+probe positions and velocities are resampled by cubic Hermite interpolation onto a uniform grid \
+(outputs.sample_interval, default 20 us) and kept over the trailing window outputs.pp_window \
+(default 20 ms). probe[k].pp_x and pp_y are max - min over the window (over the samples so far \
+while the first window fills); probe[k].orbit_diameter is the largest extent over 12 directions \
+(at most 0.86 % below the true largest distance between two orbit points). whirl.* analyse \
+z = x + i y at probe 1 (the compressor end) once a full window is sampled, every quarter window: \
+Hann window, zero-padded FFT, peak refined on the windowed DTFT; the band is 0.05 to 0.95 of the \
+running speed, kept two Hann lobe half-widths (2 / window) clear of 0 Hz and of the synchronous \
+line, forward whirl only. Convention: whirl.frequency = whirl.frequency_ratio = 0 when the \
+strongest local maximum in the band is below outputs.whirl_threshold x the 1x amplitude or below \
+1 nm (whirl.amplitude still shows it). Oil inputs: oil.viscosity_scale multiplies every film \
+viscosity. oil.supply_temperature acts only when the model file has an [oil]: a film given by a \
+temperature T is taken to run at T + (supply - 90 degC) (its rise over the 90 degC nominal supply \
+is kept) and gets the Walther viscosity there; a film given by a viscosity is scaled by \
+mu(supply) / mu(90 degC). The viscosities change in place at the next fmi2DoStep (nothing is \
+rebuilt). Out-of-range or NaN inputs are refused by fmi2SetReal with fmi2Error and a message \
+naming the variable, the value and the range.";
+
 fn fmpy_example() -> String {
     let (_, stop, _, _) = DEFAULT_EXPERIMENT;
     format!(
@@ -109,12 +129,13 @@ pub fn index_html() -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>TurboRotor FMU</title>\n\
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left}}</style></head>\n<body>\n\
-         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n\
+         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
          <h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th>\
          <th>Start</th><th>Range</th><th>Description</th></tr>\n{rows}</table>\n\
          <h2>Using it from Python (fmpy)</h2>\n<pre>{}</pre>\n</body>\n</html>\n",
         html_escape(OVERVIEW),
         html_escape(MODEL_NOTES),
+        html_escape(RUNNING_NOTES),
         html_escape(&fmpy_example()),
         version = env!("CARGO_PKG_VERSION"),
     )
@@ -128,6 +149,8 @@ pub fn markdown() -> String {
     md.push_str(OVERVIEW);
     md.push_str("\n\n");
     md.push_str(MODEL_NOTES);
+    md.push_str("\n\n");
+    md.push_str(RUNNING_NOTES);
     md.push_str("\n\n## Building\n\n```sh\ncargo run --release --bin package-fmu   # writes target/fmu/TurboRotor.fmu\n```\n\n");
     md.push_str(
         "`package-fmu` runs `cargo build --release --lib` itself and packages the cdylib as \

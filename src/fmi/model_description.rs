@@ -14,8 +14,9 @@ pub const MODEL_IDENTIFIER: &str = "TurboRotor";
 /// Fixed: a generated description must not depend on the time of the build.
 pub const GENERATION_DATE: &str = "2026-12-13T00:00:00Z";
 pub const DESCRIPTION: &str = "Rotor dynamics of an automotive turbocharger on two floating-bush \
-    (full-floating ring) bearings: prescribed shaft speed in; probe displacements, film \
-    eccentricities and thicknesses, transmitted forces and friction power out";
+    (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe \
+    displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities \
+    and thicknesses, transmitted forces and friction power out";
 
 /// DefaultExperiment: (startTime, stopTime, tolerance, stepSize).
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64, f64) = (

@@ -1,0 +1,50 @@
+//! The library side of `fmu-tests/bench_fmu.py`: the same experiment as the FMU benchmark (the
+//! reference turbo at 100,000 rpm from rest, default simulator settings, `advance_to` at every
+//! communication point) timed directly on `Simulator`, for communication steps of 50 us and 1 ms.
+//! Prints one line per step size: `library h=<s> simulated=<s> wall=<s> rtf=<x>`.
+//!
+//! cargo run --release --example bench_fmu_library [-- simulated_seconds]
+
+use std::time::Instant;
+use turborotor::model::reference_model;
+use turborotor::transient::{SimSettings, Simulator};
+
+fn main() {
+    let t_end: f64 = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.1);
+    let model = reference_model();
+    for h in [5e-5, 1e-3] {
+        let mut best = f64::INFINITY;
+        let mut last_x = 0.0;
+        // Twice, the faster kept (the machine is shared).
+        for _ in 0..2 {
+            let mut sim = match Simulator::new(&model, &SimSettings::default(), 0.0) {
+                Ok(s) => s,
+                Err(e) => {
+                    eprintln!("cannot build the simulator: {e}");
+                    std::process::exit(1);
+                }
+            };
+            if let Err(e) = sim.set_shaft_speed(100_000.0 * std::f64::consts::PI / 30.0) {
+                eprintln!("{e}");
+                std::process::exit(1);
+            }
+            let n = (t_end / h).round() as usize;
+            let start = Instant::now();
+            for k in 1..=n {
+                if let Err(e) = sim.advance_to(k as f64 * h) {
+                    eprintln!("step {k}: {e}");
+                    std::process::exit(1);
+                }
+                last_x += sim.outputs().probes[0].x;
+            }
+            best = best.min(start.elapsed().as_secs_f64());
+        }
+        println!(
+            "library h={h} simulated={t_end} wall={best:.4} rtf={:.4} (checksum {last_x:.3e})",
+            t_end / best
+        );
+    }
+}
