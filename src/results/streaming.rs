@@ -117,6 +117,8 @@ pub struct SampleRing {
     data: Vec<f64>,
     /// Sequence number of the next sample.
     next: u64,
+    /// Slot of the next sample (= next % capacity, kept so reads need no division).
+    head: usize,
 }
 
 impl SampleRing {
@@ -127,6 +129,7 @@ impl SampleRing {
             capacity,
             data: vec![0.0; capacity * channels],
             next: 0,
+            head: 0,
         }
     }
 
@@ -163,17 +166,24 @@ impl SampleRing {
 
     /// Append one sample (`values` has one entry per channel; missing ones read as 0).
     pub fn push(&mut self, values: &[f64]) {
-        let slot = (self.next % self.capacity as u64) as usize;
+        let slot = self.head;
         let row = &mut self.data[slot * self.channels..(slot + 1) * self.channels];
         for (i, r) in row.iter_mut().enumerate() {
             *r = values.get(i).copied().unwrap_or(0.0);
         }
         self.next += 1;
+        self.head = if slot + 1 == self.capacity { 0 } else { slot + 1 };
     }
 
     /// Channel `c` of sample `seq` (must be held: oldest_sequence() <= seq < next_sequence()).
     pub fn value(&self, seq: u64, c: usize) -> f64 {
-        let slot = (seq % self.capacity as u64) as usize;
+        // Samples held are at most `capacity` back from the head: no division needed.
+        let back = (self.next - seq) as usize;
+        let slot = if back <= self.head {
+            self.head - back
+        } else {
+            self.head + self.capacity - back
+        };
         self.data[slot * self.channels + c]
     }
 
@@ -184,6 +194,7 @@ impl SampleRing {
 
     pub fn clear(&mut self) {
         self.next = 0;
+        self.head = 0;
     }
 }
 
@@ -203,15 +214,24 @@ impl SeqDeque {
             len: 0,
         }
     }
+    /// head + k wrapped (k <= capacity): no division in the hot path.
+    fn at(&self, k: usize) -> usize {
+        let i = self.head + k;
+        if i >= self.buf.len() {
+            i - self.buf.len()
+        } else {
+            i
+        }
+    }
     fn front(&self) -> Option<u64> {
         (self.len > 0).then(|| self.buf[self.head])
     }
     fn back(&self) -> Option<u64> {
-        (self.len > 0).then(|| self.buf[(self.head + self.len - 1) % self.buf.len()])
+        (self.len > 0).then(|| self.buf[self.at(self.len - 1)])
     }
     fn pop_front(&mut self) {
         if self.len > 0 {
-            self.head = (self.head + 1) % self.buf.len();
+            self.head = self.at(1);
             self.len -= 1;
         }
     }
@@ -223,7 +243,7 @@ impl SeqDeque {
         if self.len == self.buf.len() {
             self.pop_front();
         }
-        let i = (self.head + self.len) % self.buf.len();
+        let i = self.at(self.len);
         self.buf[i] = s;
         self.len += 1;
     }
