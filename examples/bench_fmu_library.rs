@@ -1,11 +1,19 @@
 //! The library side of `fmu-tests/bench_fmu.py`: the same experiment as the FMU benchmark (the
 //! reference turbo at 100,000 rpm from rest, default simulator settings, `advance_to` at every
 //! communication point) timed directly on `Simulator`, for communication steps of 50 us and 1 ms.
-//! Prints one line per step size: `library h=<s> simulated=<s> wall=<s> rtf=<x>`.
+//! Prints one line per step size: `library h=<s> simulated=<s> wall=<s> rtf=<x>`, and the same
+//! for the FMU's `Instance` driven directly from Rust (`instance h=...`: doStep plus getReal of
+//! every output, without fmpy), which separates the FMU's own overhead (running outputs, extra
+//! landing points) from the master's.
 //!
 //! cargo run --release --example bench_fmu_library [-- simulated_seconds]
 
+use std::ffi::CString;
+use std::path::PathBuf;
 use std::time::Instant;
+use turborotor::fmi::instance::Instance;
+use turborotor::fmi::logging::Logger;
+use turborotor::fmi::variables::{BaseType, Causality, VARIABLES};
 use turborotor::model::reference_model;
 use turborotor::transient::{SimSettings, Simulator};
 
@@ -47,4 +55,48 @@ fn main() {
             t_end / best
         );
     }
+    for h in [5e-5, 1e-3] {
+        let mut best = f64::INFINITY;
+        for _ in 0..2 {
+            match time_instance(h, t_end) {
+                Ok(w) => best = best.min(w),
+                Err(e) => {
+                    eprintln!("FMU instance: {e}");
+                    std::process::exit(1);
+                }
+            }
+        }
+        println!(
+            "instance h={h} simulated={t_end} wall={best:.4} rtf={:.4}",
+            t_end / best
+        );
+    }
+}
+
+/// Wall time of `t_end` simulated through an FMU instance at 100,000 rpm with steps `h`.
+fn time_instance(h: f64, t_end: f64) -> Result<f64, String> {
+    let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+    let name = CString::new("bench").map_err(|e| e.to_string())?;
+    let logger = Logger::new(None, std::ptr::null_mut(), name, false);
+    let mut fmu = Instance::new(logger, Ok(resources)).map_err(|e| e.to_string())?;
+    fmu.setup_experiment(None, 0.0, None)
+        .map_err(|e| e.to_string())?;
+    fmu.enter_initialization_mode().map_err(|e| e.to_string())?;
+    fmu.set_real(&[1], &[100_000.0 * std::f64::consts::PI / 30.0])
+        .map_err(|e| e.to_string())?;
+    fmu.exit_initialization_mode().map_err(|e| e.to_string())?;
+    let outputs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.base_type == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut values = vec![0.0; outputs.len()];
+    let n = (t_end / h).round() as usize;
+    let start = Instant::now();
+    for k in 0..n {
+        fmu.do_step(k as f64 * h, h).map_err(|e| e.to_string())?;
+        fmu.get_real(&outputs, &mut values)
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(start.elapsed().as_secs_f64())
 }

@@ -61,11 +61,11 @@ def run_library(t_end):
     cmd = ["cargo", "run", "--release", "--quiet", "--example", "bench_fmu_library", "--",
            str(t_end)]
     out = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, check=True).stdout
-    rtf = {}
+    rtf = {"library": {}, "instance": {}}
     for line in out.splitlines():
-        m = re.match(r"library h=(\S+) simulated=\S+ wall=(\S+) rtf=(\S+)", line)
+        m = re.match(r"(library|instance) h=(\S+) simulated=\S+ wall=(\S+) rtf=(\S+)", line)
         if m:
-            rtf[float(m.group(1))] = (float(m.group(2)), float(m.group(3)))
+            rtf[m.group(1)][float(m.group(2))] = (float(m.group(3)), float(m.group(4)))
     return rtf
 
 
@@ -77,18 +77,21 @@ def main():
     tmp = tempfile.mkdtemp(prefix="turborotor-bench-")
     try:
         unzipdir = extract(str(FMU), unzipdir=tmp)
-        library = run_library(t_end)
+        measured = run_library(t_end)
+        library, instance = measured["library"], measured["instance"]
         print(f"{t_end} s at 100,000 rpm, reference turbo, default settings")
         print(f"{'comm step':>10} {'FMU wall':>9} {'FMU RTF':>8} {'getReal':>8} {'lib wall':>9}"
-              f" {'lib RTF':>8} {'FMU/lib':>8}")
+              f" {'lib RTF':>8} {'FMU/lib':>8} {'inst RTF':>9} {'inst/lib':>9}")
         for h in (5e-5, 1e-3):
             wall, master = min(run_fmu(unzipdir, md, h, t_end) for _ in range(2))
             lib_wall, lib_rtf = library[h]
             rtf = t_end / wall
+            inst_rtf = instance[h][1]
             print(f"{h * 1e6:>8.0f}us {wall:>8.3f}s {rtf:>8.3f} {master:>7.3f}s {lib_wall:>8.3f}s"
-                  f" {lib_rtf:>8.3f} {rtf / lib_rtf:>8.3f}")
+                  f" {lib_rtf:>8.3f} {rtf / lib_rtf:>8.3f} {inst_rtf:>9.3f} {inst_rtf / lib_rtf:>9.3f}")
         print("getReal: wall time of the same number of fmi2GetReal calls (all outputs) alone,"
-              " i.e. the fmpy/ctypes share of the FMU wall time")
+              " i.e. the fmpy/ctypes share of the FMU wall time; inst: the FMU instance driven"
+              " from Rust (doStep + getReal, no fmpy)")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
