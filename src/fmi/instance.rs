@@ -1027,7 +1027,10 @@ mod tests {
         let want = [[ratio(130.0), ratio(110.0)], [ratio(150.0), ratio(120.0)]];
         for b in 0..2 {
             for f in 0..2 {
-                assert!((s[b][f] - 2.0 * want[b][f]).abs() < 1e-9, "{s:?} vs {want:?}");
+                assert!(
+                    (s[b][f] - 2.0 * want[b][f]).abs() < 1e-9,
+                    "{s:?} vs {want:?}"
+                );
                 assert!(s[b][f] < 2.0);
             }
         }

@@ -473,6 +473,7 @@ pub const NOMINAL_SUPPLY_TEMPERATURE: f64 = 363.15;
 pub const MIN_SUPPLY_TEMPERATURE: f64 = 223.15;
 pub const MAX_SUPPLY_TEMPERATURE: f64 = 473.15;
 
+#[allow(clippy::too_many_arguments)]
 const fn continuous_input(
     name: &'static str,
     vr: u32,

@@ -172,7 +172,11 @@ impl SampleRing {
             *r = values.get(i).copied().unwrap_or(0.0);
         }
         self.next += 1;
-        self.head = if slot + 1 == self.capacity { 0 } else { slot + 1 };
+        self.head = if slot + 1 == self.capacity {
+            0
+        } else {
+            slot + 1
+        };
     }
 
     /// Channel `c` of sample `seq` (must be held: oldest_sequence() <= seq < next_sequence()).
@@ -484,7 +488,11 @@ impl WhirlEstimator {
         running_hz: f64,
     ) -> WhirlEstimate {
         let n = self.z.len();
-        if ring.len() != n || !(running_hz > 0.0 && running_hz.is_finite()) || !(dt > 0.0) {
+        if ring.len() != n
+            || !(running_hz > 0.0 && running_hz.is_finite())
+            || dt.is_nan()
+            || dt <= 0.0
+        {
             return WhirlEstimate::default();
         }
         let first = ring.oldest_sequence();
