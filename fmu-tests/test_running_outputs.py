@@ -147,3 +147,27 @@ def test_saved_state_restores_the_running_window_and_oil_inputs(slave_factory, v
     s.fmu.freeFMUstate(state)
     assert np.array_equal(first, second)
     assert np.all(first[:, output_vrs.index(vrs["probe[1].pp_x"])] > 0)
+
+
+def test_window_with_too_many_samples_is_refused_at_initialization(slave_factory, vrs):
+    from conftest import errors_logged
+
+    s = slave_factory()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.fmu.setReal([vrs["outputs.pp_window"], vrs["outputs.sample_interval"]], [1.0, 1e-6])
+    assert s.raw("fmi2ExitInitializationMode", s.component) == 3
+    messages = [m["message"] for m in errors_logged("fmi2ExitInitializationMode")]
+    assert any("outputs.pp_window / outputs.sample_interval" in m and "131072" in m
+               for m in messages), messages
+
+
+def test_shorter_window_gives_the_pp_of_that_window(slave_factory, vrs):
+    s = slave_factory()
+    window, h = 0.005, 1e-5
+    s.init(reals={vrs["shaft.speed"]: SPEED, vrs["outputs.pp_window"]: window})
+    names = ["probe[2].x", "probe[2].pp_x"]
+    rows = s.run([vrs[n] for n in names], 0.0, h, 2000)
+    t = h * np.arange(1, 2001)
+    w = t > t[-1] - window + 1e-9
+    assert rows[-1, 1] == pytest.approx(np.ptp(rows[w, 0]), rel=0.02)
