@@ -57,7 +57,9 @@ mod tests {
     /// A 3x3 pencil with known eigenpairs: B = P diag(1, 2, 5) for P = S S^T.
     #[test]
     fn pencil_eigenpairs_are_exact_and_p_orthonormal() {
-        let s = Mat::from_fn(3, 3, |i, j| [[2.0, 0.0, 0.0], [0.5, 1.5, 0.0], [0.3, -0.2, 1.0]][i][j]);
+        let s = Mat::from_fn(3, 3, |i, j| {
+            [[2.0, 0.0, 0.0], [0.5, 1.5, 0.0], [0.3, -0.2, 1.0]][i][j]
+        });
         let p = &s * s.transpose();
         // B = P Q diag(mu) Q^-1 with Q = S^-T makes B symmetric: B = S diag(mu) S^T.
         let d = Mat::from_fn(3, 3, |i, j| if i == j { [1.0, 2.0, 5.0][i] } else { 0.0 });

@@ -66,6 +66,7 @@ fn rigid_rotor(l: f64, d: f64, kind: BearingKind) -> RotorModel {
         probes: vec![],
         oil: None,
         film_temperatures: vec![],
+        rubs: vec![],
     }
 }
 

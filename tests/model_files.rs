@@ -1104,3 +1104,35 @@ fn deeply_nested_input_is_rejected_not_overflowing_the_stack() {
     let e = parse_model_str("[1, 2]", ModelFormat::Json, "array.json").unwrap_err();
     assert_eq!(e.kind, ModelErrorKind::Schema, "{e}");
 }
+
+/// Rubs: the reference's two wheel-tip rubs in SI, defaults for the optional fields, and range
+/// errors that name the field.
+#[test]
+fn rubs_parse_with_units_and_defaults_and_reject_bad_values() {
+    let m = reference_model();
+    assert_eq!(m.rubs.len(), 2);
+    let c = &m.rubs[0];
+    assert_eq!(c.name, "compressor_wheel_tip");
+    assert!(close(c.z, 1.17 * 0.0254, 1e-12));
+    assert!(close(c.clearance, 12.0 * 25.4e-6, 1e-12));
+    assert!(close(c.radius, 0.9 * 0.0254, 1e-12));
+    assert!(close(c.friction_coefficient, 0.2, 1e-12));
+    // Not given: the film contact model's penalty stiffness.
+    assert!(close(
+        c.contact_stiffness,
+        turborotor::bearing::film::FilmOptions::default().contact_stiffness,
+        1e-12
+    ));
+    expect_error(
+        &edited("radial_clearance = \"12 mil\"", "radial_clearance = \"-12 mil\""),
+        ModelErrorKind::Range,
+        "rub[compressor_wheel_tip].radial_clearance",
+        &["\"-12 mil\"", "must be > 0"],
+    );
+    expect_error(
+        &edited("friction_coefficient = 0.2", "friction_coefficient = -0.1"),
+        ModelErrorKind::Range,
+        "rub[compressor_wheel_tip].friction_coefficient",
+        &["must be >= 0"],
+    );
+}

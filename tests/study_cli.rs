@@ -346,3 +346,44 @@ fn equilibrium_start_settles_on_the_same_orbit() {
     let j: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(j["start"], "static-equilibrium");
 }
+
+/// The seized compressor bush: without a housing the overhung compressor end whirls without
+/// bound (a linear instability the films at the journals cannot limit); with the reference
+/// model's wheel-tip rubs the wheel orbit stays within the clearance plus the penalty
+/// penetration, and the rub reports its contact.
+#[test]
+fn seized_compressor_whirl_is_bounded_by_the_wheel_rub() {
+    let with_rub = Study::SeizedCompressor.apply(&reference_model()).unwrap();
+    let mut no_rub = with_rub.clone();
+    no_rub.rubs.clear();
+    let settings = RunSettings {
+        speed: 100_000.0 * RPM,
+        duration: 0.05,
+        sample: 1e-5,
+        sim: SimSettings::default(),
+        analysis: Default::default(),
+        start: StartPoint::Centred,
+    };
+    let clearance = with_rub.rubs[0].clearance;
+    let wheel = |run: &turborotor::study::TransientRun| {
+        let i = run
+            .summary
+            .probes
+            .iter()
+            .position(|p| p.name == "compressor_wheel")
+            .unwrap();
+        run.summary.probes[i].pp_m / 2.0
+    };
+    let free = run_constant_speed(&no_rub, &settings).unwrap();
+    let rubbing = run_constant_speed(&with_rub, &settings).unwrap();
+    assert!(wheel(&free) > 2.0 * clearance, "free wheel radius {} m", wheel(&free));
+    let r = &rubbing.summary.rubs[0];
+    assert!(r.contact_fraction > 0.0 && r.max_force_n > 0.0, "{r:?}");
+    assert!(
+        wheel(&rubbing) < clearance + 2.0 * r.max_penetration_m + 1e-6,
+        "wheel radius {} m vs clearance {clearance} m, penetration {} m",
+        wheel(&rubbing),
+        r.max_penetration_m
+    );
+    assert!(r.max_penetration_m < 0.05 * clearance, "{r:?}");
+}

@@ -567,6 +567,7 @@ mod tests {
             probes: vec![],
             oil: None,
             film_temperatures: vec![],
+            rubs: vec![],
         }
     }
 

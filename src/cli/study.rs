@@ -377,6 +377,17 @@ pub fn transient_report(run: &TransientRun, study: Study) -> Report {
         "total friction power {:.1} W\n",
         s.total_friction_power_mean_w
     ));
+    for r in &s.rubs {
+        text.push_str(&format!(
+            "rub '{}': in contact {:.1} % of the time, max force {:.1} N ({:.2} lbf), max penetration {:.2} um, friction {:.1} W\n",
+            r.name,
+            100.0 * r.contact_fraction,
+            r.max_force_n,
+            r.max_force_lbf,
+            1e6 * r.max_penetration_m,
+            r.friction_power_mean_w
+        ));
+    }
     text.push_str(&match s.limit_cycle_revolutions {
         Some(n) if s.limit_cycle_reached => {
             format!(

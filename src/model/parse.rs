@@ -9,7 +9,7 @@
 
 use super::raw::{
     QText, RawAlford, RawDisk, RawFloatingBush, RawHeader, RawLinear, RawLinearRow, RawMaterial,
-    RawOil, RawPlainJournal, RawProbe, RawRegion, RawShaft, RawUnbalance,
+    RawOil, RawPlainJournal, RawProbe, RawRub, RawRegion, RawShaft, RawUnbalance,
 };
 use super::types::*;
 use crate::bearing::viscosity::WaltherOil;
@@ -160,7 +160,7 @@ pub fn reference_model() -> RotorModel {
     .expect("embedded reference model is valid (checked by tests)")
 }
 
-const TOP_LEVEL_KEYS: [&str; 10] = [
+const TOP_LEVEL_KEYS: [&str; 11] = [
     "model",
     "material",
     "oil",
@@ -171,7 +171,10 @@ const TOP_LEVEL_KEYS: [&str; 10] = [
     "bearing",
     "unbalance",
     "alford",
+    "rub",
 ];
+/// Friction coefficient of a rub when the file gives none (dry steel on aluminium, about 0.2).
+const DEFAULT_RUB_FRICTION: f64 = 0.2;
 const BEARING_TYPES: [&str; 3] = ["floating_bush", "plain_journal", "linear"];
 
 /// Allowed range of a number, for checks and messages.
@@ -427,6 +430,7 @@ impl<'a> Builder<'a> {
             probes: vec![],
             oil: oil.as_ref().map(|(o, _)| o.clone()),
             film_temperatures: vec![],
+            rubs: vec![],
         };
         let stations = model.station_positions();
         let total = *stations.last().unwrap_or(&0.0);
@@ -582,6 +586,48 @@ impl<'a> Builder<'a> {
                 Range::Any,
             )?;
             model.alford.push(Alford { z, k });
+        }
+
+        for (i, v) in list(top, "rub", self)?.iter().enumerate() {
+            let path = entry_path("rub", i, v);
+            let raw: RawRub = self.table(v, &path)?;
+            let name = self.string(&format!("{path}.name"), &raw.name)?;
+            names.check(self, "rub", &name, &path)?;
+            let z = self.station(&model, &stations, &format!("{path}.z"), &raw.z)?;
+            let clearance = self.quantity(
+                &format!("{path}.radial_clearance"),
+                &raw.radial_clearance,
+                Quantity::Length,
+                Range::Positive,
+            )?;
+            let radius = self.quantity(
+                &format!("{path}.radius"),
+                &raw.radius,
+                Quantity::Length,
+                Range::Positive,
+            )?;
+            let contact_stiffness = self.opt_quantity(
+                &format!("{path}.contact_stiffness"),
+                &raw.contact_stiffness,
+                Quantity::Stiffness,
+                Range::Positive,
+                crate::bearing::film::FilmOptions::default().contact_stiffness,
+            )?;
+            let friction_coefficient = self.opt_quantity(
+                &format!("{path}.friction_coefficient"),
+                &raw.friction_coefficient,
+                Quantity::Dimensionless,
+                Range::NonNegative,
+                DEFAULT_RUB_FRICTION,
+            )?;
+            model.rubs.push(Rub {
+                name,
+                z,
+                clearance,
+                radius,
+                contact_stiffness,
+                friction_coefficient,
+            });
         }
         Ok(model)
     }

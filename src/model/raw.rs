@@ -148,6 +148,17 @@ pub struct RawRegion {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+pub struct RawRub {
+    pub name: QText,
+    pub z: QText,
+    pub radial_clearance: QText,
+    pub radius: QText,
+    pub contact_stiffness: Option<QText>,
+    pub friction_coefficient: Option<QText>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RawProbe {
     pub name: QText,
     pub z: QText,

@@ -166,6 +166,23 @@ pub struct Alford {
     pub k: f64,
 }
 
+/// Rotor-to-housing rub at a station (wheel tip, seal): no force while the radial displacement is
+/// within the clearance, beyond it a penalty spring along the line of centres and Coulomb
+/// friction against the rotor's surface speed (physics in `system::rub`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rub {
+    pub name: String,
+    pub z: f64,
+    /// Radial clearance [m].
+    pub clearance: f64,
+    /// Rotor radius at the contact (surface speed Omega R) [m].
+    pub radius: f64,
+    /// Penalty stiffness of the contact [N/m].
+    pub contact_stiffness: f64,
+    /// Coulomb friction coefficient.
+    pub friction_coefficient: f64,
+}
+
 /// Named axial region for shaft strain-energy reports.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Region {
@@ -261,6 +278,9 @@ pub struct RotorModel {
     /// Which film viscosities were computed from [`RotorModel::oil`] and at what temperatures.
     #[serde(default)]
     pub film_temperatures: Vec<FilmTemperatures>,
+    /// Rotor-to-housing rubs.
+    #[serde(default)]
+    pub rubs: Vec<Rub>,
 }
 
 impl RotorModel {

@@ -307,6 +307,7 @@ fn small_model() -> RotorModel {
         probes: vec![],
         oil: None,
         film_temperatures: vec![],
+        rubs: vec![],
     }
 }
 

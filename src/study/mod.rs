@@ -9,11 +9,11 @@ mod series;
 
 pub use presets::{Study, PAPER_UNBALANCE};
 pub use run::{
-    run_constant_speed, BearingSummary, LineSummary, ProbeSummary, RunSettings, StartPoint, RunSummary,
+    run_constant_speed, BearingSummary, LineSummary, ProbeSummary, RubSummary, RunSettings, StartPoint, RunSummary,
     TransientRun, MIN_REVOLUTIONS,
 };
 pub use runup::{run_up, RunupBlock, RunupResult, RunupSettings, SpeedProfile, MIN_BLOCK_REVOLUTIONS};
-pub use series::{BearingSeries, TimeSeries};
+pub use series::{BearingSeries, RubSeries, TimeSeries};
 
 use crate::results::ResultsError;
 use crate::transient::SimError;

@@ -117,6 +117,19 @@ pub struct BearingSummary {
     pub max_outer_eccentricity: f64,
 }
 
+/// Rub results after the start-up transient of all probes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RubSummary {
+    pub name: String,
+    /// Largest contact force [N].
+    pub max_force_n: f64,
+    pub max_force_lbf: f64,
+    pub max_penetration_m: f64,
+    /// Fraction of the analysed samples in contact.
+    pub contact_fraction: f64,
+    pub friction_power_mean_w: f64,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunSummary {
     pub model: String,
@@ -133,6 +146,8 @@ pub struct RunSummary {
     pub analysed_from_s: f64,
     pub probes: Vec<ProbeSummary>,
     pub bearings: Vec<BearingSummary>,
+    /// Rotor-to-housing rubs (empty when the model has none).
+    pub rubs: Vec<RubSummary>,
     pub total_friction_power_mean_w: f64,
     /// All probes reached a bounded stationary orbit.
     pub limit_cycle_reached: bool,
@@ -351,6 +366,28 @@ fn summarise(
             }
         })
         .collect();
+    let rubs: Vec<RubSummary> = model
+        .rubs
+        .iter()
+        .zip(&series.rubs)
+        .map(|(rb, r)| {
+            let force = r.force_x[from.min(r.force_x.len())..]
+                .iter()
+                .zip(&r.force_y[from.min(r.force_y.len())..])
+                .map(|(x, y)| x.hypot(*y))
+                .fold(0.0, f64::max);
+            let pen = &r.penetration[from.min(r.penetration.len())..];
+            RubSummary {
+                name: rb.name.clone(),
+                max_force_n: force,
+                max_force_lbf: force / N_PER_LBF,
+                max_penetration_m: fold(&r.penetration, 0.0, f64::max),
+                contact_fraction: pen.iter().filter(|p| **p > 0.0).count() as f64
+                    / pen.len().max(1) as f64,
+                friction_power_mean_w: mean(&r.friction_power),
+            }
+        })
+        .collect();
     let reached = analyses.iter().all(|a| a.limit_cycle.reached);
     let reference = probes
         .iter()
@@ -370,6 +407,7 @@ fn summarise(
         revolutions: settings.duration * running_hz,
         analysed_from_s: series.time.get(from).copied().unwrap_or(0.0),
         bearings,
+        rubs,
         total_friction_power_mean_w: mean(&series.total_friction_power),
         limit_cycle_reached: reached,
         limit_cycle_revolutions: if reached {

@@ -16,6 +16,15 @@ pub struct BearingSeries {
     pub friction_power: Vec<f64>,
 }
 
+/// Samples of one rub.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RubSeries {
+    pub force_x: Vec<f64>,
+    pub force_y: Vec<f64>,
+    pub penetration: Vec<f64>,
+    pub friction_power: Vec<f64>,
+}
+
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TimeSeries {
     pub time: Vec<f64>,
@@ -28,6 +37,8 @@ pub struct TimeSeries {
     pub bearing_names: Vec<String>,
     pub bearings: Vec<BearingSeries>,
     pub total_friction_power: Vec<f64>,
+    /// One per rub of the outputs (filled as they come).
+    pub rubs: Vec<RubSeries>,
 }
 
 impl TimeSeries {
@@ -43,6 +54,7 @@ impl TimeSeries {
             bearing_names,
             bearings: vec![BearingSeries::default(); nb],
             total_friction_power: Vec::with_capacity(capacity),
+            rubs: vec![],
         }
     }
 
@@ -72,6 +84,13 @@ impl TimeSeries {
             s.friction_power.push(b.friction_power);
         }
         self.total_friction_power.push(out.total_friction_power);
+        self.rubs.resize(out.rubs.len(), RubSeries::default());
+        for (s, r) in self.rubs.iter_mut().zip(&out.rubs) {
+            s.force_x.push(r.force_x);
+            s.force_y.push(r.force_y);
+            s.penetration.push(r.penetration);
+            s.friction_power.push(r.friction_power);
+        }
     }
 
     /// CSV with a header row, SI units named in the column titles.

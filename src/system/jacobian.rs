@@ -37,6 +37,30 @@ impl RotorBearingSystem {
         for (ib, b) in self.bearings.iter().enumerate() {
             self.bearing_jacobian(ib, b, y, omega, jac)?;
         }
+        for rb in &self.rubs {
+            let f = self.rub_force(rb, y, omega);
+            if f.penetration <= 0.0 {
+                continue;
+            }
+            // d acc / d q_c = col_x (dFx/dx row_x_c + dFx/dy row_y_c) + col_y (dFy/dx ...), and
+            // likewise for the velocities.
+            for c in 0..nr {
+                let (tx, ty) = (rb.row_x[c], rb.row_y[c]);
+                let dq = [
+                    f.jacobian[0][0] * tx + f.jacobian[0][1] * ty,
+                    f.jacobian[1][0] * tx + f.jacobian[1][1] * ty,
+                ];
+                let dv = [
+                    f.jacobian[0][2] * tx + f.jacobian[0][3] * ty,
+                    f.jacobian[1][2] * tx + f.jacobian[1][3] * ty,
+                ];
+                for r in 0..nr {
+                    let row = (nr + r) * n;
+                    jac[row + c] += rb.col_x[r] * dq[0] + rb.col_y[r] * dq[1];
+                    jac[row + nr + c] += rb.col_x[r] * dv[0] + rb.col_y[r] * dv[1];
+                }
+            }
+        }
         let theta = y[self.theta];
         for u in &self.unbalances {
             let (s, c) = (theta + u.phase).sin_cos();
@@ -187,8 +211,20 @@ mod tests {
     /// moving state, with dynamic and quasi-static rings and both ring-speed modes.
     #[test]
     fn analytic_jacobian_matches_finite_differences() {
-        for (quasi_static, torque_balance) in [(false, true), (true, true), (false, false)] {
+        for (quasi_static, torque_balance, rubbing) in [
+            (false, true, false),
+            (true, true, false),
+            (false, false, false),
+            (false, true, true),
+        ] {
             let mut model = reference_model();
+            // A rub clearance below the displacement set below puts the wheels in contact.
+            for r in &mut model.rubs {
+                if rubbing {
+                    r.clearance = 1e-6;
+                }
+            }
+            assert!(!rubbing || !model.rubs.is_empty());
             if torque_balance {
                 for b in &mut model.bearings {
                     if let BearingKind::FloatingBush(fb) = &mut b.kind {
@@ -223,6 +259,11 @@ mod tests {
             }
             y[sys.theta] = 0.7;
             let t = 1e-3;
+            if rubbing {
+                for i in 0..sys.rub_count() {
+                    assert!(sys.rub_report(i, t, &y).penetration > 0.0, "rub {i} not in contact");
+                }
+            }
             let mut f0 = vec![0.0; n];
             sys.rhs(t, &y, &mut f0).unwrap();
             let mut jac = vec![0.0; n * n];
@@ -245,7 +286,7 @@ mod tests {
                         .fold(1e-300, f64::max);
                     assert!(
                         ((an - fd) * scales[c]).abs() < 1e-5 * row_max,
-                        "qs {quasi_static}, tb {torque_balance}: J[{r}][{c}] analytic {an} vs fd {fd}"
+                        "qs {quasi_static}, tb {torque_balance}, rub {rubbing}: J[{r}][{c}] analytic {an} vs fd {fd}"
                     );
                 }
             }

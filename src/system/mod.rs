@@ -8,6 +8,7 @@
 
 mod jacobian;
 pub mod reduction;
+pub mod rub;
 
 use crate::bearing::film::{Film, FilmKinematics, FilmOptions};
 use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing};
@@ -102,6 +103,27 @@ struct UnbalanceSlot {
     phase: f64,
 }
 
+/// A rotor-to-housing rub at a station.
+#[derive(Debug, Clone)]
+struct RubSlot {
+    /// Rows of T giving the physical x and y at the station.
+    row_x: Vec<f64>,
+    row_y: Vec<f64>,
+    /// M_r^-1 T^T e_x and e_y at the station.
+    col_x: Vec<f64>,
+    col_y: Vec<f64>,
+    contact: rub::RubContact,
+}
+
+/// What one rub does at a state (for outputs).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RubReport {
+    /// Contact force on the rotor [N].
+    pub force: [f64; 2],
+    pub penetration: f64,
+    pub friction_power: f64,
+}
+
 /// What one bearing does at a state (for outputs).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct BearingReport {
@@ -138,6 +160,7 @@ pub struct RotorBearingSystem {
     boundary_cols: Vec<Vec<f64>>,
     bearings: Vec<BearingSlot>,
     unbalances: Vec<UnbalanceSlot>,
+    rubs: Vec<RubSlot>,
     /// Rows of T giving the physical x and y of every probe.
     probe_rows: Vec<(Vec<f64>, Vec<f64>)>,
     theta: usize,
@@ -391,6 +414,30 @@ impl RotorBearingSystem {
                 phase: u.phase,
             });
         }
+        let mut rubs = vec![];
+        for rb in &model.rubs {
+            let s = rotor.station_at(rb.z).ok_or_else(|| {
+                SystemError(format!("rub '{}' at z = {} m is not at a station", rb.name, rb.z))
+            })?;
+            let col = |d: Dof| -> Vec<f64> {
+                let row = t_row(rotor.dof(s, d));
+                let e = Mat::<f64>::from_fn(nr, 1, |c, _| row[c]);
+                let sol = m_llt.solve(&e);
+                (0..nr).map(|r| sol[(r, 0)]).collect()
+            };
+            rubs.push(RubSlot {
+                row_x: t_row(rotor.dof(s, Dof::X)),
+                row_y: t_row(rotor.dof(s, Dof::Y)),
+                col_x: col(Dof::X),
+                col_y: col(Dof::Y),
+                contact: rub::RubContact {
+                    clearance: rb.clearance,
+                    radius: rb.radius,
+                    stiffness: rb.contact_stiffness,
+                    friction: rb.friction_coefficient,
+                },
+            });
+        }
         let mut probe_rows = vec![];
         for p in &model.probes {
             let s = rotor.station_at(p.z).ok_or_else(|| {
@@ -413,6 +460,7 @@ impl RotorBearingSystem {
             boundary_cols,
             bearings,
             unbalances,
+            rubs,
             probe_rows,
             theta,
             gravity: opts.gravity,
@@ -792,6 +840,33 @@ impl RotorBearingSystem {
         (px, py)
     }
 
+    /// Contact force of rub `rb` at state y.
+    fn rub_force(&self, rb: &RubSlot, y: &[f64], omega: f64) -> rub::RubForce {
+        let nr = self.nr;
+        let (mut x, mut yy, mut vx, mut vy) = (0.0, 0.0, 0.0, 0.0);
+        for c in 0..nr {
+            x += rb.row_x[c] * y[c];
+            yy += rb.row_y[c] * y[c];
+            vx += rb.row_x[c] * y[nr + c];
+            vy += rb.row_y[c] * y[nr + c];
+        }
+        rb.contact.force(x, yy, vx, vy, omega)
+    }
+
+    pub fn rub_count(&self) -> usize {
+        self.rubs.len()
+    }
+
+    /// Report of rub `i` at state y and time t.
+    pub fn rub_report(&self, i: usize, t: f64, y: &[f64]) -> RubReport {
+        let f = self.rub_force(&self.rubs[i], y, self.speed_at(t).0);
+        RubReport {
+            force: f.force,
+            penetration: f.penetration,
+            friction_power: f.power,
+        }
+    }
+
     /// Physical (x, y) of every probe.
     pub fn probe_positions(&self, y: &[f64]) -> Vec<(f64, f64)> {
         (0..self.probe_rows.len())
@@ -894,6 +969,14 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
             let (cx, cy) = (&self.boundary_cols[2 * ib], &self.boundary_cols[2 * ib + 1]);
             for r in 0..nr {
                 acc[r] += cx[r] * fx + cy[r] * fy;
+            }
+        }
+        for rb in &self.rubs {
+            let f = self.rub_force(rb, y, omega);
+            if f.penetration > 0.0 {
+                for r in 0..nr {
+                    acc[r] += rb.col_x[r] * f.force[0] + rb.col_y[r] * f.force[1];
+                }
             }
         }
         let theta = y[self.theta];

@@ -176,6 +176,20 @@ pub struct SimOutputs {
     pub bearings: Vec<BearingOutput>,
     /// Sum of the bearings' friction power [W].
     pub total_friction_power: f64,
+    /// One per model rub, in model order.
+    #[serde(default)]
+    pub rubs: Vec<RubOutput>,
+}
+
+/// A rotor-to-housing rub at the current state.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct RubOutput {
+    /// Contact force on the rotor [N].
+    pub force_x: f64,
+    pub force_y: f64,
+    /// Penetration beyond the clearance (0: no contact) [m].
+    pub penetration: f64,
+    pub friction_power: f64,
 }
 
 /// Everything that evolves in time. Plain data: a snapshot is a clone.
@@ -468,6 +482,16 @@ impl Simulator {
                 friction_power: r.friction_power,
             };
             out.total_friction_power += r.friction_power;
+        }
+        out.rubs.resize(sys.rub_count(), RubOutput::default());
+        for (i, o) in out.rubs.iter_mut().enumerate() {
+            let r = sys.rub_report(i, st.time, &st.y);
+            *o = RubOutput {
+                force_x: r.force[0],
+                force_y: r.force[1],
+                penetration: r.penetration,
+                friction_power: r.friction_power,
+            };
         }
     }
 

@@ -147,6 +147,7 @@ pub fn reference_turbo_refined(refine: usize, k: f64, c: f64) -> RotorModel {
         ],
         oil: None,
         film_temperatures: vec![],
+        rubs: vec![],
     }
 }
 
@@ -176,6 +177,7 @@ pub fn uniform_shaft(length: f64, diameter: f64, n: usize, material: Material) -
         probes: vec![],
         oil: None,
         film_temperatures: vec![],
+        rubs: vec![],
     }
 }
 
