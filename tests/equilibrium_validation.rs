@@ -425,11 +425,11 @@ fn seized_bush_is_linearised_as_a_plain_bearing_on_the_outer_film_with_the_ring_
 
 #[test]
 fn craig_bampton_sweep_matches_the_full_order_modes() {
-    use turborotor::analysis::FilmSweepModel;
+    use turborotor::analysis::{FilmSweepModel, DEFAULT_SWEEP_MODES};
     let model = reference();
     let rotor = Rotor::assemble(&model).unwrap();
     let eo = EquilibriumOptions::default();
-    let sweep = FilmSweepModel::new(&rotor, &model, 16).unwrap();
+    let sweep = FilmSweepModel::new(&rotor, &model, DEFAULT_SWEEP_MODES).unwrap();
     for rpm in [30000.0, 100000.0] {
         let speed = rpm * PI / 30.0;
         let eq = static_equilibrium(&rotor, &model, speed, &eo).unwrap();

@@ -16,6 +16,13 @@ use crate::fe::{Dof, Rotor};
 use crate::model::{BearingKind, RotorModel};
 use crate::system::reduction::craig_bampton;
 
+/// Fixed-interface shaft modes of the speed sweeps on fluid films used by the CLI. On the
+/// reference turbo 12 modes match the full-order lowest six modes as closely as 16 or 24 do
+/// (whirl within 1.1e-3, `examples/bench_linear.rs`; 2e-3 asserted in
+/// tests/equilibrium_validation.rs) and keep the 100-speed Campbell under 0.2 s.
+pub const DEFAULT_SWEEP_MODES: usize = 12;
+
+
 /// The speed-independent part of the reduced model.
 #[derive(Debug, Clone)]
 pub struct FilmSweepModel<'a> {

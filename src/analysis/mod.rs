@@ -35,7 +35,7 @@ pub use stability::{
     stability_map, stability_transitions, StabilityMap, StabilityOptions, StabilityPoint,
     StabilityTransition,
 };
-pub use film_sweep::FilmSweepModel;
+pub use film_sweep::{FilmSweepModel, DEFAULT_SWEEP_MODES};
 pub use unbalance_response::{
     ellipse_max_radius, linear_unbalance_amplitudes, unbalance_response, BearingOrbit,
     DeflectedShape, HarmonicBalance, HarmonicSolution, LinearBearingResponse, LinearPoint,

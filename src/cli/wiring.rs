@@ -123,9 +123,8 @@ fn eigen_row(m: &DampedMode) -> EigenRow {
 /// The linear system of the model at `speed`: linear bearings from their tables, fluid-film
 /// bearings linearised about the whole-rotor static equilibrium (rings as DOFs).
 /// Fixed-interface shaft modes of the speed sweeps on fluid films (Craig-Bampton with the journals
-/// physical): the lowest six modes of the reference turbo agree with the full order to 2e-3
-/// (tests/equilibrium_validation.rs) at 40x the speed.
-const FILM_SWEEP_MODES: usize = 16;
+/// physical); see `analysis::DEFAULT_SWEEP_MODES`.
+const FILM_SWEEP_MODES: usize = crate::analysis::DEFAULT_SWEEP_MODES;
 
 fn linear_system(
     rotor: &Rotor,
