@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="056b8556-1f5e-7fef-d046-4381f1bd071a"
+  guid="00655c1b-a6c8-4cdf-f22e-7b6f7bea72c8"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -62,6 +62,10 @@
       <BaseUnit kg="1" m="1"/>
       <DisplayUnit name="oz*in" factor="1388.7386594322995"/>
     </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="1">
       <BaseUnit/>
     </Unit>
@@ -96,6 +100,9 @@
     </SimpleType>
     <SimpleType name="Temperature">
       <Real quantity="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </SimpleType>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -152,276 +159,316 @@
       <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.2"/>
     </ScalarVariable>
     <!-- 10 -->
+    <ScalarVariable name="compressor_bearing.ring_torque_balance" valueReference="3" causality="parameter" variability="fixed" initial="exact"
+        description="Compressor bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="turbine_bearing.ring_torque_balance" valueReference="4" causality="parameter" variability="fixed" initial="exact"
+        description="Turbine bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="compressor_bearing.inner_clearance" valueReference="13" causality="parameter" variability="fixed" initial="exact"
+        description="Radial clearance of the compressor bearing&apos;s inner film (journal to ring; of its only film for a plain journal); 0 keeps the model file&apos;s">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil" min="0.0" max="0.001" start="0.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="compressor_bearing.outer_clearance" valueReference="14" causality="parameter" variability="fixed" initial="exact"
+        description="Radial clearance of the compressor bearing&apos;s outer film (ring to housing; floating bush only); 0 keeps the model file&apos;s">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil" min="0.0" max="0.001" start="0.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="turbine_bearing.inner_clearance" valueReference="15" causality="parameter" variability="fixed" initial="exact"
+        description="Radial clearance of the turbine bearing&apos;s inner film (journal to ring; of its only film for a plain journal); 0 keeps the model file&apos;s">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil" min="0.0" max="0.001" start="0.0"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="turbine_bearing.outer_clearance" valueReference="16" causality="parameter" variability="fixed" initial="exact"
+        description="Radial clearance of the turbine bearing&apos;s outer film (ring to housing; floating bush only); 0 keeps the model file&apos;s">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil" min="0.0" max="0.001" start="0.0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="unbalance[1].phase_shift" valueReference="17" causality="parameter" variability="fixed" initial="exact"
+        description="Added to the phase of the model&apos;s first unbalance (the reference turbo: compressor wheel); nonzero needs the model to have it">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="unbalance[2].phase_shift" valueReference="18" causality="parameter" variability="fixed" initial="exact"
+        description="Added to the phase of the model&apos;s second unbalance (the reference turbo: turbine wheel); nonzero needs the model to have it">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+    </ScalarVariable>
+    <!-- 18 -->
     <ScalarVariable name="alford_scale" valueReference="6" causality="parameter" variability="fixed" initial="exact"
         description="Factor applied to every Alford aerodynamic cross-coupling stiffness of the model">
       <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 11 -->
+    <!-- 19 -->
     <ScalarVariable name="unbalance_scale" valueReference="7" causality="parameter" variability="fixed" initial="exact"
         description="Factor applied to every unbalance magnitude of the model">
       <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 12 -->
+    <!-- 20 -->
     <ScalarVariable name="oil.supply_temperature" valueReference="8" causality="input" variability="continuous"
         description="Oil supply temperature. With an [oil] in the model file, every film given by a temperature runs at that temperature plus (supply - 90 degC), i.e. keeps its rise over the supply, and takes the Walther viscosity of the oil there; a film given by a viscosity is scaled by mu(supply) / mu(90 degC). Without an [oil]: no effect">
       <Real declaredType="Temperature" unit="K" displayUnit="degC" min="223.15" max="473.15" start="363.15"/>
     </ScalarVariable>
-    <!-- 13 -->
+    <!-- 21 -->
     <ScalarVariable name="oil.viscosity_scale" valueReference="9" causality="input" variability="continuous"
         description="Factor applied to every film viscosity (after the oil temperature law, if any)">
       <Real declaredType="Ratio" unit="1" min="0.01" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 22 -->
     <ScalarVariable name="outputs.pp_window" valueReference="10" causality="parameter" variability="fixed" initial="exact"
         description="Trailing window of the running outputs (p-p amplitudes, orbit diameters, whirl)">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 23 -->
     <ScalarVariable name="outputs.sample_interval" valueReference="11" causality="parameter" variability="fixed" initial="exact"
         description="Uniform sample interval of the running outputs (samples interpolated between integrator landing points); the window must hold 16 to 131072 samples">
       <Real declaredType="Time" unit="s" min="1e-6" max="0.001" start="2e-5"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 24 -->
     <ScalarVariable name="outputs.whirl_threshold" valueReference="12" causality="parameter" variability="fixed" initial="exact"
         description="A sub-synchronous line is reported when its amplitude is at least this fraction of the synchronous (1x) amplitude (and at least 1 nm)">
       <Real declaredType="Ratio" unit="1" min="0.0" max="1000.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 17 -->
+    <!-- 25 -->
     <ScalarVariable name="probe[1].x" valueReference="100" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 1 (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 26 -->
     <ScalarVariable name="probe[1].y" valueReference="101" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 1 (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 27 -->
     <ScalarVariable name="probe[2].x" valueReference="102" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 2 (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 28 -->
     <ScalarVariable name="probe[2].y" valueReference="103" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 2 (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 29 -->
     <ScalarVariable name="probe[3].x" valueReference="104" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 3 (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 30 -->
     <ScalarVariable name="probe[3].y" valueReference="105" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 3 (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 31 -->
     <ScalarVariable name="probe[4].x" valueReference="106" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 4 (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 32 -->
     <ScalarVariable name="probe[4].y" valueReference="107" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 4 (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 33 -->
     <ScalarVariable name="probe[5].x" valueReference="108" causality="output" variability="continuous" initial="calculated"
         description="Horizontal displacement at probe 5 (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 34 -->
     <ScalarVariable name="probe[5].y" valueReference="109" causality="output" variability="continuous" initial="calculated"
         description="Vertical displacement at probe 5 (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 35 -->
     <ScalarVariable name="probe[1].pp_x" valueReference="110" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak horizontal displacement at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 36 -->
     <ScalarVariable name="probe[1].pp_y" valueReference="111" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak vertical displacement at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 37 -->
     <ScalarVariable name="probe[1].orbit_diameter" valueReference="112" causality="output" variability="continuous" initial="calculated"
         description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 1 over the trailing window outputs.pp_window (reference model: compressor_nut)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 38 -->
     <ScalarVariable name="probe[2].pp_x" valueReference="113" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak horizontal displacement at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 39 -->
     <ScalarVariable name="probe[2].pp_y" valueReference="114" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak vertical displacement at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 40 -->
     <ScalarVariable name="probe[2].orbit_diameter" valueReference="115" causality="output" variability="continuous" initial="calculated"
         description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 2 over the trailing window outputs.pp_window (reference model: compressor_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 41 -->
     <ScalarVariable name="probe[3].pp_x" valueReference="116" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak horizontal displacement at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 42 -->
     <ScalarVariable name="probe[3].pp_y" valueReference="117" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak vertical displacement at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 43 -->
     <ScalarVariable name="probe[3].orbit_diameter" valueReference="118" causality="output" variability="continuous" initial="calculated"
         description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 3 over the trailing window outputs.pp_window (reference model: compressor_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 44 -->
     <ScalarVariable name="probe[4].pp_x" valueReference="119" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak horizontal displacement at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 45 -->
     <ScalarVariable name="probe[4].pp_y" valueReference="120" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak vertical displacement at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 46 -->
     <ScalarVariable name="probe[4].orbit_diameter" valueReference="121" causality="output" variability="continuous" initial="calculated"
         description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 4 over the trailing window outputs.pp_window (reference model: turbine_journal)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 47 -->
     <ScalarVariable name="probe[5].pp_x" valueReference="122" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak horizontal displacement at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 48 -->
     <ScalarVariable name="probe[5].pp_y" valueReference="123" causality="output" variability="continuous" initial="calculated"
         description="Peak-to-peak vertical displacement at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 49 -->
     <ScalarVariable name="probe[5].orbit_diameter" valueReference="124" causality="output" variability="continuous" initial="calculated"
         description="Orbit diameter (largest extent over 12 directions 15 degrees apart: at most 0.86 % below the true diameter) at probe 5 over the trailing window outputs.pp_window (reference model: turbine_wheel)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 50 -->
     <ScalarVariable name="compressor_bearing.ring_speed" valueReference="200" causality="output" variability="continuous" initial="calculated"
         description="Ring spin speed of the compressor bearing">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 51 -->
     <ScalarVariable name="compressor_bearing.ring_speed_ratio_actual" valueReference="201" causality="output" variability="continuous" initial="calculated"
         description="Ring speed / shaft speed of the compressor bearing (0 at rest)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 52 -->
     <ScalarVariable name="compressor_bearing.inner_eccentricity" valueReference="202" causality="output" variability="continuous" initial="calculated"
         description="Inner film eccentricity ratio of the compressor bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 53 -->
     <ScalarVariable name="compressor_bearing.outer_eccentricity" valueReference="203" causality="output" variability="continuous" initial="calculated"
         description="Outer film eccentricity ratio of the compressor bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 54 -->
     <ScalarVariable name="compressor_bearing.inner_min_film" valueReference="204" causality="output" variability="continuous" initial="calculated"
         description="Minimum inner film thickness of the compressor bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 55 -->
     <ScalarVariable name="compressor_bearing.outer_min_film" valueReference="205" causality="output" variability="continuous" initial="calculated"
         description="Minimum outer film thickness of the compressor bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 56 -->
     <ScalarVariable name="compressor_bearing.force_x" valueReference="206" causality="output" variability="continuous" initial="calculated"
         description="Horizontal force transmitted by the compressor bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 57 -->
     <ScalarVariable name="compressor_bearing.force_y" valueReference="207" causality="output" variability="continuous" initial="calculated"
         description="Vertical force transmitted by the compressor bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 58 -->
     <ScalarVariable name="compressor_bearing.friction_power" valueReference="208" causality="output" variability="continuous" initial="calculated"
         description="Friction power dissipated in both films of the compressor bearing">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 59 -->
     <ScalarVariable name="turbine_bearing.ring_speed" valueReference="300" causality="output" variability="continuous" initial="calculated"
         description="Ring spin speed of the turbine bearing">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 60 -->
     <ScalarVariable name="turbine_bearing.ring_speed_ratio_actual" valueReference="301" causality="output" variability="continuous" initial="calculated"
         description="Ring speed / shaft speed of the turbine bearing (0 at rest)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 61 -->
     <ScalarVariable name="turbine_bearing.inner_eccentricity" valueReference="302" causality="output" variability="continuous" initial="calculated"
         description="Inner film eccentricity ratio of the turbine bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 62 -->
     <ScalarVariable name="turbine_bearing.outer_eccentricity" valueReference="303" causality="output" variability="continuous" initial="calculated"
         description="Outer film eccentricity ratio of the turbine bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 63 -->
     <ScalarVariable name="turbine_bearing.inner_min_film" valueReference="304" causality="output" variability="continuous" initial="calculated"
         description="Minimum inner film thickness of the turbine bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 64 -->
     <ScalarVariable name="turbine_bearing.outer_min_film" valueReference="305" causality="output" variability="continuous" initial="calculated"
         description="Minimum outer film thickness of the turbine bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 65 -->
     <ScalarVariable name="turbine_bearing.force_x" valueReference="306" causality="output" variability="continuous" initial="calculated"
         description="Horizontal force transmitted by the turbine bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 66 -->
     <ScalarVariable name="turbine_bearing.force_y" valueReference="307" causality="output" variability="continuous" initial="calculated"
         description="Vertical force transmitted by the turbine bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 67 -->
     <ScalarVariable name="turbine_bearing.friction_power" valueReference="308" causality="output" variability="continuous" initial="calculated"
         description="Friction power dissipated in both films of the turbine bearing">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 68 -->
     <ScalarVariable name="total_friction_power" valueReference="400" causality="output" variability="continuous" initial="calculated"
         description="Friction power of both bearings">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 69 -->
     <ScalarVariable name="whirl.frequency" valueReference="500" causality="output" variability="continuous" initial="calculated"
         description="Dominant forward sub-synchronous whirl frequency at probe 1 over the trailing window (0.05 to 0.95 of the running speed, synchronous line excluded); 0 when no line exceeds outputs.whirl_threshold x the 1x amplitude; updated every quarter window once a full window is sampled">
       <Real declaredType="Frequency" unit="Hz" displayUnit="cpm"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 70 -->
     <ScalarVariable name="whirl.frequency_ratio" valueReference="501" causality="output" variability="continuous" initial="calculated"
         description="whirl.frequency / running frequency (0 when no sub-synchronous line)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 71 -->
     <ScalarVariable name="whirl.amplitude" valueReference="502" causality="output" variability="continuous" initial="calculated"
         description="Radius of the forward circular whirl of the strongest sub-synchronous candidate line at probe 1 (also when below the threshold)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 72 -->
     <ScalarVariable name="whirl.synchronous_amplitude" valueReference="503" causality="output" variability="continuous" initial="calculated"
         description="Radius of the forward synchronous (1x) whirl at probe 1 over the trailing window">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
@@ -429,14 +476,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
@@ -477,16 +516,16 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -527,6 +566,14 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -41,6 +41,12 @@ pub struct Parameters {
     /// [compressor, turbine].
     pub seized: [bool; 2],
     pub ring_speed_ratio: [f64; 2],
+    pub ring_torque_balance: [bool; 2],
+    /// Radial clearances [m] per slot; 0 keeps the model's.
+    pub inner_clearance: [f64; 2],
+    pub outer_clearance: [f64; 2],
+    /// Added to the phases of the model's first two unbalances [rad].
+    pub unbalance_phase_shift: [f64; 2],
     pub alford_scale: f64,
     pub unbalance_scale: f64,
     /// Running outputs: trailing window [s], sample interval [s], whirl line threshold.
@@ -88,6 +94,22 @@ impl Default for Parameters {
             ring_speed_ratio: [
                 real_start(Setting::RingSpeedRatio(BearingSlot::Compressor)),
                 real_start(Setting::RingSpeedRatio(BearingSlot::Turbine)),
+            ],
+            ring_torque_balance: [
+                boolean_start(Setting::RingTorqueBalance(BearingSlot::Compressor)),
+                boolean_start(Setting::RingTorqueBalance(BearingSlot::Turbine)),
+            ],
+            inner_clearance: [
+                real_start(Setting::InnerClearance(BearingSlot::Compressor)),
+                real_start(Setting::InnerClearance(BearingSlot::Turbine)),
+            ],
+            outer_clearance: [
+                real_start(Setting::OuterClearance(BearingSlot::Compressor)),
+                real_start(Setting::OuterClearance(BearingSlot::Turbine)),
+            ],
+            unbalance_phase_shift: [
+                real_start(Setting::UnbalancePhaseShift(0)),
+                real_start(Setting::UnbalancePhaseShift(1)),
             ],
             alford_scale: real_start(Setting::AlfordScale),
             unbalance_scale: real_start(Setting::UnbalanceScale),
@@ -199,12 +221,27 @@ pub fn bearing_layout(model: &RotorModel) -> Result<BearingLayout, FmuError> {
 }
 
 /// The model with the FMU parameters applied.
-pub fn apply_parameters(model: &RotorModel, layout: BearingLayout, p: &Parameters) -> RotorModel {
+pub fn apply_parameters(
+    model: &RotorModel,
+    layout: BearingLayout,
+    p: &Parameters,
+) -> Result<RotorModel, FmuError> {
     let mut model = model.clone();
+    // `bearing_layout` has checked that both slots are floating bushes.
     for slot in 0..2 {
         if let BearingKind::FloatingBush(fb) = &mut model.bearings[layout.index[slot]].kind {
             fb.seized = p.seized[slot];
-            fb.ring_speed = RingSpeed::Ratio(p.ring_speed_ratio[slot]);
+            fb.ring_speed = if p.ring_torque_balance[slot] {
+                RingSpeed::TorqueBalance
+            } else {
+                RingSpeed::Ratio(p.ring_speed_ratio[slot])
+            };
+            if p.inner_clearance[slot] > 0.0 {
+                fb.inner_clearance = p.inner_clearance[slot];
+            }
+            if p.outer_clearance[slot] > 0.0 {
+                fb.outer_clearance = p.outer_clearance[slot];
+            }
         }
     }
     for a in &mut model.alford {
@@ -213,7 +250,24 @@ pub fn apply_parameters(model: &RotorModel, layout: BearingLayout, p: &Parameter
     for u in &mut model.unbalances {
         u.magnitude *= p.unbalance_scale;
     }
-    model
+    for (k, &shift) in p.unbalance_phase_shift.iter().enumerate() {
+        match model.unbalances.get_mut(k) {
+            Some(u) => u.phase += shift,
+            None if shift != 0.0 => {
+                return Err(FmuError::InvalidValue {
+                    name: format!("unbalance[{}].phase_shift", k + 1),
+                    value: format!("{shift} rad"),
+                    expected: format!(
+                        "0: model '{}' has {} unbalance(s)",
+                        model.name,
+                        model.unbalances.len()
+                    ),
+                })
+            }
+            None => {}
+        }
+    }
+    Ok(model)
 }
 
 /// How a film's viscosity follows the oil inputs.
@@ -443,7 +497,7 @@ impl Instance {
             self.live = None;
             let model = self.model(&key.parameters.model_file)?;
             let layout = bearing_layout(&model)?;
-            let model = apply_parameters(&model, layout, &key.parameters);
+            let model = apply_parameters(&model, layout, &key.parameters)?;
             let settings = self.settings();
             let mut simulator = Simulator::new(&model, &settings, key.experiment.start_time)
                 .map_err(|e| FmuError::Model(e.to_string()))?;
@@ -729,6 +783,9 @@ impl Instance {
             Binding::Setting(Setting::Gravity) => p.gravity,
             Binding::Setting(Setting::RelativeTolerance) => p.relative_tolerance,
             Binding::Setting(Setting::RingSpeedRatio(s)) => p.ring_speed_ratio[slot_index(s)],
+            Binding::Setting(Setting::InnerClearance(s)) => p.inner_clearance[slot_index(s)],
+            Binding::Setting(Setting::OuterClearance(s)) => p.outer_clearance[slot_index(s)],
+            Binding::Setting(Setting::UnbalancePhaseShift(k)) => p.unbalance_phase_shift[k],
             Binding::Setting(Setting::AlfordScale) => p.alford_scale,
             Binding::Setting(Setting::UnbalanceScale) => p.unbalance_scale,
             Binding::Setting(Setting::OilSupplyTemperature) => self.state.oil_supply_temperature,
@@ -736,7 +793,9 @@ impl Instance {
             Binding::Setting(Setting::RunningWindow) => p.pp_window,
             Binding::Setting(Setting::SampleInterval) => p.sample_interval,
             Binding::Setting(Setting::WhirlThreshold) => p.whirl_threshold,
-            Binding::Setting(s @ (Setting::ModelFile | Setting::Seized(_))) => {
+            Binding::Setting(
+                s @ (Setting::ModelFile | Setting::Seized(_) | Setting::RingTorqueBalance(_)),
+            ) => {
                 unreachable!("{s:?} is not Real")
             }
             Binding::Probe { index, vertical } => {
@@ -811,6 +870,9 @@ impl Instance {
             let v = Self::lookup(BaseType::Boolean, *vr)?;
             *out = match v.binding {
                 Binding::Setting(Setting::Seized(s)) => self.state.parameters.seized[slot_index(s)],
+                Binding::Setting(Setting::RingTorqueBalance(s)) => {
+                    self.state.parameters.ring_torque_balance[slot_index(s)]
+                }
                 other => unreachable!("Boolean variable bound to {other:?}"),
             };
         }
@@ -900,6 +962,11 @@ impl Instance {
                 Binding::Setting(Setting::RingSpeedRatio(s)) => {
                     p.ring_speed_ratio[slot_index(s)] = x
                 }
+                Binding::Setting(Setting::InnerClearance(s)) => p.inner_clearance[slot_index(s)] = x,
+                Binding::Setting(Setting::OuterClearance(s)) => p.outer_clearance[slot_index(s)] = x,
+                Binding::Setting(Setting::UnbalancePhaseShift(k)) => {
+                    p.unbalance_phase_shift[k] = x
+                }
                 Binding::Setting(Setting::AlfordScale) => p.alford_scale = x,
                 Binding::Setting(Setting::UnbalanceScale) => p.unbalance_scale = x,
                 Binding::Setting(Setting::OilSupplyTemperature) => {
@@ -926,6 +993,9 @@ impl Instance {
             match v.binding {
                 Binding::Setting(Setting::Seized(s)) => {
                     self.state.parameters.seized[slot_index(s)] = b
+                }
+                Binding::Setting(Setting::RingTorqueBalance(s)) => {
+                    self.state.parameters.ring_torque_balance[slot_index(s)] = b
                 }
                 other => unreachable!("Boolean variable bound to {other:?}"),
             }
@@ -975,9 +1045,13 @@ mod tests {
             ring_speed_ratio: [0.3, 0.1],
             alford_scale: 2.0,
             unbalance_scale: 0.5,
+            ring_torque_balance: [false, true],
+            inner_clearance: [3e-5, 0.0],
+            outer_clearance: [0.0, 6e-5],
+            unbalance_phase_shift: [0.25, -0.5],
             ..Parameters::default()
         };
-        let applied = apply_parameters(&model, layout, &p);
+        let applied = apply_parameters(&model, layout, &p).unwrap();
         let bush = |i: usize| match &applied.bearings[i].kind {
             BearingKind::FloatingBush(fb) => fb.clone(),
             other => panic!("{other:?}"),
@@ -986,12 +1060,22 @@ mod tests {
         assert!(applied.bearings[1].z < applied.bearings[0].z);
         assert!(!compressor.seized && turbine.seized);
         assert_eq!(compressor.ring_speed, RingSpeed::Ratio(0.3));
-        assert_eq!(turbine.ring_speed, RingSpeed::Ratio(0.1));
+        assert_eq!(turbine.ring_speed, RingSpeed::TorqueBalance);
+        let original = |i: usize| match &model.bearings[i].kind {
+            BearingKind::FloatingBush(fb) => fb.clone(),
+            other => panic!("{other:?}"),
+        };
+        // 0 keeps the model's clearance.
+        assert_eq!(compressor.inner_clearance, 3e-5);
+        assert_eq!(compressor.outer_clearance, original(1).outer_clearance);
+        assert_eq!(turbine.inner_clearance, original(0).inner_clearance);
+        assert_eq!(turbine.outer_clearance, 6e-5);
         for (a, b) in applied.alford.iter().zip(&model.alford) {
             assert_eq!(a.k, 2.0 * b.k);
         }
-        for (a, b) in applied.unbalances.iter().zip(&model.unbalances) {
+        for ((a, b), shift) in applied.unbalances.iter().zip(&model.unbalances).zip([0.25, -0.5]) {
             assert_eq!(a.magnitude, 0.5 * b.magnitude);
+            assert_eq!(a.phase, b.phase + shift);
         }
     }
 

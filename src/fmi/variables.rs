@@ -47,10 +47,11 @@ pub enum Quantity {
     Ratio,
     Frequency,
     Temperature,
+    Angle,
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 10] = [
+    pub const ALL: [Quantity; 11] = [
         Quantity::Time,
         Quantity::AngularVelocity,
         Quantity::Acceleration,
@@ -61,6 +62,7 @@ impl Quantity {
         Quantity::Ratio,
         Quantity::Frequency,
         Quantity::Temperature,
+        Quantity::Angle,
     ];
 
     /// Name of the SimpleType in `<TypeDefinitions>`.
@@ -76,6 +78,7 @@ impl Quantity {
             Quantity::Ratio => "Ratio",
             Quantity::Frequency => "Frequency",
             Quantity::Temperature => "Temperature",
+            Quantity::Angle => "Angle",
         }
     }
 
@@ -92,6 +95,7 @@ impl Quantity {
             Quantity::Ratio => "Dimensionless",
             Quantity::Frequency => "Frequency",
             Quantity::Temperature => "ThermodynamicTemperature",
+            Quantity::Angle => "Angle",
         }
     }
 
@@ -106,6 +110,7 @@ impl Quantity {
             Quantity::Ratio => "1",
             Quantity::Frequency => "Hz",
             Quantity::Temperature => "K",
+            Quantity::Angle => "rad",
         }
     }
 
@@ -118,6 +123,7 @@ impl Quantity {
             Quantity::Power => Some("kW"),
             Quantity::Frequency => Some("cpm"),
             Quantity::Temperature => Some("degC"),
+            Quantity::Angle => Some("deg"),
             _ => None,
         }
     }
@@ -228,6 +234,15 @@ pub static UNITS: &[UnitDefinition] = &[
         display_units: &[("oz*in", OZ_IN_PER_KG_M, 0.0)],
     },
     UnitDefinition {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        k: 0,
+        rad: 1,
+        display_units: &[("deg", 180.0 / std::f64::consts::PI, 0.0)],
+    },
+    UnitDefinition {
         name: "1",
         kg: 0,
         m: 0,
@@ -277,6 +292,13 @@ pub enum Setting {
     RelativeTolerance,
     Seized(BearingSlot),
     RingSpeedRatio(BearingSlot),
+    /// Ring spin from the torque balance instead of the prescribed ratio.
+    RingTorqueBalance(BearingSlot),
+    /// Radial clearances [m]; 0 keeps the model file's.
+    InnerClearance(BearingSlot),
+    OuterClearance(BearingSlot),
+    /// Added to the phase of the model's unbalance k (0-based) [rad].
+    UnbalancePhaseShift(usize),
     AlfordScale,
     UnbalanceScale,
     /// Input: oil supply temperature [K].
@@ -624,6 +646,84 @@ pub static VARIABLES: &[Variable] = &[
         true,
         "Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1)",
         Setting::RingSpeedRatio(T),
+    ),
+    boolean_parameter(
+        "compressor_bearing.ring_torque_balance",
+        3,
+        "Compressor bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio",
+        Setting::RingTorqueBalance(C),
+    ),
+    boolean_parameter(
+        "turbine_bearing.ring_torque_balance",
+        4,
+        "Turbine bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio",
+        Setting::RingTorqueBalance(T),
+    ),
+    real_parameter(
+        "compressor_bearing.inner_clearance",
+        13,
+        Quantity::Displacement,
+        0.0,
+        0.0,
+        1e-3,
+        false,
+        "Radial clearance of the compressor bearing's inner film (journal to ring; of its only film for a plain journal); 0 keeps the model file's",
+        Setting::InnerClearance(C),
+    ),
+    real_parameter(
+        "compressor_bearing.outer_clearance",
+        14,
+        Quantity::Displacement,
+        0.0,
+        0.0,
+        1e-3,
+        false,
+        "Radial clearance of the compressor bearing's outer film (ring to housing; floating bush only); 0 keeps the model file's",
+        Setting::OuterClearance(C),
+    ),
+    real_parameter(
+        "turbine_bearing.inner_clearance",
+        15,
+        Quantity::Displacement,
+        0.0,
+        0.0,
+        1e-3,
+        false,
+        "Radial clearance of the turbine bearing's inner film (journal to ring; of its only film for a plain journal); 0 keeps the model file's",
+        Setting::InnerClearance(T),
+    ),
+    real_parameter(
+        "turbine_bearing.outer_clearance",
+        16,
+        Quantity::Displacement,
+        0.0,
+        0.0,
+        1e-3,
+        false,
+        "Radial clearance of the turbine bearing's outer film (ring to housing; floating bush only); 0 keeps the model file's",
+        Setting::OuterClearance(T),
+    ),
+    real_parameter(
+        "unbalance[1].phase_shift",
+        17,
+        Quantity::Angle,
+        0.0,
+        -2.0 * std::f64::consts::PI,
+        2.0 * std::f64::consts::PI,
+        false,
+        "Added to the phase of the model's first unbalance (the reference turbo: compressor wheel); nonzero needs the model to have it",
+        Setting::UnbalancePhaseShift(0),
+    ),
+    real_parameter(
+        "unbalance[2].phase_shift",
+        18,
+        Quantity::Angle,
+        0.0,
+        -2.0 * std::f64::consts::PI,
+        2.0 * std::f64::consts::PI,
+        false,
+        "Added to the phase of the model's second unbalance (the reference turbo: turbine wheel); nonzero needs the model to have it",
+        Setting::UnbalancePhaseShift(1),
     ),
     real_parameter(
         "alford_scale",
@@ -1102,6 +1202,14 @@ mod tests {
             Setting::Seized(T),
             Setting::RingSpeedRatio(C),
             Setting::RingSpeedRatio(T),
+            Setting::RingTorqueBalance(C),
+            Setting::RingTorqueBalance(T),
+            Setting::InnerClearance(C),
+            Setting::InnerClearance(T),
+            Setting::OuterClearance(C),
+            Setting::OuterClearance(T),
+            Setting::UnbalancePhaseShift(0),
+            Setting::UnbalancePhaseShift(1),
             Setting::AlfordScale,
             Setting::UnbalanceScale,
             Setting::OilSupplyTemperature,
