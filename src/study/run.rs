@@ -211,6 +211,15 @@ pub(crate) fn check_run(speed: f64, duration: f64, sample: f64) -> Result<usize,
 }
 
 /// Run `model` at constant speed and summarise it.
+/// Largest |(x, y)| from sample `from` on.
+fn largest_magnitude(x: &[f64], y: &[f64], from: usize) -> f64 {
+    x.iter()
+        .zip(y)
+        .skip(from)
+        .map(|(a, b)| a.hypot(*b))
+        .fold(0.0, f64::max)
+}
+
 /// Start `sim` from the static equilibrium at the run's speed and gravity.
 fn place_at_equilibrium(
     sim: &mut Simulator,
@@ -348,11 +357,7 @@ fn summarise(
         .iter()
         .zip(&series.bearings)
         .map(|(name, b)| {
-            let force = b.force_x[from.min(b.force_x.len())..]
-                .iter()
-                .zip(&b.force_y[from.min(b.force_y.len())..])
-                .map(|(x, y)| x.hypot(*y))
-                .fold(0.0, f64::max);
+            let force = largest_magnitude(&b.force_x, &b.force_y, from);
             BearingSummary {
                 name: name.clone(),
                 ring_speed_ratio_mean: mean(&b.ring_speed_ratio),
@@ -371,11 +376,7 @@ fn summarise(
         .iter()
         .zip(&series.rubs)
         .map(|(rb, r)| {
-            let force = r.force_x[from.min(r.force_x.len())..]
-                .iter()
-                .zip(&r.force_y[from.min(r.force_y.len())..])
-                .map(|(x, y)| x.hypot(*y))
-                .fold(0.0, f64::max);
+            let force = largest_magnitude(&r.force_x, &r.force_y, from);
             let pen = &r.penetration[from.min(r.penetration.len())..];
             RubSummary {
                 name: rb.name.clone(),

@@ -318,16 +318,14 @@ impl RotorBearingSystem {
         }
         let f_grav = (&mass * &one_y) * (-opts.gravity);
         let a_grav = m_llt.solve(&(t.transpose() * &f_grav));
-        let boundary_cols: Vec<Vec<f64>> = red
-            .boundary
-            .iter()
-            .map(|&b| {
-                let mut e = Mat::<f64>::zeros(nr, 1);
-                e[(b, 0)] = 1.0;
-                let c = m_llt.solve(&e);
-                (0..nr).map(|r| c[(r, 0)]).collect()
-            })
-            .collect();
+        // M_r^-1 T^T e for a unit load along physical DOF `dof`: how a force there accelerates
+        // the reduced coordinates (bearing journals, unbalances, rubs).
+        let load_column = |dof: usize| -> Vec<f64> {
+            let e = Mat::<f64>::from_fn(nr, 1, |c, _| t[(dof, c)]);
+            let sol = m_llt.solve(&e);
+            (0..nr).map(|r| sol[(r, 0)]).collect()
+        };
+        let boundary_cols: Vec<Vec<f64>> = boundary.iter().map(|&d| load_column(d)).collect();
 
         let mut n_state = 2 * nr;
         let mut bearings = vec![];
@@ -398,18 +396,9 @@ impl RotorBearingSystem {
             let s = rotor.station_at(u.z).ok_or_else(|| {
                 SystemError(format!("unbalance at z = {} m is not at a station", u.z))
             })?;
-            let col = |d: Dof| -> Vec<f64> {
-                let mut e = Mat::<f64>::zeros(nr, 1);
-                let row = t_row(rotor.dof(s, d));
-                for c in 0..nr {
-                    e[(c, 0)] = row[c];
-                }
-                let sol = m_llt.solve(&e);
-                (0..nr).map(|r| sol[(r, 0)]).collect()
-            };
             unbalances.push(UnbalanceSlot {
-                col_x: col(Dof::X),
-                col_y: col(Dof::Y),
+                col_x: load_column(rotor.dof(s, Dof::X)),
+                col_y: load_column(rotor.dof(s, Dof::Y)),
                 magnitude: u.magnitude,
                 phase: u.phase,
             });
@@ -419,22 +408,17 @@ impl RotorBearingSystem {
             let s = rotor.station_at(rb.z).ok_or_else(|| {
                 SystemError(format!("rub '{}' at z = {} m is not at a station", rb.name, rb.z))
             })?;
-            let col = |d: Dof| -> Vec<f64> {
-                let row = t_row(rotor.dof(s, d));
-                let e = Mat::<f64>::from_fn(nr, 1, |c, _| row[c]);
-                let sol = m_llt.solve(&e);
-                (0..nr).map(|r| sol[(r, 0)]).collect()
-            };
             rubs.push(RubSlot {
                 row_x: t_row(rotor.dof(s, Dof::X)),
                 row_y: t_row(rotor.dof(s, Dof::Y)),
-                col_x: col(Dof::X),
-                col_y: col(Dof::Y),
+                col_x: load_column(rotor.dof(s, Dof::X)),
+                col_y: load_column(rotor.dof(s, Dof::Y)),
                 contact: rub::RubContact {
                     clearance: rb.clearance,
                     radius: rb.radius,
                     stiffness: rb.contact_stiffness,
                     friction: rb.friction_coefficient,
+                    regularisation_speed: opts.film.friction_regularisation_speed,
                 },
             });
         }

@@ -6,13 +6,11 @@
 //! * normal penalty force  F_n = -k d n,
 //! * Coulomb friction      F_f = -mu k d g(s) t, where s = v . t + Omega R is the slip speed of
 //!   the rotor surface over the housing at the contact point and g(s) = s / sqrt(s^2 + s_reg^2)
-//!   a smooth signum (the force stays continuous in the velocity, as in the film rub model).
+//!   a smooth signum (the force stays continuous in the velocity, as in the film rub model, whose
+//!   regularisation speed `FilmOptions::friction_regularisation_speed` it shares).
 //!
 //! Friction on a forward-spinning rotor pushes it backwards along t: the classical driver of
 //! backward dry-friction whirl. The dissipated power is mu k d g(s) s >= 0.
-
-/// Regularisation speed of the friction signum [m/s] (same as the film contact model's default).
-pub const RUB_REGULARISATION_SPEED: f64 = 1e-3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RubContact {
@@ -23,6 +21,8 @@ pub struct RubContact {
     /// Penalty stiffness [N/m].
     pub stiffness: f64,
     pub friction: f64,
+    /// Slip speed of the smooth signum [m/s].
+    pub regularisation_speed: f64,
 }
 
 /// Contact force on the rotor and its derivatives.
@@ -44,7 +44,7 @@ impl RubContact {
         if r <= self.clearance {
             return RubForce::default();
         }
-        let (k, mu, reg) = (self.stiffness, self.friction, RUB_REGULARISATION_SPEED);
+        let (k, mu, reg) = (self.stiffness, self.friction, self.regularisation_speed);
         let d = r - self.clearance;
         let n = [x / r, y / r];
         let t = [-n[1], n[0]];
@@ -97,6 +97,7 @@ mod tests {
             radius: 0.02,
             stiffness: 1e8,
             friction: 0.2,
+            regularisation_speed: 1e-3,
         }
     }
 
