@@ -13,6 +13,7 @@ pub mod cli;
 pub mod fe;
 pub mod fmi;
 pub mod linalg;
+pub mod matvec;
 pub mod model;
 pub mod plot;
 pub mod results;

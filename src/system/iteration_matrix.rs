@@ -29,6 +29,7 @@
 
 use super::{BearingElement, RingSpin, RotorBearingSystem};
 use crate::linalg::{lu_factor_in_place, lu_solve_in_place};
+use crate::matvec::add_scaled_columns;
 
 /// Cached (hd, Omega, Omega') entries: equal steps inside communication intervals take a few
 /// values (interval / 2, / 3, ...), a controller that shrinks the step adds some more.
@@ -120,6 +121,8 @@ pub(crate) struct IterationMatrix {
     r: Vec<f64>,
     x: Vec<f64>,
     u: Vec<f64>,
+    /// The journal force increments g_b of all bearings (2 per bearing).
+    g: Vec<f64>,
     /// Miss scratch: W0 (row-major) and its pivots.
     w0: Vec<f64>,
     w0_piv: Vec<usize>,
@@ -173,6 +176,7 @@ impl IterationMatrix {
             r: vec![0.0; nr],
             x: vec![0.0; nr],
             u: vec![0.0; m],
+            g: vec![0.0; m],
             w0: vec![0.0; nr * nr],
             w0_piv: vec![0; nr],
         }
@@ -433,22 +437,11 @@ impl RotorBearingSystem {
         for (ri, d) in r.iter_mut().zip(&it.d_theta) {
             *ri += bt * d;
         }
-        for (c, &q) in bq.iter().enumerate() {
-            let s = hd * q;
-            if s != 0.0 {
-                for (ri, a) in r.iter_mut().zip(&e.aq[c * nr..(c + 1) * nr]) {
-                    *ri -= s * a;
-                }
-            }
-        }
+        add_scaled_columns(r, &e.aq, bq, -hd);
         // x = W0^-1 r.
         let x = &mut it.x;
         x.fill(0.0);
-        for (c, &rc) in r.iter().enumerate() {
-            for (xi, a) in x.iter_mut().zip(&e.inv[c * nr..(c + 1) * nr]) {
-                *xi += rc * a;
-            }
-        }
+        add_scaled_columns(x, &e.inv, r, 1.0);
         // Eliminated parts of the bearings' local unknowns: f = J [b_q(j); 0; b_ring pos; 0; 0].
         for block in &mut it.blocks {
             let (qx, qy) = (bq[block.jx], bq[block.jy]);
@@ -491,25 +484,16 @@ impl RotorBearingSystem {
         }
         lu_solve_in_place(&it.lu, m, &it.piv, u);
         // Rings r = r0 + F u; x_v = W0^-1 r + hd sum_b S_b g_b, g_b = load0_b + G_b u_b.
+        let g = &mut it.g;
         for (ib, bb) in it.blocks.iter_mut().enumerate() {
             let ub = [u[2 * ib], u[2 * ib + 1]];
-            let g = [
-                bb.load0(0) + bb.g[0][0] * ub[0] + bb.g[0][1] * ub[1],
-                bb.load0(1) + bb.g[1][0] * ub[0] + bb.g[1][1] * ub[1],
-            ];
+            g[2 * ib] = bb.load0(0) + bb.g[0][0] * ub[0] + bb.g[0][1] * ub[1];
+            g[2 * ib + 1] = bb.load0(1) + bb.g[1][0] * ub[0] + bb.g[1][1] * ub[1];
             for i in 0..bb.nring {
                 bb.r[i] += bb.f_ring[i][0] * ub[0] + bb.f_ring[i][1] * ub[1];
             }
-            for (j, gj) in g.into_iter().enumerate() {
-                let s = hd * gj;
-                for (xi, sc) in x
-                    .iter_mut()
-                    .zip(&e.s[(2 * ib + j) * nr..(2 * ib + j + 1) * nr])
-                {
-                    *xi += s * sc;
-                }
-            }
         }
+        add_scaled_columns(x, &e.s, g, hd);
         // Back to the full state: x_q = b_q + hd x_v, ring positions alike, theta unchanged.
         for ((q, v), xi) in bq.iter_mut().zip(&mut rest[..nr]).zip(x.iter()) {
             *v = *xi;
@@ -637,7 +621,10 @@ mod tests {
             w *= 1.0137;
         }
         // A spool-up's consecutive step speeds mostly share one W0.
-        assert_eq!(super::quantised_speed(10471.2), super::quantised_speed(10471.6));
+        assert_eq!(
+            super::quantised_speed(10471.2),
+            super::quantised_speed(10471.6)
+        );
     }
 
     /// Where the structure does not hold, the integrator is told to use the dense Jacobian.

@@ -15,6 +15,7 @@ use crate::bearing::film::{Film, FilmKinematics, FilmOptions};
 use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing};
 use crate::bearing::linear::LinearTable;
 use crate::fe::{Dof, Rotor};
+use crate::matvec::add_scaled_columns;
 use crate::model::{BearingKind, RingSpeed, RotorModel};
 use crate::transient::integrator::StateKind;
 use faer::Mat;
@@ -188,6 +189,8 @@ pub struct RotorBearingSystem {
     omega_dot: f64,
     t0: f64,
     acc: Vec<f64>,
+    /// Scratch of the right-hand side: Omega q' + Omega' q, the gyroscopic columns' weights.
+    gyro_rate: Vec<f64>,
     quasi_static_ring: bool,
     dense_iteration_matrix: bool,
     /// Quasi-static ring: last ring velocity (x, y) per bearing, the Newton warm start.
@@ -479,6 +482,7 @@ impl RotorBearingSystem {
             omega_dot: 0.0,
             t0: 0.0,
             acc: vec![0.0; nr],
+            gyro_rate: vec![0.0; nr],
             quasi_static_ring: opts.quasi_static_ring,
             dense_iteration_matrix: opts.dense_iteration_matrix,
             ring_guess: vec![[0.0; 2]; model.bearings.len()],
@@ -980,16 +984,13 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         let mut acc = std::mem::take(&mut self.acc);
         // acc = M^-1 (f_grav - (K + Omega' G) q - Omega G q'), column by column (vectorises).
         acc.copy_from_slice(&self.a_grav);
-        for c in 0..nr {
-            let (kc, gc) = (q[c], omega * v[c] + omega_dot * q[c]);
-            let (ck, cg) = (
-                &self.a_k_cols[c * nr..(c + 1) * nr],
-                &self.a_g_cols[c * nr..(c + 1) * nr],
-            );
-            for ((a, k), g) in acc.iter_mut().zip(ck).zip(cg) {
-                *a -= k * kc + g * gc;
-            }
+        let mut gyro = std::mem::take(&mut self.gyro_rate);
+        for ((g, &qc), &vc) in gyro.iter_mut().zip(q).zip(v) {
+            *g = omega * vc + omega_dot * qc;
         }
+        add_scaled_columns(&mut acc, &self.a_k_cols, q, -1.0);
+        add_scaled_columns(&mut acc, &self.a_g_cols, &gyro, -1.0);
+        self.gyro_rate = gyro;
         for ib in 0..self.bearings.len() {
             let b = &self.bearings[ib];
             let mut guess = self.ring_guess[ib];
