@@ -196,6 +196,13 @@ fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
     }
 }
 
+/// The film rates (a, b) = (eps_dot, eps omega_e), omega_e = wbar - phi_dot (eps phi_dot = v_t / C).
+#[inline(always)]
+fn film_rates(k: &FilmKinematics, p: &Polar, clearance: f64) -> (f64, f64) {
+    let wbar = 0.5 * (k.omega_inner + k.omega_outer);
+    (p.vr / clearance, p.eps_eff * wbar - p.vt / clearance)
+}
+
 /// Sine and cosine of the pi-film's leading edge theta1 = pi/2 - atan2(b, a) (physics.md A.4),
 /// a = eps_dot, b = eps omega_e: (a, b) / |(a, b)|, and theta1 = pi/2 when both vanish.
 #[inline(always)]
@@ -266,16 +273,34 @@ impl Film {
     pub fn response(&self, k: &FilmKinematics, opts: &FilmOptions) -> FilmResponse {
         let c = self.clearance;
         let p = polar(k, c, opts.max_eccentricity_ratio);
-        let wbar = 0.5 * (k.omega_inner + k.omega_outer);
+        let (a, b) = film_rates(k, &p, c);
+        let j = if a == 0.0 && b == 0.0 {
+            [0.0; 3]
+        } else {
+            let (st1, ct1) = film_start(a, b);
+            booker_j(p.eps_eff, st1, ct1)
+        };
+        self.assemble(k, opts, &p, a, b, j)
+    }
+
+    /// The response from the polar state, the film rates (a, b) = (eps_dot, eps omega_e) and
+    /// the J integrals at theta1: shared by `response` and `response_with_jacobian`, so both
+    /// give the same bits.
+    #[inline(always)]
+    fn assemble(
+        &self,
+        k: &FilmKinematics,
+        opts: &FilmOptions,
+        p: &Polar,
+        a: f64,
+        b: f64,
+        [j20, j11, j02]: [f64; 3],
+    ) -> FilmResponse {
+        let c = self.clearance;
         let scale = self.force_scale();
-        // a = eps_dot, b = eps omega_e = eps wbar - eps phi_dot (eps phi_dot = v_t / C).
-        let a = p.vr / c;
-        let b = p.eps_eff * wbar - p.vt / c;
         let (fr_film, ft_film) = if a == 0.0 && b == 0.0 {
             (0.0, 0.0)
         } else {
-            let (st1, ct1) = film_start(a, b);
-            let [j20, j11, j02] = booker_j(p.eps_eff, st1, ct1);
             (-scale * (a * j02 - b * j11), -scale * (a * j11 - b * j20))
         };
 
@@ -354,11 +379,23 @@ impl Film {
     /// is not differentiable where eps_dot = eps omega_e = 0 (the film flips halves); there the
     /// derivative of the limit from eps_dot > 0 is returned.
     pub fn full_jacobian(&self, k: &FilmKinematics, opts: &FilmOptions) -> [[f64; 6]; 4] {
+        self.response_with_jacobian(k, opts).1
+    }
+
+    /// `response` and `full_jacobian` at one relative state, in one evaluation: they share the
+    /// polar state and the J integrals (one arctangent instead of two). The parts are bit for
+    /// bit those of the two separate calls.
+    pub fn response_with_jacobian(
+        &self,
+        k: &FilmKinematics,
+        opts: &FilmOptions,
+    ) -> (FilmResponse, [[f64; 6]; 4]) {
         let c = self.clearance;
         let r = self.radius;
         let mut kk = *k;
         let e = (k.x * k.x + k.y * k.y).sqrt();
-        if e < JACOBIAN_MIN_EPS * c {
+        let moved = e < JACOBIAN_MIN_EPS * c;
+        if moved {
             let (cx, sx) = if e > 0.0 {
                 (k.x / e, k.y / e)
             } else {
@@ -375,11 +412,16 @@ impl Film {
         let p = polar(&kk, c, opts.max_eccentricity_ratio);
         let wbar = 0.5 * (kk.omega_inner + kk.omega_outer);
         let scale = self.force_scale();
-        let a = p.vr / c;
-        let b = p.eps_eff * wbar - p.vt / c;
+        let (a, b) = film_rates(&kk, &p, c);
         let (st1, ct1) = film_start(a, b);
-        let ([j20, j11, j02], [dj20, dj11, dj02]) =
-            booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
+        let (j, [dj20, dj11, dj02]) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
+        // The J values of the dual evaluation are those of the plain one (same operations).
+        let response = if moved {
+            self.response(k, opts)
+        } else {
+            self.assemble(k, opts, &p, a, b, j)
+        };
+        let [j20, j11, j02] = j;
 
         // Film: F_r(eps_eff, a, b), F_t(eps_eff, a, b). Polar partials are stored as
         // [e, phi, vx, vy, omega_inner, omega_outer].
@@ -483,6 +525,53 @@ impl Film {
                 d[5],
             ]
         };
-        [cart(&fx_d), cart(&fy_d), cart(&ti_d), cart(&to_d)]
+        (
+            response,
+            [cart(&fx_d), cart(&fy_d), cart(&ti_d), cart(&to_d)],
+        )
+    }
+}
+
+#[cfg(test)]
+mod fused_tests {
+    use super::*;
+
+    /// The fused evaluation returns exactly (to the bit, signed zeros included) what the
+    /// separate `response` and `full_jacobian` calls return: the integrator mixes both paths.
+    #[test]
+    fn response_with_jacobian_is_bit_for_bit_the_separate_calls() {
+        let film = Film::new(0.005, 0.004, 20e-6, 0.01).unwrap();
+        let opts = FilmOptions::default();
+        let c = film.clearance;
+        let states = [
+            // General, squeezing, whirling backwards, clamped, in contact, centred, tiny e,
+            // the degenerate a = b = 0 point.
+            (0.3, -0.2, 0.01, 0.02, 9000.0, 2000.0),
+            (0.0, 0.7, -0.05, 0.0, 9000.0, 0.0),
+            (-0.5, 0.1, 0.0, -0.3, 2000.0, 9000.0),
+            (0.99, 0.05, 0.0, 0.0, 9000.0, 3000.0),
+            (1.02, 0.0, 0.001, 0.02, 9000.0, 3000.0),
+            (0.0, 0.0, 0.0, 0.0, 9000.0, 1000.0),
+            (3e-10, 0.0, 0.0, 0.0, 9000.0, 1000.0),
+            (0.4, 0.0, 0.0, 0.0, 0.0, 0.0),
+        ];
+        for (ex, ey, vx, vy, wi, wo) in states {
+            let k = FilmKinematics {
+                x: ex * c,
+                y: ey * c,
+                vx: vx * c * 9000.0,
+                vy: vy * c * 9000.0,
+                omega_inner: wi,
+                omega_outer: wo,
+            };
+            let (res, jac) = film.response_with_jacobian(&k, &opts);
+            assert_eq!(
+                format!("{res:?}"),
+                format!("{:?}", film.response(&k, &opts)),
+                "{k:?}"
+            );
+            let separate = film.full_jacobian(&k, &opts);
+            assert_eq!(format!("{jac:?}"), format!("{separate:?}"), "{k:?}");
+        }
     }
 }

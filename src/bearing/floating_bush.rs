@@ -213,16 +213,7 @@ impl FloatingBushBearing {
             let o = self
                 .outer
                 .response(&Self::outer_kinematics(journal, shaft_speed), opts);
-            return BushResponse {
-                journal_force: [o.fx, o.fy],
-                ring_force: [0.0, 0.0],
-                housing_force: [-o.fx, -o.fy],
-                journal_torque: o.torque_inner,
-                ring_torque: 0.0,
-                power_loss: o.power_loss,
-                inner: FilmResponse::default(),
-                outer: o,
-            };
+            return Self::seized_response(o);
         }
         let i = self.inner.response(
             &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
@@ -231,6 +222,51 @@ impl FloatingBushBearing {
         let o = self
             .outer
             .response(&Self::outer_kinematics(ring, ring_speed), opts);
+        Self::bush_response(i, o)
+    }
+
+    /// `response` and `full_jacobian` in one evaluation of each film (bit for bit the same).
+    #[inline]
+    pub fn response_with_jacobian(
+        &self,
+        journal: &BodyState,
+        ring: &BodyState,
+        shaft_speed: f64,
+        ring_speed: f64,
+        opts: &FilmOptions,
+    ) -> (BushResponse, [[f64; 9]; 6]) {
+        if self.seized {
+            let (o, jo) = self
+                .outer
+                .response_with_jacobian(&Self::outer_kinematics(journal, shaft_speed), opts);
+            return (Self::seized_response(o), Self::seized_jacobian(&jo));
+        }
+        let (i, ji) = self.inner.response_with_jacobian(
+            &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
+            opts,
+        );
+        let (o, jo) = self
+            .outer
+            .response_with_jacobian(&Self::outer_kinematics(ring, ring_speed), opts);
+        (Self::bush_response(i, o), Self::bush_jacobian(&ji, &jo))
+    }
+
+    /// A seized ring: the outer film alone carries the journal.
+    fn seized_response(o: FilmResponse) -> BushResponse {
+        BushResponse {
+            journal_force: [o.fx, o.fy],
+            ring_force: [0.0, 0.0],
+            housing_force: [-o.fx, -o.fy],
+            journal_torque: o.torque_inner,
+            ring_torque: 0.0,
+            power_loss: o.power_loss,
+            inner: FilmResponse::default(),
+            outer: o,
+        }
+    }
+
+    /// The ring between its two films.
+    fn bush_response(i: FilmResponse, o: FilmResponse) -> BushResponse {
         BushResponse {
             journal_force: [i.fx, i.fy],
             ring_force: [o.fx - i.fx, o.fy - i.fy],
@@ -294,27 +330,27 @@ impl FloatingBushBearing {
         ring_speed: f64,
         opts: &FilmOptions,
     ) -> [[f64; 9]; 6] {
+        self.response_with_jacobian(journal, ring, shaft_speed, ring_speed, opts)
+            .1
+    }
+
+    /// `full_jacobian` of a seized ring from the outer film's Jacobian.
+    fn seized_jacobian(jo: &[[f64; 6]; 4]) -> [[f64; 9]; 6] {
         let mut out = [[0.0; 9]; 6];
-        if self.seized {
-            let jo = self
-                .outer
-                .full_jacobian(&Self::outer_kinematics(journal, shaft_speed), opts);
-            for c in 0..4 {
-                out[0][c] = jo[0][c];
-                out[1][c] = jo[1][c];
-                out[5][c] = jo[2][c];
-            }
-            return out;
+        for c in 0..4 {
+            out[0][c] = jo[0][c];
+            out[1][c] = jo[1][c];
+            out[5][c] = jo[2][c];
         }
-        // Inner film rows: [Fx, Fy, T_on_journal, T_on_ring]; columns: relative state, Omega_j, Omega_r.
-        let ji = self.inner.full_jacobian(
-            &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
-            opts,
-        );
-        // Outer film rows: [Fx, Fy, T_on_ring, T_on_housing]; columns: ring state, Omega_r, 0.
-        let jo = self
-            .outer
-            .full_jacobian(&Self::outer_kinematics(ring, ring_speed), opts);
+        out
+    }
+
+    /// `full_jacobian` from the inner film's Jacobian (rows [Fx, Fy, T_on_journal, T_on_ring];
+    /// columns relative state, Omega_j, Omega_r) and the outer film's (rows [Fx, Fy, T_on_ring,
+    /// T_on_housing]; columns ring state, Omega_r, 0).
+    #[inline(always)]
+    fn bush_jacobian(ji: &[[f64; 6]; 4], jo: &[[f64; 6]; 4]) -> [[f64; 9]; 6] {
+        let mut out = [[0.0; 9]; 6];
         for c in 0..4 {
             for r in 0..2 {
                 out[r][c] = ji[r][c];

@@ -296,7 +296,13 @@ impl RotorBearingSystem {
             omega
         };
         it.omega_dot = omega_dot;
+        // The films' Jacobians often came with the last right-hand side at this very point.
+        let prepared = self.prepared.at(omega, y).is_some();
         for (ib, (block, b)) in it.blocks.iter_mut().zip(&self.bearings).enumerate() {
+            if prepared {
+                block.jac.copy_from_slice(&self.prepared.local[ib][..5]);
+                continue;
+            }
             match self.bearing_local_jacobian(ib, b, y, omega) {
                 Ok(j) => block.jac.copy_from_slice(&j[..5]),
                 Err(e) => {
@@ -608,6 +614,76 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// The bearing Jacobians and reports that come with `rhs_preparing_jacobian` are those of a
+    /// separate evaluation, bit for bit; a different state, a speed change or a viscosity change
+    /// is never served from them.
+    #[test]
+    fn prepared_bearing_jacobians_and_reports_equal_fresh_ones() {
+        let cases = ["torque balance", "seized + linear"];
+        for case in cases {
+            let mut model = reference_model();
+            for (k, b) in model.bearings.iter_mut().enumerate() {
+                let BearingKind::FloatingBush(fb) = &mut b.kind else {
+                    panic!("the reference turbo has floating bushes")
+                };
+                match case {
+                    "torque balance" => fb.ring_speed = RingSpeed::TorqueBalance,
+                    _ if k == 0 => fb.seized = true,
+                    _ => {
+                        b.kind = BearingKind::Linear(LinearBearing {
+                            table: vec![LinearCoefficients {
+                                speed: 0.0,
+                                k: [[2e6, 3e5], [-4e5, 1.5e6]],
+                                c: [[300.0, 20.0], [-10.0, 250.0]],
+                            }],
+                        })
+                    }
+                }
+            }
+            let mut sys = RotorBearingSystem::new(&model, &SystemOptions::default()).unwrap();
+            sys.set_speed(9000.0, 0.0, 0.0);
+            let n = sys.state_len();
+            let y = moving_state(&sys);
+            let fresh = |sys: &RotorBearingSystem, y: &[f64]| -> Vec<String> {
+                (0..sys.bearings.len())
+                    .map(|ib| {
+                        let j = sys.bearing_local_jacobian(ib, &sys.bearings[ib], y, 9000.0);
+                        let mut guess = [0.0; 2];
+                        let r = sys.bearing_forces(
+                            &sys.bearings[ib],
+                            y,
+                            None,
+                            None,
+                            9000.0,
+                            &mut guess,
+                        );
+                        format!("{:?} {:?}", j.unwrap(), r.unwrap())
+                    })
+                    .collect()
+            };
+            let want = fresh(&sys, &y);
+            let (mut f_plain, mut f_prep) = (vec![0.0; n], vec![0.0; n]);
+            sys.rhs(0.0, &y, &mut f_plain).unwrap();
+            sys.rhs_preparing_jacobian(0.0, &y, &mut f_prep).unwrap();
+            assert_eq!(format!("{f_plain:?}"), format!("{f_prep:?}"), "{case}");
+            let local = sys.prepared.at(9000.0, &y).expect("prepared at this point");
+            for (ib, w) in want.iter().enumerate() {
+                let r = sys.bearing_report(ib, 0.0, &y).unwrap();
+                assert_eq!(&format!("{:?} {r:?}", local[ib]), w, "{case}");
+            }
+            // Not served for another state, another speed or after a viscosity change.
+            let mut y2 = y.clone();
+            y2[sys.nr] += 1e-9;
+            assert!(sys.prepared.at(9000.0, &y2).is_none());
+            assert!(sys.prepared.at(9000.5, &y).is_none());
+            sys.set_viscosity_scales(1, 1.1, 1.1).unwrap();
+            assert!(sys.prepared.at(9000.0, &y).is_none());
+            sys.rhs_preparing_jacobian(0.0, &y, &mut f_prep).unwrap();
+            sys.set_speed(9000.0, 0.0, 0.0);
+            assert!(sys.prepared.at(9000.0, &y).is_none());
         }
     }
 

@@ -101,7 +101,7 @@ impl RotorBearingSystem {
             vx: y[nr + b.jx],
             vy: y[nr + b.jy],
         };
-        let mut out = [[0.0; 9]; 6];
+        let out;
         match &b.element {
             BearingElement::FloatingBush { bush, ring, spin } => {
                 let r = *ring;
@@ -126,7 +126,7 @@ impl RotorBearingSystem {
                 out = bush.full_jacobian(&journal, &ring_body, omega, wr, &self.film_options);
             }
             BearingElement::Plain { film } => {
-                let j = film.force_jacobian(
+                let j = film.full_jacobian(
                     &FilmKinematics {
                         x: journal.x,
                         y: journal.y,
@@ -137,15 +137,9 @@ impl RotorBearingSystem {
                     },
                     &self.film_options,
                 );
-                for r in 0..2 {
-                    out[r][..4].copy_from_slice(&j[r]);
-                }
+                out = super::plain_local_jacobian(&j);
             }
-            BearingElement::Linear { k, c, .. } => {
-                for r in 0..2 {
-                    out[r][..4].copy_from_slice(&[-k[r][0], -k[r][1], -c[r][0], -c[r][1]]);
-                }
-            }
+            BearingElement::Linear { k, c, .. } => out = super::linear_local_jacobian(k, c),
         }
         Ok(out)
     }

@@ -191,6 +191,8 @@ pub struct RotorBearingSystem {
     acc: Vec<f64>,
     /// Scratch of the right-hand side: Omega q' + Omega' q, the gyroscopic columns' weights.
     gyro_rate: Vec<f64>,
+    /// Bearing Jacobians evaluated alongside a right-hand side (`rhs_preparing_jacobian`).
+    prepared: PreparedJacobian,
     quasi_static_ring: bool,
     dense_iteration_matrix: bool,
     /// Quasi-static ring: last ring velocity (x, y) per bearing, the Newton warm start.
@@ -483,6 +485,13 @@ impl RotorBearingSystem {
             t0: 0.0,
             acc: vec![0.0; nr],
             gyro_rate: vec![0.0; nr],
+            prepared: PreparedJacobian {
+                valid: false,
+                omega: 0.0,
+                y: vec![0.0; n_state],
+                local: vec![[[0.0; 9]; 6]; model.bearings.len()],
+                reports: vec![BearingReport::default(); model.bearings.len()],
+            },
             quasi_static_ring: opts.quasi_static_ring,
             dense_iteration_matrix: opts.dense_iteration_matrix,
             ring_guess: vec![[0.0; 2]; model.bearings.len()],
@@ -505,6 +514,7 @@ impl RotorBearingSystem {
 
     /// Shaft speed from time t0 on: Omega(t) = omega + omega_dot (t - t0).
     pub fn set_speed(&mut self, omega: f64, omega_dot: f64, t0: f64) {
+        self.prepared.valid = false;
         self.omega = omega;
         self.omega_dot = omega_dot;
         self.t0 = t0;
@@ -533,6 +543,7 @@ impl RotorBearingSystem {
                 )));
             }
         }
+        self.prepared.valid = false;
         let n = self.bearings.len();
         let b = self.bearings.get_mut(i).ok_or_else(|| {
             SystemError(format!(
@@ -673,11 +684,15 @@ impl RotorBearingSystem {
 
     /// Evaluate one bearing; returns its report (journal force included) and writes the ring
     /// derivatives into `dy`. `guess` is the quasi-static ring's Newton warm start (updated).
+    /// Forces of bearing b at y; writes its ring's derivatives into `dy` and, with `jac`, its
+    /// local Jacobian (what `bearing_local_jacobian` returns, not for the quasi-static ring).
+    #[allow(clippy::too_many_arguments)]
     fn bearing_forces(
         &self,
         b: &BearingSlot,
         y: &[f64],
         dy: Option<&mut [f64]>,
+        jac: Option<&mut [[f64; 9]; 6]>,
         omega: f64,
         guess: &mut [f64; 2],
     ) -> Result<BearingReport, String> {
@@ -706,6 +721,16 @@ impl RotorBearingSystem {
                     )?;
                     *guess = v;
                     (ring_body.vx, ring_body.vy) = (v[0], v[1]);
+                    res
+                } else if let Some(jac) = jac {
+                    let (res, j) = bush.response_with_jacobian(
+                        &journal,
+                        &ring_body,
+                        omega,
+                        wr,
+                        &self.film_options,
+                    );
+                    *jac = j;
                     res
                 } else {
                     bush.response(&journal, &ring_body, omega, wr, &self.film_options)
@@ -737,17 +762,22 @@ impl RotorBearingSystem {
                 rep.in_contact = fi.in_contact || fo.in_contact;
             }
             BearingElement::Plain { film } => {
-                let f = film.response(
-                    &FilmKinematics {
-                        x: xj,
-                        y: yj,
-                        vx: vxj,
-                        vy: vyj,
-                        omega_inner: omega,
-                        omega_outer: 0.0,
-                    },
-                    &self.film_options,
-                );
+                let k = FilmKinematics {
+                    x: xj,
+                    y: yj,
+                    vx: vxj,
+                    vy: vyj,
+                    omega_inner: omega,
+                    omega_outer: 0.0,
+                };
+                let f = match jac {
+                    Some(jac) => {
+                        let (f, j) = film.response_with_jacobian(&k, &self.film_options);
+                        *jac = plain_local_jacobian(&j);
+                        f
+                    }
+                    None => film.response(&k, &self.film_options),
+                };
                 rep.ring_speed = omega;
                 rep.outer_eccentricity = f.eccentricity_ratio;
                 rep.outer_min_film = f.min_thickness;
@@ -758,6 +788,9 @@ impl RotorBearingSystem {
                 rep.in_contact = f.in_contact;
             }
             BearingElement::Linear { k, c, .. } => {
+                if let Some(jac) = jac {
+                    *jac = linear_local_jacobian(k, c);
+                }
                 let fx = -(k[0][0] * xj + k[0][1] * yj + c[0][0] * vxj + c[0][1] * vyj);
                 let fy = -(k[1][0] * xj + k[1][1] * yj + c[1][0] * vxj + c[1][1] * vyj);
                 rep.journal_force = [fx, fy];
@@ -818,8 +851,13 @@ impl RotorBearingSystem {
     /// Report of bearing `i` at state y and time t.
     pub fn bearing_report(&self, i: usize, t: f64, y: &[f64]) -> Result<BearingReport, String> {
         let (omega, _) = self.speed_at(t);
+        if self.prepared.at(omega, y).is_some() {
+            if let Some(rep) = self.prepared.reports.get(i) {
+                return Ok(*rep);
+            }
+        }
         let mut guess = self.ring_guess[i];
-        self.bearing_forces(&self.bearings[i], y, None, omega, &mut guess)
+        self.bearing_forces(&self.bearings[i], y, None, None, omega, &mut guess)
     }
 
     pub fn bearing_count(&self) -> usize {
@@ -906,6 +944,52 @@ impl RotorBearingSystem {
     }
 }
 
+/// A plain journal's local Jacobian (the journal block) from its film's full Jacobian.
+fn plain_local_jacobian(j: &[[f64; 6]; 4]) -> [[f64; 9]; 6] {
+    let mut out = [[0.0; 9]; 6];
+    for r in 0..2 {
+        out[r][..4].copy_from_slice(&j[r][..4]);
+    }
+    out
+}
+
+/// A linear bearing's local Jacobian: -K and -C in the journal block.
+fn linear_local_jacobian(k: &[[f64; 2]; 2], c: &[[f64; 2]; 2]) -> [[f64; 9]; 6] {
+    let mut out = [[0.0; 9]; 6];
+    for r in 0..2 {
+        out[r][..4].copy_from_slice(&[-k[r][0], -k[r][1], -c[r][0], -c[r][1]]);
+    }
+    out
+}
+
+/// The bearings' local Jacobians (`bearing_local_jacobian`) and reports at one (Omega, y),
+/// evaluated with the films of a right-hand side, for the next `structured_jacobian` and the
+/// outputs at that point. They are bit for bit what a separate evaluation gives, so using them
+/// changes no result.
+#[derive(Debug, Clone)]
+struct PreparedJacobian {
+    valid: bool,
+    omega: f64,
+    y: Vec<f64>,
+    local: Vec<[[f64; 9]; 6]>,
+    /// The bearing reports of the same evaluation (the outputs at a landing point reuse them).
+    reports: Vec<BearingReport>,
+}
+
+impl PreparedJacobian {
+    /// The local Jacobians if they were evaluated at exactly (omega, y).
+    fn at(&self, omega: f64, y: &[f64]) -> Option<&[[[f64; 9]; 6]]> {
+        let same = self.valid
+            && self.omega.to_bits() == omega.to_bits()
+            && self
+                .y
+                .iter()
+                .zip(y)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        same.then_some(&self.local[..])
+    }
+}
+
 impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
     fn dim(&self) -> usize {
         self.n_state
@@ -978,7 +1062,29 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
     }
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        self.evaluate_rhs(t, y, dy, false)
+    }
+
+    /// The Rosenbrock schemes evaluate f at the next step's start: the films' Jacobians come
+    /// with it for little more than the films' cost (shared polar state and J integrals).
+    fn rhs_preparing_jacobian(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        let prepare = !(self.quasi_static_ring || self.dense_iteration_matrix);
+        self.evaluate_rhs(t, y, dy, prepare)
+    }
+}
+
+impl RotorBearingSystem {
+    /// f(t, y); with `prepare` also the bearings' local Jacobians, kept in `self.prepared`.
+    fn evaluate_rhs(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dy: &mut [f64],
+        prepare: bool,
+    ) -> Result<(), String> {
         let nr = self.nr;
+        self.prepared.valid = false;
+        let mut local = std::mem::take(&mut self.prepared.local);
         let (omega, omega_dot) = self.speed_at(t);
         let (q, v) = (&y[..nr], &y[nr..2 * nr]);
         let mut acc = std::mem::take(&mut self.acc);
@@ -994,15 +1100,20 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         for ib in 0..self.bearings.len() {
             let b = &self.bearings[ib];
             let mut guess = self.ring_guess[ib];
-            let rep = self.bearing_forces(b, y, Some(&mut *dy), omega, &mut guess);
+            let jac = if prepare { local.get_mut(ib) } else { None };
+            let rep = self.bearing_forces(b, y, Some(&mut *dy), jac, omega, &mut guess);
             let rep = match rep {
                 Ok(rep) => rep,
                 Err(e) => {
                     self.acc = acc;
+                    self.prepared.local = local;
                     return Err(e);
                 }
             };
             self.ring_guess[ib] = guess;
+            if prepare {
+                self.prepared.reports[ib] = rep;
+            }
             let [fx, fy] = rep.journal_force;
             let (cx, cy) = (&self.boundary_cols[2 * ib], &self.boundary_cols[2 * ib + 1]);
             for r in 0..nr {
@@ -1031,7 +1142,13 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         dy[nr..2 * nr].copy_from_slice(&acc);
         dy[self.theta] = omega;
         self.acc = acc;
+        self.prepared.local = local;
         if dy.iter().all(|d| d.is_finite()) {
+            if prepare {
+                self.prepared.y.copy_from_slice(y);
+                self.prepared.omega = omega;
+                self.prepared.valid = true;
+            }
             Ok(())
         } else {
             Err("the state derivative became non-finite".into())

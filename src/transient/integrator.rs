@@ -45,6 +45,11 @@ pub trait OdeSystem {
     /// approximate W (hd within 1e-7, a gyroscopic term within 1e-3: harmless to W-methods and
     /// far below the error of Rosenbrock methods), but its answers must depend only on
     /// (t, y, hd), never on history.
+    /// f(t, y) where the integrator will most likely ask for the Jacobian next (the start of
+    /// the next step): a system may evaluate parts of it alongside. Same result as `rhs`.
+    fn rhs_preparing_jacobian(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        self.rhs(t, y, dy)
+    }
     fn structured_jacobian(&mut self, _t: f64, _y: &[f64]) -> Result<bool, String> {
         Ok(false)
     }

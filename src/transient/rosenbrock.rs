@@ -406,7 +406,7 @@ impl Rosenbrock {
             *k2 += k1;
             *yn = yi + h * *k2;
         }
-        sys.rhs(t + h, &self.y_new, &mut self.f2)?;
+        sys.rhs_preparing_jacobian(t + h, &self.y_new, &mut self.f2)?;
         let stages = self.k3.iter_mut().zip(&self.f2).zip(&self.k2).zip(&self.f1);
         for ((((k3, f2), k2), f1), ((k1, f0), d)) in
             stages.zip(self.k1.iter().zip(&self.f0).zip(&self.dfdt))
@@ -487,7 +487,7 @@ impl Rosenbrock {
         y: &[f64],
     ) -> Result<(), IntegrationError> {
         if !self.fsal_valid {
-            sys.rhs(t, y, &mut self.f0)
+            sys.rhs_preparing_jacobian(t, y, &mut self.f0)
                 .map_err(|m| IntegrationError::Rhs { t, message: m })?;
             self.fsal_valid = true;
         }
