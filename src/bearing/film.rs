@@ -170,7 +170,8 @@ fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
     let e = (k.x * k.x + k.y * k.y).sqrt();
     let eps = e / clearance;
     let (cos, sin) = if eps >= CENTRED_EPS {
-        (k.x / e, k.y / e)
+        let inv_e = 1.0 / e;
+        (k.x * inv_e, k.y * inv_e)
     } else {
         // Centred: the force is continuous, take e_r along the velocity.
         let v = (k.vx * k.vx + k.vy * k.vy).sqrt();
@@ -200,7 +201,8 @@ fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
 #[inline(always)]
 fn film_rates(k: &FilmKinematics, p: &Polar, clearance: f64) -> (f64, f64) {
     let wbar = 0.5 * (k.omega_inner + k.omega_outer);
-    (p.vr / clearance, p.eps_eff * wbar - p.vt / clearance)
+    let inv_c = 1.0 / clearance;
+    (p.vr * inv_c, p.eps_eff * wbar - p.vt * inv_c)
 }
 
 /// Sine and cosine of the pi-film's leading edge theta1 = pi/2 - atan2(b, a) (physics.md A.4),
@@ -209,7 +211,8 @@ fn film_rates(k: &FilmKinematics, p: &Polar, clearance: f64) -> (f64, f64) {
 fn film_start(a: f64, b: f64) -> (f64, f64) {
     let rho = (a * a + b * b).sqrt();
     if rho > 0.0 {
-        (a / rho, b / rho)
+        let inv = 1.0 / rho;
+        (a * inv, b * inv)
     } else {
         (1.0, 0.0)
     }
@@ -431,15 +434,16 @@ impl Film {
         let ft_eps = -scale * (a * dj11 - b * dj20);
         let (fr_a, fr_b) = (-scale * j02, scale * j11);
         let (ft_a, ft_b) = (-scale * j11, scale * j20);
-        let deps_de = if p.clamped { 0.0 } else { 1.0 / c };
+        let inv_c = 1.0 / c;
+        let deps_de = if p.clamped { 0.0 } else { inv_c };
         // Partials of (a, b): e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
         // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C); each spin -> (0, eps_eff/2).
         let partials = |f_eps: f64, f_a: f64, f_b: f64| -> [f64; 6] {
             [
                 (f_eps + f_b * wbar) * deps_de,
-                (f_a * p.vt + f_b * p.vr) / c,
-                (f_a * p.cos + f_b * p.sin) / c,
-                (f_a * p.sin - f_b * p.cos) / c,
+                (f_a * p.vt + f_b * p.vr) * inv_c,
+                (f_a * p.cos + f_b * p.sin) * inv_c,
+                (f_a * p.sin - f_b * p.cos) * inv_c,
                 0.5 * f_b * p.eps_eff,
                 0.5 * f_b * p.eps_eff,
             ]

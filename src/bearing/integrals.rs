@@ -21,6 +21,9 @@ pub(crate) trait Real:
     fn sqrt(self) -> Self;
     fn atan2(self, x: Self) -> Self;
     fn scale(self, k: f64) -> Self;
+    /// 1 / self: one division, which products then share (divisions are the slow operation
+    /// of these closed forms).
+    fn recip(self) -> Self;
 }
 
 impl Real for f64 {
@@ -39,6 +42,10 @@ impl Real for f64 {
     #[inline(always)]
     fn scale(self, k: f64) -> Self {
         self * k
+    }
+    #[inline(always)]
+    fn recip(self) -> Self {
+        1.0 / self
     }
 }
 
@@ -128,6 +135,14 @@ impl Real for Dual {
             d: self.d * k,
         }
     }
+    #[inline(always)]
+    fn recip(self) -> Self {
+        let r = 1.0 / self.v;
+        Dual {
+            v: r,
+            d: -self.d * r * r,
+        }
+    }
 }
 
 /// Antiderivatives (I20, I11, I02) at angle theta (given by its sine and cosine) without the
@@ -135,11 +150,11 @@ impl Real for Dual {
 #[inline(always)]
 fn antiderivative_parts<T: Real>(eps: T, one_m_e2: T, sin_t: f64, cos_t: f64) -> [T; 3] {
     let one = T::cst(1.0);
-    let d = one + eps.scale(cos_t);
-    let d2 = d * d;
-    let i20_rest = -((eps + T::cst(cos_t)).scale(sin_t) / d2);
-    let i11 = T::cst(-0.5 * cos_t * cos_t) / d2;
-    let i02_rest = -(eps.scale(3.0 * sin_t) / d) + one_m_e2.scale(sin_t * cos_t) / d2;
+    let inv_d = (one + eps.scale(cos_t)).recip();
+    let inv_d2 = inv_d * inv_d;
+    let i20_rest = -((eps + T::cst(cos_t)).scale(sin_t) * inv_d2);
+    let i11 = inv_d2.scale(-0.5 * cos_t * cos_t);
+    let i02_rest = -(eps.scale(3.0 * sin_t) * inv_d) + one_m_e2.scale(sin_t * cos_t) * inv_d2;
     [i20_rest, i11, i02_rest]
 }
 
@@ -161,10 +176,10 @@ pub(crate) fn booker_j<T: Real>(eps: T, sin_t1: f64, cos_t1: f64) -> [T; 3] {
     let dk1 = (T::cst(std::f64::consts::PI)
         + beta.scale(2.0 * sin_t1).atan2(one - beta * beta).scale(2.0))
         / s;
-    let j20 = (dk1 + (hi[0] - lo[0])) / one_m_e2.scale(2.0);
+    let half_inv = one_m_e2.recip().scale(0.5);
+    let j20 = (dk1 + (hi[0] - lo[0])) * half_inv;
     let j11 = hi[1] - lo[1];
-    let j02 =
-        ((one + (eps * eps).scale(2.0)) * dk1 + (hi[2] - lo[2])) / (one_m_e2 * one_m_e2).scale(2.0);
+    let j02 = ((one + (eps * eps).scale(2.0)) * dk1 + (hi[2] - lo[2])) * half_inv * half_inv.scale(2.0);
     [j20, j11, j02]
 }
 

@@ -682,7 +682,10 @@ mod tests {
             sys.set_viscosity_scales(1, 1.1, 1.1).unwrap();
             assert!(sys.prepared.at(9000.0, &y).is_none());
             sys.rhs_preparing_jacobian(0.0, &y, &mut f_prep).unwrap();
-            sys.set_speed(9000.0, 0.0, 0.0);
+            // Re-anchoring the same constant speed keeps them; another speed does not.
+            sys.set_speed(9000.0, 0.0, 1e-3);
+            assert!(sys.prepared.at(9000.0, &y).is_some());
+            sys.set_speed(9100.0, 0.0, 1e-3);
             assert!(sys.prepared.at(9000.0, &y).is_none());
         }
     }

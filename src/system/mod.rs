@@ -191,6 +191,11 @@ pub struct RotorBearingSystem {
     acc: Vec<f64>,
     /// Scratch of the right-hand side: Omega q' + Omega' q, the gyroscopic columns' weights.
     gyro_rate: Vec<f64>,
+    /// The load columns of the right-hand side in one column-major block: the journals'
+    /// (x, y of each bearing, as `boundary_cols`) then the unbalances' (x, y of each), so that
+    /// all bearing and unbalance forces enter in one sweep. `load_weights` is its scratch.
+    load_cols: Vec<f64>,
+    load_weights: Vec<f64>,
     /// Bearing Jacobians evaluated alongside a right-hand side (`rhs_preparing_jacobian`).
     prepared: PreparedJacobian,
     quasi_static_ring: bool,
@@ -462,6 +467,17 @@ impl RotorBearingSystem {
             probe_rows.push((t_row(rotor.dof(s, Dof::X)), t_row(rotor.dof(s, Dof::Y))));
         }
 
+        let load_cols: Vec<f64> = boundary_cols
+            .iter()
+            .flatten()
+            .chain(
+                unbalances
+                    .iter()
+                    .flat_map(|u| u.col_x.iter().chain(&u.col_y)),
+            )
+            .copied()
+            .collect();
+        let load_weights = vec![0.0; boundary_cols.len() + 2 * unbalances.len()];
         let mut sys = RotorBearingSystem {
             nr,
             n_state,
@@ -485,6 +501,8 @@ impl RotorBearingSystem {
             t0: 0.0,
             acc: vec![0.0; nr],
             gyro_rate: vec![0.0; nr],
+            load_cols,
+            load_weights,
             prepared: PreparedJacobian {
                 valid: false,
                 omega: 0.0,
@@ -514,7 +532,13 @@ impl RotorBearingSystem {
 
     /// Shaft speed from time t0 on: Omega(t) = omega + omega_dot (t - t0).
     pub fn set_speed(&mut self, omega: f64, omega_dot: f64, t0: f64) {
-        self.prepared.valid = false;
+        // Re-anchoring a constant speed (every communication step does) changes nothing.
+        let same = omega == self.omega
+            && omega_dot == self.omega_dot
+            && (omega_dot == 0.0 || t0 == self.t0);
+        if !same {
+            self.prepared.valid = false;
+        }
         self.omega = omega;
         self.omega_dot = omega_dot;
         self.t0 = t0;
@@ -907,7 +931,23 @@ impl RotorBearingSystem {
     fn rub_force(&self, rb: &RubSlot, y: &[f64], omega: f64) -> rub::RubForce {
         let nr = self.nr;
         let (q, v) = (&y[..nr], &y[nr..2 * nr]);
-        let dot = |row: &[f64], z: &[f64]| -> f64 { row.iter().zip(z).map(|(a, b)| a * b).sum() };
+        let dot = |row: &[f64], z: &[f64]| -> f64 {
+            // Four partial sums: a single running sum is one long chain of dependent additions.
+            let mut p = [0.0; 4];
+            let (rc, zc) = (row.chunks_exact(4), z.chunks_exact(4));
+            let tail: f64 = rc
+                .remainder()
+                .iter()
+                .zip(zc.remainder())
+                .map(|(a, b)| a * b)
+                .sum();
+            for (r4, z4) in rc.zip(zc) {
+                for k in 0..4 {
+                    p[k] += r4[k] * z4[k];
+                }
+            }
+            (p[0] + p[1]) + (p[2] + p[3]) + tail
+        };
         let (x, yy) = (dot(&rb.row_x, q), dot(&rb.row_y, q));
         let c = rb.contact.clearance;
         if x * x + yy * yy <= c * c {
@@ -1097,6 +1137,7 @@ impl RotorBearingSystem {
         add_scaled_columns(&mut acc, &self.a_k_cols, q, -1.0);
         add_scaled_columns(&mut acc, &self.a_g_cols, &gyro, -1.0);
         self.gyro_rate = gyro;
+        let mut w = std::mem::take(&mut self.load_weights);
         for ib in 0..self.bearings.len() {
             let b = &self.bearings[ib];
             let mut guess = self.ring_guess[ib];
@@ -1107,6 +1148,7 @@ impl RotorBearingSystem {
                 Err(e) => {
                     self.acc = acc;
                     self.prepared.local = local;
+                    self.load_weights = w;
                     return Err(e);
                 }
             };
@@ -1114,11 +1156,7 @@ impl RotorBearingSystem {
             if prepare {
                 self.prepared.reports[ib] = rep;
             }
-            let [fx, fy] = rep.journal_force;
-            let (cx, cy) = (&self.boundary_cols[2 * ib], &self.boundary_cols[2 * ib + 1]);
-            for r in 0..nr {
-                acc[r] += cx[r] * fx + cy[r] * fy;
-            }
+            [w[2 * ib], w[2 * ib + 1]] = rep.journal_force;
         }
         for rb in &self.rubs {
             let f = self.rub_force(rb, y, omega);
@@ -1129,15 +1167,15 @@ impl RotorBearingSystem {
             }
         }
         let theta = y[self.theta].sin_cos();
-        for u in &self.unbalances {
+        let nb2 = 2 * self.bearings.len();
+        for (iu, u) in self.unbalances.iter().enumerate() {
             // Physics.md D1: F = U (Omega^2 [cos, sin] + Omega' [sin, -cos]).
             let (s, c) = u.angle(theta);
-            let fx = u.magnitude * (omega * omega * c + omega_dot * s);
-            let fy = u.magnitude * (omega * omega * s - omega_dot * c);
-            for r in 0..nr {
-                acc[r] += u.col_x[r] * fx + u.col_y[r] * fy;
-            }
+            w[nb2 + 2 * iu] = u.magnitude * (omega * omega * c + omega_dot * s);
+            w[nb2 + 2 * iu + 1] = u.magnitude * (omega * omega * s - omega_dot * c);
         }
+        add_scaled_columns(&mut acc, &self.load_cols, &w, 1.0);
+        self.load_weights = w;
         dy[..nr].copy_from_slice(v);
         dy[nr..2 * nr].copy_from_slice(&acc);
         dy[self.theta] = omega;
