@@ -679,7 +679,9 @@ mod tests {
             y2[sys.nr] += 1e-9;
             assert!(sys.prepared.at(9000.0, &y2).is_none());
             assert!(sys.prepared.at(9000.5, &y).is_none());
-            sys.set_viscosity_scales(1, 1.1, 1.1).unwrap();
+            sys.set_viscosity_scales(0, 1.0, 1.0).unwrap();
+            assert!(sys.prepared.at(9000.0, &y).is_some(), "unchanged oil");
+            sys.set_viscosity_scales(0, 1.1, 1.1).unwrap();
             assert!(sys.prepared.at(9000.0, &y).is_none());
             sys.rhs_preparing_jacobian(0.0, &y, &mut f_prep).unwrap();
             // Re-anchoring the same constant speed keeps them; another speed does not.

@@ -567,7 +567,6 @@ impl RotorBearingSystem {
                 )));
             }
         }
-        self.prepared.valid = false;
         let n = self.bearings.len();
         let b = self.bearings.get_mut(i).ok_or_else(|| {
             SystemError(format!(
@@ -575,17 +574,25 @@ impl RotorBearingSystem {
             ))
         })?;
         let [mu_i, mu_o] = b.base_viscosity;
+        // Only a change discards the prepared bearing Jacobians (an FMU sets the oil every step).
+        let mut set = |v: &mut f64, new: f64| {
+            if *v != new {
+                *v = new;
+                self.prepared.valid = false;
+            }
+        };
         match &mut b.element {
             BearingElement::FloatingBush { bush, .. } => {
-                bush.inner.viscosity = mu_i * inner;
-                bush.outer.viscosity = mu_o * outer;
+                set(&mut bush.inner.viscosity, mu_i * inner);
+                set(&mut bush.outer.viscosity, mu_o * outer);
             }
             BearingElement::Plain { film } => {
-                film.viscosity = if b.seized_bush {
+                let mu = if b.seized_bush {
                     mu_o * outer
                 } else {
                     mu_i * inner
                 };
+                set(&mut film.viscosity, mu);
             }
             BearingElement::Linear { .. } => {}
         }
