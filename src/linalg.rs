@@ -112,6 +112,44 @@ pub fn lu_solve_in_place(lu: &[f64], m: usize, piv: &[usize], x: &mut [f64]) {
     }
 }
 
+/// The reciprocals of U's diagonal after `lu_factor_in_place`, for `lu_solve_in_place_recip`.
+pub fn lu_inverse_diagonal(lu: &[f64], m: usize, inv_diag: &mut [f64]) {
+    for (k, d) in inv_diag.iter_mut().enumerate().take(m) {
+        *d = 1.0 / lu[k * m + k];
+    }
+}
+
+/// `lu_solve_in_place` with U's diagonal given by its reciprocals (`lu_inverse_diagonal`): no
+/// division on the back-substitution's critical path, for systems solved several times per
+/// factorisation.
+pub fn lu_solve_in_place_recip(
+    lu: &[f64],
+    m: usize,
+    piv: &[usize],
+    inv_diag: &[f64],
+    x: &mut [f64],
+) {
+    for k in 0..m {
+        x.swap(k, piv[k]);
+    }
+    for r in 1..m {
+        let row = &lu[r * m..r * m + r];
+        let mut s = x[r];
+        for (l, v) in row.iter().zip(&x[..r]) {
+            s -= l * v;
+        }
+        x[r] = s;
+    }
+    for r in (0..m).rev() {
+        let row = &lu[r * m..(r + 1) * m];
+        let mut s = x[r];
+        for c in r + 1..m {
+            s -= row[c] * x[c];
+        }
+        x[r] = s * inv_diag[r];
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -158,9 +196,17 @@ mod tests {
         }
         let (mut a, mut piv) = (a0, [0; 3]);
         assert!(lu_factor_in_place(&mut a, 3, &mut piv));
+        let mut b2 = b;
         lu_solve_in_place(&a, 3, &piv, &mut b);
         for (x, t) in b.iter().zip(x_true) {
             assert!((x - t).abs() < 1e-14, "{b:?}");
+        }
+        // The same with the reciprocal diagonal.
+        let mut inv_diag = [0.0; 3];
+        lu_inverse_diagonal(&a, 3, &mut inv_diag);
+        lu_solve_in_place_recip(&a, 3, &piv, &inv_diag, &mut b2);
+        for (x, t) in b2.iter().zip(x_true) {
+            assert!((x - t).abs() < 1e-14, "{b2:?}");
         }
         let mut singular = [1.0, 2.0, 2.0, 4.0];
         assert!(!lu_factor_in_place(&mut singular, 2, &mut [0; 2]));

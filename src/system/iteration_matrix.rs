@@ -28,7 +28,9 @@
 //! the quasi-static ring and a rub in contact (and `SystemOptions::dense_iteration_matrix`).
 
 use super::{BearingElement, RingSpin, RotorBearingSystem};
-use crate::linalg::{lu_factor_in_place, lu_solve_in_place};
+use crate::linalg::{
+    lu_factor_in_place, lu_inverse_diagonal, lu_solve_in_place, lu_solve_in_place_recip,
+};
 use crate::matvec::add_scaled_columns;
 
 /// Cached (hd, Omega, Omega') entries: equal steps inside communication intervals take a few
@@ -117,6 +119,8 @@ pub(crate) struct IterationMatrix {
     m: usize,
     lu: Vec<f64>,
     piv: Vec<usize>,
+    /// 1 / U's diagonal of that LU.
+    inv_diag: Vec<f64>,
     /// Solve scratch.
     r: Vec<f64>,
     x: Vec<f64>,
@@ -173,6 +177,7 @@ impl IterationMatrix {
             m,
             lu: vec![0.0; m * m],
             piv: vec![0; m],
+            inv_diag: vec![0.0; m],
             r: vec![0.0; nr],
             x: vec![0.0; nr],
             u: vec![0.0; m],
@@ -226,10 +231,11 @@ fn small_inverse(a: &[[f64; 3]; 3], n: usize) -> Option<[[f64; 3]; 3]> {
             if !ok(det) {
                 return None;
             }
+            let inv_det = 1.0 / det;
             for (i, row) in inv.iter_mut().enumerate() {
                 for (j, v) in row.iter_mut().enumerate() {
                     // The inverse is the transposed cofactor matrix over det.
-                    *v = c(j, i) / det;
+                    *v = c(j, i) * inv_det;
                 }
             }
         }
@@ -287,32 +293,33 @@ impl RotorBearingSystem {
         {
             return Ok(false);
         }
-        let mut it = std::mem::take(&mut self.iteration);
         // During a speed ramp every Jacobian has its own speed: the rotor part of W takes the
         // speed on a 2^-10 relative grid, so that a ramp finds its W0 cached for many steps.
-        it.omega = if omega_dot != 0.0 {
+        self.iteration.omega = if omega_dot != 0.0 {
             quantised_speed(omega)
         } else {
             omega
         };
-        it.omega_dot = omega_dot;
+        self.iteration.omega_dot = omega_dot;
         // The films' Jacobians often came with the last right-hand side at this very point.
         let prepared = self.prepared.at(omega, y).is_some();
-        for (ib, (block, b)) in it.blocks.iter_mut().zip(&self.bearings).enumerate() {
-            if prepared {
-                block.jac.copy_from_slice(&self.prepared.local[ib][..5]);
-                continue;
-            }
-            match self.bearing_local_jacobian(ib, b, y, omega) {
-                Ok(j) => block.jac.copy_from_slice(&j[..5]),
-                Err(e) => {
-                    self.iteration = it;
-                    return Err(e);
-                }
-            }
+        for ib in 0..self.bearings.len() {
+            let fresh;
+            let local = if prepared {
+                &self.prepared.local[ib]
+            } else {
+                fresh = self.bearing_local_jacobian(ib, &self.bearings[ib], y, omega)?;
+                &fresh
+            };
+            self.iteration.blocks[ib].jac.copy_from_slice(&local[..5]);
         }
+        let it = &mut self.iteration;
         it.d_theta.fill(0.0);
-        let theta = y[self.theta].sin_cos();
+        let theta = if prepared {
+            self.prepared.theta_sin_cos
+        } else {
+            y[self.theta].sin_cos()
+        };
         for u in &self.unbalances {
             let (s, c) = u.angle(theta);
             let dfx = u.magnitude * (-omega * omega * s + omega_dot * c);
@@ -321,18 +328,31 @@ impl RotorBearingSystem {
                 *d += cx * dfx + cy * dfy;
             }
         }
-        self.iteration = it;
         Ok(true)
     }
 
     /// Prepare W for hd (quantised): the cached rotor part and the interface LU.
     pub(crate) fn structured_factor_for(&mut self, hd: f64) -> bool {
-        let mut it = std::mem::take(&mut self.iteration);
-        let ok = self.factor_into(&mut it, hd);
-        self.iteration = it;
-        ok
+        let rotor = RotorPart {
+            nr: self.nr,
+            a_k: &self.a_k,
+            a_g: &self.a_g,
+            boundary_cols: &self.boundary_cols,
+        };
+        rotor.factor_into(&mut self.iteration, hd)
     }
+}
 
+/// The linear rotor's matrices that the cached part of W is made of (borrowed beside the
+/// iteration matrix, which is then updated in place).
+struct RotorPart<'a> {
+    nr: usize,
+    a_k: &'a [f64],
+    a_g: &'a [f64],
+    boundary_cols: &'a [Vec<f64>],
+}
+
+impl RotorPart<'_> {
     fn factor_into(&self, it: &mut IterationMatrix, hd: f64) -> bool {
         let hd = quantised_step(hd);
         it.hd = hd;
@@ -386,7 +406,11 @@ impl RotorBearingSystem {
             }
             a[row * m + row] += 1.0;
         }
-        lu_factor_in_place(&mut it.lu, m, &mut it.piv)
+        if !lu_factor_in_place(&mut it.lu, m, &mut it.piv) {
+            return false;
+        }
+        lu_inverse_diagonal(&it.lu, m, &mut it.inv_diag);
+        true
     }
 
     /// W0 = I + hd Omega A_G + hd^2 (A_K + Omega' A_G), its inverse, S and its journal rows.
@@ -427,7 +451,9 @@ impl RotorBearingSystem {
         }
         true
     }
+}
 
+impl RotorBearingSystem {
     /// b <- W^-1 b with the factors of `structured_factor_for`.
     pub(crate) fn structured_solve_in_place(&mut self, b: &mut [f64]) {
         let nr = self.nr;
@@ -488,7 +514,7 @@ impl RotorBearingSystem {
                 u[2 * ia + i] = x[jrow] + hd * s;
             }
         }
-        lu_solve_in_place(&it.lu, m, &it.piv, u);
+        lu_solve_in_place_recip(&it.lu, m, &it.piv, &it.inv_diag, u);
         // Rings r = r0 + F u; x_v = W0^-1 r + hd sum_b S_b g_b, g_b = load0_b + G_b u_b.
         let g = &mut it.g;
         for (ib, bb) in it.blocks.iter_mut().enumerate() {

@@ -509,6 +509,7 @@ impl RotorBearingSystem {
                 y: vec![0.0; n_state],
                 local: vec![[[0.0; 9]; 6]; model.bearings.len()],
                 reports: vec![BearingReport::default(); model.bearings.len()],
+                theta_sin_cos: (0.0, 1.0),
             },
             quasi_static_ring: opts.quasi_static_ring,
             dense_iteration_matrix: opts.dense_iteration_matrix,
@@ -1021,6 +1022,8 @@ struct PreparedJacobian {
     local: Vec<[[f64; 9]; 6]>,
     /// The bearing reports of the same evaluation (the outputs at a landing point reuse them).
     reports: Vec<BearingReport>,
+    /// sin and cos of the rotor angle there (the unbalance column of J).
+    theta_sin_cos: (f64, f64),
 }
 
 impl PreparedJacobian {
@@ -1174,6 +1177,7 @@ impl RotorBearingSystem {
             }
         }
         let theta = y[self.theta].sin_cos();
+        self.prepared.theta_sin_cos = theta;
         let nb2 = 2 * self.bearings.len();
         for (iu, u) in self.unbalances.iter().enumerate() {
             // Physics.md D1: F = U (Omega^2 [cos, sin] + Omega' [sin, -cos]).
