@@ -34,8 +34,11 @@ use crate::linalg::{
 use crate::matvec::add_scaled_columns;
 
 /// Cached (hd, Omega, Omega') entries: equal steps inside communication intervals take a few
-/// values (interval / 2, / 3, ...), a controller that shrinks the step adds some more.
-const CACHE_ENTRIES: usize = 8;
+/// values (interval / 2, / 3, ...), the step ladder and a controller that shrinks the step add
+/// some more. Eight were too few for a looser tolerance, which cycled through nine step sizes
+/// and missed every time (1.5x slower at rtol 5e-3 with 1 ms intervals); a miss costs a few
+/// microseconds, a lookup a few nanoseconds.
+const CACHE_ENTRIES: usize = 16;
 
 /// x with its mantissa truncated to `bits` significant bits (a relative change below 2^-bits):
 /// nearby values share one cache key, and the result is a function of x alone.

@@ -1192,7 +1192,8 @@ impl RotorBearingSystem {
         dy[self.theta] = omega;
         self.acc = acc;
         self.prepared.local = local;
-        if dy.iter().all(|d| d.is_finite()) {
+        // A fold rather than a short-circuiting search: it vectorises.
+        if dy.iter().fold(true, |ok, d| ok & d.is_finite()) {
             if prepare {
                 self.prepared.y.copy_from_slice(y);
                 self.prepared.omega = omega;

@@ -356,13 +356,14 @@ impl Rosenbrock {
 
     /// Weighted RMS norm of the error estimate `e(i)` against the tolerances.
     fn error_norm(&self, y: &[f64], e: impl Fn(usize) -> f64) -> f64 {
-        let mut sum = 0.0;
+        // Four partial sums: one running sum would chain every addition on the previous one.
+        let mut sum = [0.0; 4];
         for (i, ((a, yi), yn)) in self.atol.iter().zip(y).zip(&self.y_new).enumerate() {
             let sc = a + self.rtol * yi.abs().max(yn.abs());
             let r = e(i) / sc;
-            sum += r * r;
+            sum[i % 4] += r * r;
         }
-        (sum / self.n as f64).sqrt()
+        (((sum[0] + sum[1]) + (sum[2] + sum[3])) / self.n as f64).sqrt()
     }
 
     /// One step of size h from (t, y) (W factored for h, f0 = f(t, y)); writes y_new and returns
