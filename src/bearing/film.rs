@@ -33,7 +33,7 @@
 //! exactly (the penalty spring is conservative and excluded); a test asserts this.
 
 use super::error::{check, FilmError};
-use super::integrals::{booker_j, booker_j_with_eps_derivative};
+use super::integrals::{booker_j_and_root, booker_j_with_eps_derivative};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Below this eccentricity ratio the line of centres is taken along the velocity (physics.md A.4).
@@ -166,9 +166,9 @@ struct Polar {
 }
 
 #[inline(always)]
-fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
+fn polar(k: &FilmKinematics, inv_c: f64, eps_max: f64) -> Polar {
     let e = (k.x * k.x + k.y * k.y).sqrt();
-    let eps = e / clearance;
+    let eps = e * inv_c;
     let (cos, sin) = if eps >= CENTRED_EPS {
         let inv_e = 1.0 / e;
         (k.x * inv_e, k.y * inv_e)
@@ -199,10 +199,18 @@ fn polar(k: &FilmKinematics, clearance: f64, eps_max: f64) -> Polar {
 
 /// The film rates (a, b) = (eps_dot, eps omega_e), omega_e = wbar - phi_dot (eps phi_dot = v_t / C).
 #[inline(always)]
-fn film_rates(k: &FilmKinematics, p: &Polar, clearance: f64) -> (f64, f64) {
+fn film_rates(k: &FilmKinematics, p: &Polar, inv_c: f64) -> (f64, f64) {
     let wbar = 0.5 * (k.omega_inner + k.omega_outer);
-    let inv_c = 1.0 / clearance;
     (p.vr * inv_c, p.eps_eff * wbar - p.vt * inv_c)
+}
+
+/// The film's constants for one evaluation, with one division: 1 / C, the force scale
+/// mu R L^3 / C^2 and the Couette coefficient 2 pi mu R^3 L / C.
+#[derive(Clone, Copy)]
+struct Constants {
+    inv_c: f64,
+    scale: f64,
+    couette: f64,
 }
 
 /// Sine and cosine of the pi-film's leading edge theta1 = pi/2 - atan2(b, a) (physics.md A.4),
@@ -274,33 +282,46 @@ impl Film {
     /// Forces, torques, power and contact state at one relative state.
     #[inline]
     pub fn response(&self, k: &FilmKinematics, opts: &FilmOptions) -> FilmResponse {
-        let c = self.clearance;
-        let p = polar(k, c, opts.max_eccentricity_ratio);
-        let (a, b) = film_rates(k, &p, c);
-        let j = if a == 0.0 && b == 0.0 {
-            [0.0; 3]
+        let cst = self.constants();
+        let p = polar(k, cst.inv_c, opts.max_eccentricity_ratio);
+        let (a, b) = film_rates(k, &p, cst.inv_c);
+        let (j, root) = if a == 0.0 && b == 0.0 {
+            ([0.0; 3], ((1.0 - p.eps_eff) * (1.0 + p.eps_eff)).sqrt())
         } else {
             let (st1, ct1) = film_start(a, b);
-            booker_j(p.eps_eff, st1, ct1)
+            booker_j_and_root(p.eps_eff, st1, ct1)
         };
-        self.assemble(k, opts, &p, a, b, j)
+        self.assemble(k, opts, &cst, &p, (a, b), j, root)
     }
 
-    /// The response from the polar state, the film rates (a, b) = (eps_dot, eps omega_e) and
-    /// the J integrals at theta1: shared by `response` and `response_with_jacobian`, so both
-    /// give the same bits.
+    #[inline(always)]
+    fn constants(&self) -> Constants {
+        let inv_c = 1.0 / self.clearance;
+        let mu_r = self.viscosity * self.radius;
+        Constants {
+            inv_c,
+            scale: mu_r * self.length.powi(3) * inv_c * inv_c,
+            couette: 2.0 * PI * mu_r * self.radius * self.radius * self.length * inv_c,
+        }
+    }
+
+    /// The response from the polar state, the film rates (a, b) = (eps_dot, eps omega_e), the
+    /// J integrals at theta1 and sqrt(1 - eps^2): shared by `response` and
+    /// `response_with_jacobian`, so both give the same bits.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn assemble(
         &self,
         k: &FilmKinematics,
         opts: &FilmOptions,
+        cst: &Constants,
         p: &Polar,
-        a: f64,
-        b: f64,
+        (a, b): (f64, f64),
         [j20, j11, j02]: [f64; 3],
+        root: f64,
     ) -> FilmResponse {
         let c = self.clearance;
-        let scale = self.force_scale();
+        let scale = cst.scale;
         let (fr_film, ft_film) = if a == 0.0 && b == 0.0 {
             (0.0, 0.0)
         } else {
@@ -308,8 +329,7 @@ impl Film {
         };
 
         let d_omega = k.omega_inner - k.omega_outer;
-        let couette =
-            self.couette_coefficient() * d_omega / ((1.0 - p.eps_eff) * (1.0 + p.eps_eff)).sqrt();
+        let couette = cst.couette * d_omega / root;
         let pressure_torque = if opts.pressure_torque {
             0.5 * p.e * ft_film
         } else {
@@ -412,17 +432,18 @@ impl Film {
             kk.x = JACOBIAN_MIN_EPS * c * cx;
             kk.y = JACOBIAN_MIN_EPS * c * sx;
         }
-        let p = polar(&kk, c, opts.max_eccentricity_ratio);
+        let cst = self.constants();
+        let p = polar(&kk, cst.inv_c, opts.max_eccentricity_ratio);
         let wbar = 0.5 * (kk.omega_inner + kk.omega_outer);
-        let scale = self.force_scale();
-        let (a, b) = film_rates(&kk, &p, c);
+        let scale = cst.scale;
+        let (a, b) = film_rates(&kk, &p, cst.inv_c);
         let (st1, ct1) = film_start(a, b);
-        let (j, [dj20, dj11, dj02]) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
-        // The J values of the dual evaluation are those of the plain one (same operations).
+        let (j, [dj20, dj11, dj02], sq) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
+        // The values of the dual evaluation are those of the plain one (same operations).
         let response = if moved {
             self.response(k, opts)
         } else {
-            self.assemble(k, opts, &p, a, b, j)
+            self.assemble(k, opts, &cst, &p, (a, b), j, sq)
         };
         let [j20, j11, j02] = j;
 
@@ -434,7 +455,7 @@ impl Film {
         let ft_eps = -scale * (a * dj11 - b * dj20);
         let (fr_a, fr_b) = (-scale * j02, scale * j11);
         let (ft_a, ft_b) = (-scale * j11, scale * j20);
-        let inv_c = 1.0 / c;
+        let inv_c = cst.inv_c;
         let deps_de = if p.clamped { 0.0 } else { inv_c };
         // Partials of (a, b): e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
         // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C); each spin -> (0, eps_eff/2).
@@ -487,8 +508,7 @@ impl Film {
         }
 
         // Torques (B1) and contact friction moments, polar partials.
-        let sq = ((1.0 - p.eps_eff) * (1.0 + p.eps_eff)).sqrt();
-        let coeff = self.couette_coefficient() / sq;
+        let coeff = cst.couette / sq;
         let couette = coeff * (kk.omega_inner - kk.omega_outer);
         let mut tc_d = [0.0; 6];
         tc_d[0] = couette * p.eps_eff / (sq * sq) * deps_de;

@@ -165,8 +165,16 @@ fn antiderivative_parts<T: Real>(eps: T, one_m_e2: T, sin_t: f64, cos_t: f64) ->
 /// half circle the two atan2 terms combine into one, atan2(-2 beta sin1, 1 - beta^2) (both
 /// arguments of the originals have positive x, so no branch is crossed), which leaves a single
 /// transcendental call per evaluation.
+#[cfg(test)]
 #[inline(always)]
 pub(crate) fn booker_j<T: Real>(eps: T, sin_t1: f64, cos_t1: f64) -> [T; 3] {
+    booker_j_and_root(eps, sin_t1, cos_t1).0
+}
+
+/// `booker_j` and sqrt(1 - eps^2), which the caller's Couette torque needs too (computed as
+/// `((1 - eps) (1 + eps)).sqrt()`, so a caller that takes it itself gets the same bits).
+#[inline(always)]
+pub(crate) fn booker_j_and_root<T: Real>(eps: T, sin_t1: f64, cos_t1: f64) -> ([T; 3], T) {
     let one = T::cst(1.0);
     let one_m_e2 = (one - eps) * (one + eps);
     let s = one_m_e2.sqrt();
@@ -179,8 +187,9 @@ pub(crate) fn booker_j<T: Real>(eps: T, sin_t1: f64, cos_t1: f64) -> [T; 3] {
     let half_inv = one_m_e2.recip().scale(0.5);
     let j20 = (dk1 + (hi[0] - lo[0])) * half_inv;
     let j11 = hi[1] - lo[1];
-    let j02 = ((one + (eps * eps).scale(2.0)) * dk1 + (hi[2] - lo[2])) * half_inv * half_inv.scale(2.0);
-    [j20, j11, j02]
+    let j02 =
+        ((one + (eps * eps).scale(2.0)) * dk1 + (hi[2] - lo[2])) * half_inv * half_inv.scale(2.0);
+    ([j20, j11, j02], s)
 }
 
 /// J integrals and their partial derivatives with respect to eps at fixed theta1.
@@ -189,9 +198,9 @@ pub(crate) fn booker_j_with_eps_derivative(
     eps: f64,
     sin_t1: f64,
     cos_t1: f64,
-) -> ([f64; 3], [f64; 3]) {
-    let j = booker_j(Dual { v: eps, d: 1.0 }, sin_t1, cos_t1);
-    ([j[0].v, j[1].v, j[2].v], [j[0].d, j[1].d, j[2].d])
+) -> ([f64; 3], [f64; 3], f64) {
+    let (j, s) = booker_j_and_root(Dual { v: eps, d: 1.0 }, sin_t1, cos_t1);
+    ([j[0].v, j[1].v, j[2].v], [j[0].d, j[1].d, j[2].d], s.v)
 }
 
 #[cfg(test)]
@@ -247,7 +256,7 @@ mod tests {
     fn eps_derivative_matches_central_difference() {
         for &eps in &[0.05, 0.3, 0.6, 0.9] {
             for &t1 in &[-1.0f64, 0.2, 2.0, 3.5] {
-                let (_, dj) = booker_j_with_eps_derivative(eps, t1.sin(), t1.cos());
+                let (_, dj, _) = booker_j_with_eps_derivative(eps, t1.sin(), t1.cos());
                 let h = 1e-6;
                 let p: [f64; 3] = booker_j(eps + h, t1.sin(), t1.cos());
                 let m: [f64; 3] = booker_j(eps - h, t1.sin(), t1.cos());
