@@ -14,8 +14,8 @@
 //!
 //! cargo run --release --example bench_realtime [-- warmup_s window_s]
 //! (defaults 0.3 s warm-up, which lets the ring spin settle (time constant ~40 ms), and a 0.2 s
-//! window; the whole run takes a few minutes on a loaded 2-core machine). Cases are run twice and
-//! the faster wall time is kept. `BENCH_COMM_STEP=1e-4` changes the communication interval;
+//! window; the whole run takes a few minutes on a loaded 2-core machine). Cases are run three
+//! times (`BENCH_REPS`) and the fastest wall time is kept. `BENCH_COMM_STEP=1e-4` changes the communication interval;
 //! `BENCH_EXPLORE=1` adds a fixed-step and tolerance sweep; `BENCH_QUICK=1` keeps only the old
 //! default (the ratio baseline) and the FMU's settings.
 
@@ -149,6 +149,16 @@ fn main() {
     let omega = rpm * std::f64::consts::PI / 30.0;
     let f_sync = rpm / 60.0;
     println!("reference turbo, {rpm} rpm, torque-balance ring spin, comm step {} s, warm-up {warmup} s, window {window} s", comm_step());
+    // Other work on the machine slows every case; the load average says how busy it was.
+    if let Ok(load) = std::fs::read_to_string("/proc/loadavg") {
+        println!(
+            "load average at start (1, 5, 15 min): {}",
+            load.split_whitespace()
+                .take(3)
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
 
     let reference = SimSettings {
         modes: Some(24),
@@ -266,11 +276,15 @@ fn main() {
             },
         ));
     }
+    let reps: usize = std::env::var("BENCH_REPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3);
     let mut baseline_wall = None;
     for (label, s) in &cases {
-        // Best of two: the machine is shared.
+        // Best of `BENCH_REPS` (default 3): the machine is shared.
         let mut best: Option<Run> = None;
-        for _ in 0..2 {
+        for _ in 0..reps {
             match run(s, warmup, window, omega) {
                 Ok(r) => {
                     if best.as_ref().is_none_or(|b| r.wall < b.wall) {
