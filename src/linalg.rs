@@ -91,25 +91,7 @@ pub fn lu_factor_in_place(a: &mut [f64], m: usize, piv: &mut [usize]) -> bool {
 
 /// Solve A x = b in place with the factors of `lu_factor_in_place`.
 pub fn lu_solve_in_place(lu: &[f64], m: usize, piv: &[usize], x: &mut [f64]) {
-    for k in 0..m {
-        x.swap(k, piv[k]);
-    }
-    for r in 1..m {
-        let row = &lu[r * m..r * m + r];
-        let mut s = x[r];
-        for (l, v) in row.iter().zip(&x[..r]) {
-            s -= l * v;
-        }
-        x[r] = s;
-    }
-    for r in (0..m).rev() {
-        let row = &lu[r * m..(r + 1) * m];
-        let mut s = x[r];
-        for c in r + 1..m {
-            s -= row[c] * x[c];
-        }
-        x[r] = s / row[r];
-    }
+    lu_substitute(lu, m, piv, x, |r, s| s / lu[r * m + r]);
 }
 
 /// The reciprocals of U's diagonal after `lu_factor_in_place`, for `lu_solve_in_place_recip`.
@@ -129,6 +111,18 @@ pub fn lu_solve_in_place_recip(
     inv_diag: &[f64],
     x: &mut [f64],
 ) {
+    lu_substitute(lu, m, piv, x, |r, s| s * inv_diag[r]);
+}
+
+/// Row swaps, forward and back substitution; `divide(r, s)` is s / U[r][r].
+#[inline(always)]
+fn lu_substitute(
+    lu: &[f64],
+    m: usize,
+    piv: &[usize],
+    x: &mut [f64],
+    divide: impl Fn(usize, f64) -> f64,
+) {
     for k in 0..m {
         x.swap(k, piv[k]);
     }
@@ -146,7 +140,7 @@ pub fn lu_solve_in_place_recip(
         for c in r + 1..m {
             s -= row[c] * x[c];
         }
-        x[r] = s * inv_diag[r];
+        x[r] = divide(r, s);
     }
 }
 

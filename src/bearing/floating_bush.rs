@@ -209,20 +209,12 @@ impl FloatingBushBearing {
         ring_speed: f64,
         opts: &FilmOptions,
     ) -> BushResponse {
-        if self.seized {
-            let o = self
-                .outer
-                .response(&Self::outer_kinematics(journal, shaft_speed), opts);
-            return Self::seized_response(o);
+        match self.films(journal, ring, shaft_speed, ring_speed, |f, k| {
+            f.response(k, opts)
+        }) {
+            (None, o) => Self::seized_response(o),
+            (Some(i), o) => Self::bush_response(i, o),
         }
-        let i = self.inner.response(
-            &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
-            opts,
-        );
-        let o = self
-            .outer
-            .response(&Self::outer_kinematics(ring, ring_speed), opts);
-        Self::bush_response(i, o)
     }
 
     /// `response` and `full_jacobian` in one evaluation of each film (bit for bit the same).
@@ -235,20 +227,35 @@ impl FloatingBushBearing {
         ring_speed: f64,
         opts: &FilmOptions,
     ) -> (BushResponse, [[f64; 9]; 6]) {
-        if self.seized {
-            let (o, jo) = self
-                .outer
-                .response_with_jacobian(&Self::outer_kinematics(journal, shaft_speed), opts);
-            return (Self::seized_response(o), Self::seized_jacobian(&jo));
+        match self.films(journal, ring, shaft_speed, ring_speed, |f, k| {
+            f.response_with_jacobian(k, opts)
+        }) {
+            (None, (o, jo)) => (Self::seized_response(o), Self::seized_jacobian(&jo)),
+            (Some((i, ji)), (o, jo)) => (Self::bush_response(i, o), Self::bush_jacobian(&ji, &jo)),
         }
-        let (i, ji) = self.inner.response_with_jacobian(
+    }
+
+    /// `eval` of the inner film (None when seized) and of the outer film, each at its own
+    /// relative state.
+    #[inline(always)]
+    fn films<R>(
+        &self,
+        journal: &BodyState,
+        ring: &BodyState,
+        shaft_speed: f64,
+        ring_speed: f64,
+        eval: impl Fn(&Film, &FilmKinematics) -> R,
+    ) -> (Option<R>, R) {
+        if self.seized {
+            let o = eval(&self.outer, &Self::outer_kinematics(journal, shaft_speed));
+            return (None, o);
+        }
+        let i = eval(
+            &self.inner,
             &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
-            opts,
         );
-        let (o, jo) = self
-            .outer
-            .response_with_jacobian(&Self::outer_kinematics(ring, ring_speed), opts);
-        (Self::bush_response(i, o), Self::bush_jacobian(&ji, &jo))
+        let o = eval(&self.outer, &Self::outer_kinematics(ring, ring_speed));
+        (Some(i), o)
     }
 
     /// A seized ring: the outer film alone carries the journal.

@@ -583,33 +583,40 @@ mod tests {
         y
     }
 
+    /// The reference turbo with the bearing variant the structure distinguishes: "torque
+    /// balance" and "ring speed ratio" floating bushes, or "seized + linear" (the first bush
+    /// seized, the second bearing linear).
+    fn bearing_variant(case: &str) -> RotorBearingSystem {
+        let mut model = reference_model();
+        for (k, b) in model.bearings.iter_mut().enumerate() {
+            let BearingKind::FloatingBush(fb) = &mut b.kind else {
+                panic!("the reference turbo has floating bushes")
+            };
+            match case {
+                "torque balance" => fb.ring_speed = RingSpeed::TorqueBalance,
+                "ring speed ratio" => fb.ring_speed = RingSpeed::Ratio(0.2),
+                _ if k == 0 => fb.seized = true,
+                _ => {
+                    b.kind = BearingKind::Linear(LinearBearing {
+                        table: vec![LinearCoefficients {
+                            speed: 0.0,
+                            k: [[2e6, 3e5], [-4e5, 1.5e6]],
+                            c: [[300.0, 20.0], [-10.0, 250.0]],
+                        }],
+                    })
+                }
+            }
+        }
+        RotorBearingSystem::new(&model, &SystemOptions::default()).unwrap()
+    }
+
     /// The structured solve against the dense W = I - hd J with the same (quantised) hd: the
     /// residual of W x = b, for every bearing variant the structure distinguishes.
     #[test]
     fn structured_solve_inverts_the_dense_iteration_matrix() {
         let cases = ["torque balance", "ring speed ratio", "seized + linear"];
         for case in cases {
-            let mut model = reference_model();
-            for (k, b) in model.bearings.iter_mut().enumerate() {
-                let BearingKind::FloatingBush(fb) = &mut b.kind else {
-                    panic!("the reference turbo has floating bushes")
-                };
-                match case {
-                    "torque balance" => fb.ring_speed = RingSpeed::TorqueBalance,
-                    "ring speed ratio" => fb.ring_speed = RingSpeed::Ratio(0.2),
-                    _ if k == 0 => fb.seized = true,
-                    _ => {
-                        b.kind = BearingKind::Linear(LinearBearing {
-                            table: vec![LinearCoefficients {
-                                speed: 0.0,
-                                k: [[2e6, 3e5], [-4e5, 1.5e6]],
-                                c: [[300.0, 20.0], [-10.0, 250.0]],
-                            }],
-                        })
-                    }
-                }
-            }
-            let mut sys = RotorBearingSystem::new(&model, &SystemOptions::default()).unwrap();
+            let mut sys = bearing_variant(case);
             // A speed ramp, anchored at the Jacobian's time so that its speed (9000 rad/s) lies
             // on the ramp's speed grid: the dense W is then the structured one exactly.
             let t = 1e-3;
@@ -653,26 +660,7 @@ mod tests {
     fn prepared_bearing_jacobians_and_reports_equal_fresh_ones() {
         let cases = ["torque balance", "seized + linear"];
         for case in cases {
-            let mut model = reference_model();
-            for (k, b) in model.bearings.iter_mut().enumerate() {
-                let BearingKind::FloatingBush(fb) = &mut b.kind else {
-                    panic!("the reference turbo has floating bushes")
-                };
-                match case {
-                    "torque balance" => fb.ring_speed = RingSpeed::TorqueBalance,
-                    _ if k == 0 => fb.seized = true,
-                    _ => {
-                        b.kind = BearingKind::Linear(LinearBearing {
-                            table: vec![LinearCoefficients {
-                                speed: 0.0,
-                                k: [[2e6, 3e5], [-4e5, 1.5e6]],
-                                c: [[300.0, 20.0], [-10.0, 250.0]],
-                            }],
-                        })
-                    }
-                }
-            }
-            let mut sys = RotorBearingSystem::new(&model, &SystemOptions::default()).unwrap();
+            let mut sys = bearing_variant(case);
             sys.set_speed(9000.0, 0.0, 0.0);
             let n = sys.state_len();
             let y = moving_state(&sys);
