@@ -354,16 +354,36 @@ impl Rosenbrock {
         }
     }
 
-    /// Weighted RMS norm of the error estimate `e(i)` against the tolerances.
-    fn error_norm(&self, y: &[f64], e: impl Fn(usize) -> f64) -> f64 {
-        // Four partial sums: one running sum would chain every addition on the previous one.
-        let mut sum = [0.0; 4];
-        for (i, ((a, yi), yn)) in self.atol.iter().zip(y).zip(&self.y_new).enumerate() {
-            let sc = a + self.rtol * yi.abs().max(yn.abs());
-            let r = e(i) / sc;
-            sum[i % 4] += r * r;
+    /// Weighted RMS norm of the error estimate against the tolerances; `err` holds the estimate
+    /// on entry (any scratch vector of the step).
+    fn error_norm(&self, y: &[f64], err: &[f64]) -> f64 {
+        // In lanes of four (they vectorise, and four partial sums do not chain every addition
+        // on the previous one), then the remainder.
+        let lanes = |a: &[f64], y: &[f64], yn: &[f64], e: &[f64], acc: &mut [f64]| {
+            for ((((s, a), y), yn), e) in acc.iter_mut().zip(a).zip(y).zip(yn).zip(e) {
+                let r = e / (a + self.rtol * y.abs().max(yn.abs()));
+                *s += r * r;
+            }
+        };
+        let mut acc = [0.0; 4];
+        let quads = self.atol.chunks_exact(4).zip(y.chunks_exact(4));
+        let quads = quads
+            .zip(self.y_new.chunks_exact(4))
+            .zip(err.chunks_exact(4));
+        for (((a, y), yn), e) in quads {
+            lanes(a, y, yn, e, &mut acc);
         }
-        (((sum[0] + sum[1]) + (sum[2] + sum[3])) / self.n as f64).sqrt()
+        let tail = self.atol.len() / 4 * 4;
+        let mut rest = [0.0; 4];
+        lanes(
+            &self.atol[tail..],
+            &y[tail..],
+            &self.y_new[tail..],
+            &err[tail..],
+            &mut rest,
+        );
+        let sum = (acc[0] + acc[1]) + (acc[2] + acc[3]) + (rest[0] + rest[1] + rest[2]);
+        (sum / self.n as f64).sqrt()
     }
 
     /// One step of size h from (t, y) (W factored for h, f0 = f(t, y)); writes y_new and returns
@@ -415,8 +435,14 @@ impl Rosenbrock {
             *k3 = f2 - E32 * (k2 - f1) - 2.0 * (k1 - f0) + hdt * d;
         }
         self.solve_stage(sys, Stage::K3);
-        let (k1, k2, k3) = (&self.k1, &self.k2, &self.k3);
-        Ok(self.error_norm(y, |i| h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i])))
+        // The stage point is free now: it takes the error estimate.
+        let mut err = std::mem::take(&mut self.y_stage);
+        for (((e, k1), k2), k3) in err.iter_mut().zip(&self.k1).zip(&self.k2).zip(&self.k3) {
+            *e = h / 6.0 * (k1 - 2.0 * k2 + k3);
+        }
+        let norm = self.error_norm(y, &err);
+        self.y_stage = err;
+        Ok(norm)
     }
 
     /// Ros4 step with stage increments g_i = h gamma W^-1 (f(Y_i) + sum_j c_ij g_j / h).
@@ -467,8 +493,13 @@ impl Rosenbrock {
             self.y_new[i] =
                 y[i] + B1 * self.k1[i] + B2 * self.k2[i] + B3 * self.k3[i] + B4 * self.k4[i];
         }
-        let (k1, k2, k3, k4) = (&self.k1, &self.k2, &self.k3, &self.k4);
-        Ok(self.error_norm(y, |i| E1 * k1[i] + E2 * k2[i] + E3 * k3[i] + E4 * k4[i]))
+        let mut err = std::mem::take(&mut self.y_stage);
+        for i in 0..n {
+            err[i] = E1 * self.k1[i] + E2 * self.k2[i] + E3 * self.k3[i] + E4 * self.k4[i];
+        }
+        let norm = self.error_norm(y, &err);
+        self.y_stage = err;
+        Ok(norm)
     }
 
     /// Take the accepted step: y <- y_new and f0 <- f(t_new, y_new) (carried over by W23,
