@@ -289,11 +289,16 @@ impl RotorBearingSystem {
             return Ok(false);
         }
         let (omega, omega_dot) = self.speed_at(t);
-        if self
-            .rubs
-            .iter()
-            .any(|rb| self.rub_force(rb, y, omega).penetration > 0.0)
-        {
+        // The films' Jacobians often came with the last right-hand side at this very point.
+        let prepared = self.prepared.at(omega, y).is_some();
+        let rub_contact = if prepared {
+            self.prepared.rub_contact
+        } else {
+            self.rubs
+                .iter()
+                .any(|rb| self.rub_force(rb, y, omega).penetration > 0.0)
+        };
+        if rub_contact {
             return Ok(false);
         }
         // During a speed ramp every Jacobian has its own speed: the rotor part of W takes the
@@ -304,8 +309,6 @@ impl RotorBearingSystem {
             omega
         };
         self.iteration.omega_dot = omega_dot;
-        // The films' Jacobians often came with the last right-hand side at this very point.
-        let prepared = self.prepared.at(omega, y).is_some();
         for ib in 0..self.bearings.len() {
             let fresh;
             let local = if prepared {
@@ -746,6 +749,11 @@ mod tests {
         sys.set_speed(9000.0, 0.0, 0.0);
         let y = moving_state(&sys);
         assert!(sys.rub_report(0, 0.0, &y).penetration > 0.0);
+        assert!(!sys.structured_jacobian(0.0, &y).unwrap());
+        // Also when the bearing Jacobians were prepared with the right-hand side there.
+        let mut dy = vec![0.0; y.len()];
+        sys.rhs_preparing_jacobian(0.0, &y, &mut dy).unwrap();
+        assert!(sys.prepared.at(9000.0, &y).is_some());
         assert!(!sys.structured_jacobian(0.0, &y).unwrap());
     }
 }

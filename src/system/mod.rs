@@ -510,6 +510,7 @@ impl RotorBearingSystem {
                 local: vec![[[0.0; 9]; 6]; model.bearings.len()],
                 reports: vec![BearingReport::default(); model.bearings.len()],
                 theta_sin_cos: (0.0, 1.0),
+                rub_contact: false,
             },
             quasi_static_ring: opts.quasi_static_ring,
             dense_iteration_matrix: opts.dense_iteration_matrix,
@@ -1024,6 +1025,8 @@ struct PreparedJacobian {
     reports: Vec<BearingReport>,
     /// sin and cos of the rotor angle there (the unbalance column of J).
     theta_sin_cos: (f64, f64),
+    /// Whether a rub was in contact there.
+    rub_contact: bool,
 }
 
 impl PreparedJacobian {
@@ -1168,9 +1171,11 @@ impl RotorBearingSystem {
             }
             [w[2 * ib], w[2 * ib + 1]] = rep.journal_force;
         }
+        let mut rub_contact = false;
         for rb in &self.rubs {
             let f = self.rub_force(rb, y, omega);
             if f.penetration > 0.0 {
+                rub_contact = true;
                 for r in 0..nr {
                     acc[r] += rb.col_x[r] * f.force[0] + rb.col_y[r] * f.force[1];
                 }
@@ -1178,6 +1183,7 @@ impl RotorBearingSystem {
         }
         let theta = y[self.theta].sin_cos();
         self.prepared.theta_sin_cos = theta;
+        self.prepared.rub_contact = rub_contact;
         let nb2 = 2 * self.bearings.len();
         for (iu, u) in self.unbalances.iter().enumerate() {
             // Physics.md D1: F = U (Omega^2 [cos, sin] + Omega' [sin, -cos]).
