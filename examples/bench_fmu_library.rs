@@ -6,7 +6,8 @@
 //! every output, without fmpy), which separates the FMU's own overhead (running outputs, extra
 //! landing points) from the master's.
 //!
-//! cargo run --release --example bench_fmu_library [-- simulated_seconds]
+//! cargo run --release --example bench_fmu_library [-- simulated_seconds [library|instance]]
+//! (the second argument runs one side only, for profiling; best of `BENCH_REPEATS` runs, default 3)
 
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -22,13 +23,31 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(0.1);
+    let only = std::env::args().nth(2).unwrap_or_default();
+    let repeats: usize = std::env::var("BENCH_REPEATS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
     let model = reference_model();
+    // Alternate library and instance runs so that both see the same machine load.
     for h in [5e-5, 1e-3] {
+        if only != "instance" {
+            library(&model, h, t_end, repeats);
+        }
+        if only != "library" {
+            instance(h, t_end, repeats);
+        }
+    }
+}
+
+fn library(model: &turborotor::model::RotorModel, h: f64, t_end: f64, repeats: usize) {
+    {
         let mut best = f64::INFINITY;
         let mut last_x = 0.0;
-        // Twice, the faster kept (the machine is shared).
-        for _ in 0..2 {
-            let mut sim = match Simulator::new(&model, &SimSettings::default(), 0.0) {
+        let mut steps = 0;
+        // Best of `repeats` (the machine is shared).
+        for _ in 0..repeats {
+            let mut sim = match Simulator::new(model, &SimSettings::default(), 0.0) {
                 Ok(s) => s,
                 Err(e) => {
                     eprintln!("cannot build the simulator: {e}");
@@ -49,15 +68,19 @@ fn main() {
                 last_x += sim.outputs().probes[0].x;
             }
             best = best.min(start.elapsed().as_secs_f64());
+            steps = sim.state().control.accepted;
         }
         println!(
-            "library h={h} simulated={t_end} wall={best:.4} rtf={:.4} (checksum {last_x:.3e})",
+            "library h={h} simulated={t_end} wall={best:.4} rtf={:.4} steps={steps} (checksum {last_x:.3e})",
             t_end / best
         );
     }
-    for h in [5e-5, 1e-3] {
+}
+
+fn instance(h: f64, t_end: f64, repeats: usize) {
+    {
         let mut best = f64::INFINITY;
-        for _ in 0..2 {
+        for _ in 0..repeats {
             match time_instance(h, t_end) {
                 Ok(w) => best = best.min(w),
                 Err(e) => {

@@ -202,82 +202,47 @@ impl SampleRing {
     }
 }
 
-/// Fixed-capacity double-ended queue of sequence numbers (a circular buffer).
-#[derive(Debug, Clone)]
-struct SeqDeque {
-    /// (sequence number, projected value): the value is kept so that comparisons need no
-    /// second look into the ring.
-    buf: Vec<(u64, f64)>,
-    head: usize,
-    len: usize,
-}
-
-impl SeqDeque {
-    fn new(capacity: usize) -> Self {
-        SeqDeque {
-            buf: vec![(0, 0.0); capacity.max(1)],
-            head: 0,
-            len: 0,
-        }
-    }
-    /// head + k wrapped (k <= capacity): no division in the hot path.
-    fn at(&self, k: usize) -> usize {
-        let i = self.head + k;
-        if i >= self.buf.len() {
-            i - self.buf.len()
-        } else {
-            i
-        }
-    }
-    fn front(&self) -> Option<(u64, f64)> {
-        (self.len > 0).then(|| self.buf[self.head])
-    }
-    fn back(&self) -> Option<(u64, f64)> {
-        (self.len > 0).then(|| self.buf[self.at(self.len - 1)])
-    }
-    fn pop_front(&mut self) {
-        if self.len > 0 {
-            self.head = self.at(1);
-            self.len -= 1;
-        }
-    }
-    fn pop_back(&mut self) {
-        self.len = self.len.saturating_sub(1);
-    }
-    /// The caller keeps len < capacity by popping samples that left the window first.
-    fn push_back(&mut self, s: u64, v: f64) {
-        if self.len == self.buf.len() {
-            self.pop_front();
-        }
-        let i = self.at(self.len);
-        self.buf[i] = (s, v);
-        self.len += 1;
-    }
-    fn clear(&mut self) {
-        self.head = 0;
-        self.len = 0;
-    }
-}
-
 /// Running extent (max - min over the samples of a `SampleRing`) of planar orbits projected on
 /// `directions` directions theta_j = j pi / directions (j = 0 is x; with an even count,
 /// j = directions / 2 is y). The largest projected extent is the orbit diameter (the largest
 /// distance between two samples) from below, within the factor cos(pi / (2 directions)).
+///
+/// Sliding max/min by blocks (van Herk / Gil-Werman): the sample sequence is cut into blocks of
+/// `capacity` samples (block b holds sequence numbers b n .. (b + 1) n). The window (the ring's
+/// last n samples) is the tail of the previous block plus the head of the current one, so its
+/// max is max(suffix max of the previous block at the head's length, running max of the head).
+/// The running max costs one comparison per sample and lane; the suffix maxima are computed in
+/// one backward pass over the ring when a block completes (when the ring holds exactly that
+/// block). Each lane (orbit, direction) is branch-free and contiguous, so the per-sample work is
+/// a few vectorisable loops; the values are exactly the max and min of the window's samples.
 #[derive(Debug, Clone)]
 pub struct SlidingExtent {
     /// (x channel, y channel) of each orbit in the ring.
     pairs: Vec<(usize, usize)>,
     /// (cos, sin) of each direction.
     dirs: Vec<(f64, f64)>,
-    /// Per (pair, direction): deques of candidates for the max and for the min.
-    max_q: Vec<SeqDeque>,
-    min_q: Vec<SeqDeque>,
+    /// Block length = window length = ring capacity.
+    capacity: usize,
+    /// Samples in the current block (0 .. capacity).
+    head_len: usize,
+    /// A completed block precedes the current one.
+    has_tail: bool,
+    /// Running max / min of the current block per lane (lane = orbit * directions + direction).
+    head_max: Vec<f64>,
+    head_min: Vec<f64>,
+    /// Suffix max / min of the previous block: entry k * lanes + lane covers offsets k .. n.
+    tail_max: Vec<f64>,
+    tail_min: Vec<f64>,
+    /// Projections of one sample (scratch).
+    projected: Vec<f64>,
 }
 
 impl SlidingExtent {
-    /// For orbits `pairs` of a ring with `capacity` samples (`directions` >= 2).
+    /// For orbits `pairs` of a ring with `capacity` samples (`directions` >= 2). Allocates
+    /// 2 x capacity x lanes values for the suffix extrema.
     pub fn new(pairs: &[(usize, usize)], directions: usize, capacity: usize) -> Self {
         let d = directions.max(2);
+        let capacity = capacity.max(1);
         let dirs = (0..d)
             .map(|j| {
                 let a = j as f64 * PI / d as f64;
@@ -291,12 +256,18 @@ impl SlidingExtent {
                 }
             })
             .collect();
-        let n = pairs.len() * d;
+        let lanes = pairs.len() * d;
         SlidingExtent {
             pairs: pairs.to_vec(),
             dirs,
-            max_q: (0..n).map(|_| SeqDeque::new(capacity + 1)).collect(),
-            min_q: (0..n).map(|_| SeqDeque::new(capacity + 1)).collect(),
+            capacity,
+            head_len: 0,
+            has_tail: false,
+            head_max: vec![f64::NEG_INFINITY; lanes],
+            head_min: vec![f64::INFINITY; lanes],
+            tail_max: vec![f64::NEG_INFINITY; capacity * lanes],
+            tail_min: vec![f64::INFINITY; capacity * lanes],
+            projected: vec![0.0; lanes],
         }
     }
 
@@ -304,65 +275,148 @@ impl SlidingExtent {
         self.dirs.len()
     }
 
-    /// Take in the newest sample of `ring` (call after every `ring.push`).
-    pub fn update(&mut self, ring: &SampleRing) {
-        if !ring.is_empty() {
-            self.insert(ring, ring.next_sequence() - 1, ring.oldest_sequence());
-        }
+    fn lanes(&self) -> usize {
+        self.head_max.len()
     }
 
-    /// Rebuild from the samples held in `ring` (after restoring a saved ring).
-    pub fn rebuild(&mut self, ring: &SampleRing) {
-        for q in self.max_q.iter_mut().chain(self.min_q.iter_mut()) {
-            q.clear();
-        }
-        // Replay: every held sample is inside the window that ends at the newest one.
-        let first = ring.oldest_sequence();
-        for seq in first..ring.next_sequence() {
-            self.insert(ring, seq, first);
-        }
-    }
-
-    /// Insert sample `seq`; samples before `oldest` have left the window.
-    fn insert(&mut self, ring: &SampleRing, seq: u64, oldest: u64) {
-        let d = self.dirs.len();
-        for pair in 0..self.pairs.len() {
-            let (cx, cy) = self.pairs[pair];
+    /// Project sample `seq` of `ring` onto every lane, into `out`.
+    fn project(
+        pairs: &[(usize, usize)],
+        dirs: &[(f64, f64)],
+        ring: &SampleRing,
+        seq: u64,
+        out: &mut [f64],
+    ) {
+        let d = dirs.len();
+        for (pair, &(cx, cy)) in pairs.iter().enumerate() {
             let (x, y) = (ring.value(seq, cx), ring.value(seq, cy));
-            for dir in 0..d {
-                let i = pair * d + dir;
-                let (c, s) = self.dirs[dir];
-                let v = x * c + y * s;
-                // Max deque: values strictly decreasing from front to back; min: increasing.
-                while let Some((b, bv)) = self.max_q[i].back() {
-                    if b >= oldest && bv > v {
-                        break;
-                    }
-                    self.max_q[i].pop_back();
-                }
-                self.max_q[i].push_back(seq, v);
-                while let Some((b, bv)) = self.min_q[i].back() {
-                    if b >= oldest && bv < v {
-                        break;
-                    }
-                    self.min_q[i].pop_back();
-                }
-                self.min_q[i].push_back(seq, v);
-                for q in [&mut self.max_q[i], &mut self.min_q[i]] {
-                    while q.front().is_some_and(|(f, _)| f < oldest) {
-                        q.pop_front();
-                    }
-                }
+            for (o, &(c, s)) in out[pair * d..(pair + 1) * d].iter_mut().zip(dirs) {
+                *o = x * c + y * s;
             }
         }
     }
 
+    /// Take in the newest sample of `ring` (call after every `ring.push`; the ring's capacity
+    /// must be the one given to `new`).
+    pub fn update(&mut self, ring: &SampleRing) {
+        if ring.is_empty() {
+            return;
+        }
+        debug_assert_eq!(ring.capacity(), self.capacity);
+        self.absorb(ring, ring.next_sequence() - 1);
+        if self.head_len == self.capacity {
+            // The ring now holds exactly the completed block.
+            self.fill_tail(ring, ring.next_sequence() - self.capacity as u64, 0);
+        }
+    }
+
+    /// Add sample `seq` to the head's running extrema.
+    fn absorb(&mut self, ring: &SampleRing, seq: u64) {
+        Self::project(&self.pairs, &self.dirs, ring, seq, &mut self.projected);
+        for ((hi, lo), &v) in self
+            .head_max
+            .iter_mut()
+            .zip(self.head_min.iter_mut())
+            .zip(&self.projected)
+        {
+            // Comparisons rather than f64::max: identical results in every replay.
+            if v > *hi {
+                *hi = v;
+            }
+            if v < *lo {
+                *lo = v;
+            }
+        }
+        self.head_len += 1;
+    }
+
+    /// The block starting at sequence `block_start` is complete and held by the ring from
+    /// offset `from` on: its suffix extrema (offsets `from` .. n) become the tail, and the head
+    /// starts empty. Allocates nothing (the head's buffers serve as the running extrema).
+    fn fill_tail(&mut self, ring: &SampleRing, block_start: u64, from: usize) {
+        let lanes = self.lanes();
+        let (mut hi, mut lo) = (
+            std::mem::take(&mut self.head_max),
+            std::mem::take(&mut self.head_min),
+        );
+        hi.fill(f64::NEG_INFINITY);
+        lo.fill(f64::INFINITY);
+        for k in (from..self.capacity).rev() {
+            Self::project(
+                &self.pairs,
+                &self.dirs,
+                ring,
+                block_start + k as u64,
+                &mut self.projected,
+            );
+            let row = k * lanes..(k + 1) * lanes;
+            let tails = self.tail_max[row.clone()]
+                .iter_mut()
+                .zip(&mut self.tail_min[row]);
+            for (((h, l), &v), (th, tl)) in hi
+                .iter_mut()
+                .zip(lo.iter_mut())
+                .zip(&self.projected)
+                .zip(tails)
+            {
+                if v > *h {
+                    *h = v;
+                }
+                if v < *l {
+                    *l = v;
+                }
+                (*th, *tl) = (*h, *l);
+            }
+        }
+        hi.fill(f64::NEG_INFINITY);
+        lo.fill(f64::INFINITY);
+        (self.head_max, self.head_min) = (hi, lo);
+        self.head_len = 0;
+        self.has_tail = true;
+    }
+
+    /// Rebuild from the samples held in `ring` (after restoring a saved ring): the same state as
+    /// if every sample had been fed through `update`.
+    pub fn rebuild(&mut self, ring: &SampleRing) {
+        self.head_max.fill(f64::NEG_INFINITY);
+        self.head_min.fill(f64::INFINITY);
+        self.head_len = 0;
+        self.has_tail = false;
+        let (n, next) = (self.capacity as u64, ring.next_sequence());
+        if ring.capacity() != self.capacity || next == 0 {
+            return;
+        }
+        let head = next % n;
+        if next >= n {
+            // The ring holds the previous block from offset `head` on (all the window can still
+            // reach of it), then the current block's head.
+            self.fill_tail(ring, next - head - n, head as usize);
+        }
+        for seq in next - head..next {
+            self.absorb(ring, seq);
+        }
+    }
+
+    /// (max, min) of lane `i` over the window.
+    fn lane_extrema(&self, i: usize) -> (f64, f64) {
+        let (mut hi, mut lo) = (self.head_max[i], self.head_min[i]);
+        if self.has_tail {
+            let k = self.head_len * self.lanes() + i;
+            (hi, lo) = (hi.max(self.tail_max[k]), lo.min(self.tail_min[k]));
+        }
+        (hi, lo)
+    }
+
     /// max - min of orbit `pair` along direction `dir` over the ring's samples (0 when empty).
     pub fn extent(&self, ring: &SampleRing, pair: usize, dir: usize) -> f64 {
-        let i = pair * self.dirs.len() + dir;
-        match (self.max_q[i].front(), self.min_q[i].front()) {
-            (Some((_, hi)), Some((_, lo))) if !ring.is_empty() => hi - lo,
-            _ => 0.0,
+        if ring.is_empty() {
+            return 0.0;
+        }
+        let (hi, lo) = self.lane_extrema(pair * self.dirs.len() + dir);
+        if hi >= lo {
+            hi - lo
+        } else {
+            0.0
         }
     }
 
@@ -629,12 +683,35 @@ mod tests {
             };
             assert_eq!(ext.peak_to_peak_x(&ring, 0), pp(&xs), "k = {k}");
             assert_eq!(ext.peak_to_peak_y(&ring, 0), pp(&ys), "k = {k}");
-        }
-        // A rebuilt tracker agrees with the incrementally updated one.
-        let mut rebuilt = SlidingExtent::new(&[(0, 1)], 8, n);
-        rebuilt.rebuild(&ring);
-        for d in 0..8 {
-            assert_eq!(rebuilt.extent(&ring, 0, d), ext.extent(&ring, 0, d));
+            for d in 0..8 {
+                let (c, s) = (f64::cos(d as f64 * PI / 8.0), f64::sin(d as f64 * PI / 8.0));
+                let proj: Vec<f64> = xs.iter().zip(&ys).map(|(x, y)| x * c + y * s).collect();
+                let want = pp(&proj);
+                let got = ext.extent(&ring, 0, d);
+                assert!((got - want).abs() <= 1e-12 * want, "k = {k}, d = {d}");
+            }
+            // A tracker rebuilt from the ring (a restored state, at every offset within the
+            // blocks) agrees bit for bit with the incrementally updated one, and continues so.
+            let mut rebuilt = SlidingExtent::new(&[(0, 1)], 8, n);
+            rebuilt.rebuild(&ring);
+            for d in 0..8 {
+                assert_eq!(
+                    rebuilt.extent(&ring, 0, d),
+                    ext.extent(&ring, 0, d),
+                    "k = {k}"
+                );
+            }
+            if k % 37 == 0 {
+                let (mut r2, mut e2) = (ring.clone(), ext.clone());
+                for j in 0..2 * n {
+                    r2.push(&[j as f64 * 1e-3, (j as f64).sin()]);
+                    e2.update(&r2);
+                    rebuilt.update(&r2);
+                    for d in 0..8 {
+                        assert_eq!(rebuilt.extent(&r2, 0, d), e2.extent(&r2, 0, d));
+                    }
+                }
+            }
         }
     }
 
