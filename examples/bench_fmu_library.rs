@@ -80,9 +80,13 @@ fn library(model: &turborotor::model::RotorModel, h: f64, t_end: f64, repeats: u
 fn instance(h: f64, t_end: f64, repeats: usize) {
     {
         let mut best = f64::INFINITY;
+        let mut steps = 0;
         for _ in 0..repeats {
             match time_instance(h, t_end) {
-                Ok(w) => best = best.min(w),
+                Ok((w, s)) => {
+                    best = best.min(w);
+                    steps = s;
+                }
                 Err(e) => {
                     eprintln!("FMU instance: {e}");
                     std::process::exit(1);
@@ -90,14 +94,15 @@ fn instance(h: f64, t_end: f64, repeats: usize) {
             }
         }
         println!(
-            "instance h={h} simulated={t_end} wall={best:.4} rtf={:.4}",
+            "instance h={h} simulated={t_end} wall={best:.4} rtf={:.4} steps={steps}",
             t_end / best
         );
     }
 }
 
-/// Wall time of `t_end` simulated through an FMU instance at 100,000 rpm with steps `h`.
-fn time_instance(h: f64, t_end: f64) -> Result<f64, String> {
+/// Wall time of `t_end` simulated through an FMU instance at 100,000 rpm with steps `h`, and the
+/// integrator steps it took.
+fn time_instance(h: f64, t_end: f64) -> Result<(f64, u64), String> {
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
     let name = CString::new("bench").map_err(|e| e.to_string())?;
     let logger = Logger::new(None, std::ptr::null_mut(), name, false);
@@ -121,5 +126,7 @@ fn time_instance(h: f64, t_end: f64) -> Result<f64, String> {
         fmu.get_real(&outputs, &mut values)
             .map_err(|e| e.to_string())?;
     }
-    Ok(start.elapsed().as_secs_f64())
+    let wall = start.elapsed().as_secs_f64();
+    let steps = fmu.snapshot().simulator.map_or(0, |s| s.control.accepted);
+    Ok((wall, steps))
 }

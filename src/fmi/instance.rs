@@ -477,6 +477,9 @@ impl Instance {
             model_cache: None,
             string_buffer: Vec::new(),
         };
+        // Build the variable tables now: stepping and variable access must not allocate.
+        variables::find(BaseType::Real, 0);
+        variables::continuous_inputs();
         let model_file = instance.state.parameters.model_file.clone();
         let model = instance.model(&model_file)?;
         bearing_layout(&model)?;
@@ -701,9 +704,7 @@ impl Instance {
             self.state.viscosity_scale,
         );
         let slopes = self.state.input_derivatives;
-        let speed_var = variables::setting_variable(Setting::ShaftSpeed);
-        let supply_var = variables::setting_variable(Setting::OilSupplyTemperature);
-        let scale_var = variables::setting_variable(Setting::ViscosityScale);
+        let [speed_var, supply_var, scale_var] = *variables::continuous_inputs();
         let live = self.ensure_simulator()?;
         let t0 = live.simulator.time();
         let target = t_end.max(t0);
@@ -722,10 +723,16 @@ impl Instance {
             target - t0,
         );
         let oil_ramps = slopes.oil_supply_temperature != 0.0 || slopes.viscosity_scale != 0.0;
-        // Landing points no farther apart than the running outputs' resampler allows (at the
-        // higher end of a speed ramp).
+        // Integrator steps no longer than the running outputs' resampler allows (at the higher
+        // end of a speed ramp); every accepted step is a knot of the resampler.
         let knot = RunningOutputs::max_knot_interval(shaft_speed.max(speed_end));
-        let pieces = (((target - t0) / knot) * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        // Ramping oil inputs set the film viscosities piecewise, on pieces of that length; else
+        // the whole step is one integration.
+        let pieces = if oil_ramps {
+            (((target - t0) / knot) * (1.0 - 1e-9)).ceil().max(1.0) as u64
+        } else {
+            1
+        };
         let sim_error = |e: crate::transient::SimError| FmuError::Simulation(e.to_string());
         let mut clamped_at: Option<f64> = None;
         let mut run = || -> Result<(), FmuError> {
@@ -753,8 +760,12 @@ impl Instance {
                     )?;
                 }
                 let du = slopes.shaft_speed;
+                let running = &mut live.running;
+                let on_step = &mut |t: f64, y: &[f64]| running.knot(t, y);
                 if du == 0.0 {
-                    live.simulator.advance_to(b).map_err(sim_error)?;
+                    live.simulator
+                        .advance_to_observed(b, knot, on_step)
+                        .map_err(sim_error)?;
                 } else {
                     // The line u(t) = shaft_speed + du (t - t0) starts inside the range, so it
                     // leaves it at most once: ramp to the crossing, hold at the bound after it.
@@ -763,24 +774,29 @@ impl Instance {
                     let hi = speed_var.max.unwrap_or(f64::INFINITY);
                     if (lo..=hi).contains(&line_b) {
                         let end = if j == pieces { speed_end } else { line_b };
-                        live.simulator.advance_ramp_to(b, end).map_err(sim_error)?;
+                        live.simulator
+                            .advance_ramp_to_observed(b, end, knot, on_step)
+                            .map_err(sim_error)?;
                     } else {
                         let bound = if line_b < lo { lo } else { hi };
                         let crossing = t0 + (bound - shaft_speed) / du;
                         if crossing > a && crossing < b {
                             live.simulator
-                                .advance_ramp_to(crossing, bound)
+                                .advance_ramp_to_observed(crossing, bound, knot, on_step)
                                 .map_err(sim_error)?;
                             clamped_at.get_or_insert(crossing);
                         } else {
                             live.simulator.set_shaft_speed(bound).map_err(sim_error)?;
                             clamped_at.get_or_insert(a);
                         }
-                        live.simulator.advance_to(b).map_err(sim_error)?;
+                        live.simulator
+                            .advance_to_observed(b, knot, on_step)
+                            .map_err(sim_error)?;
                     }
                 }
-                live.running.feed(&live.simulator);
             }
+            live.running
+                .refresh_whirl(live.simulator.state().shaft_speed);
             if oil_ramps {
                 live.apply_oil(supply_end, scale_end, false)?;
             }

@@ -1,9 +1,11 @@
 //! The FMU's running (trailing-window) outputs: p-p amplitude and orbit diameter at every probe,
 //! dominant forward sub-synchronous whirl at probe 1. Adapts `results::streaming` to the
-//! simulator: after every landing point of the integrator the probe positions and velocities are
-//! handed to a cubic Hermite resampler, which feeds a uniform sample ring (`outputs.sample_interval`)
-//! over the trailing window (`outputs.pp_window`). Everything is allocated when the instance's
-//! simulator is built; feeding and reading allocate nothing.
+//! simulator: after every accepted integrator step (`Simulator::advance_to_observed`, steps no
+//! longer than `max_knot_interval`) the probe positions and velocities are handed to a cubic
+//! Hermite resampler, which feeds a uniform sample ring (`outputs.sample_interval`) over the
+//! trailing window (`outputs.pp_window`); the whirl estimate is refreshed at the end of a
+//! communication step once a quarter window of new samples has come in. Everything is allocated
+//! when the instance's simulator is built; feeding and reading allocate nothing.
 
 use super::error::FmuError;
 use super::variables::PROBE_COUNT;
@@ -18,7 +20,7 @@ pub const DIAMETER_DIRECTIONS: usize = 12;
 /// Smallest and largest sample count of the trailing window.
 pub const MIN_WINDOW_SAMPLES: usize = 16;
 pub const MAX_WINDOW_SAMPLES: usize = 1 << 17;
-/// Longest interval between two integrator landing points (the resampler's knots) [s] ...
+/// Longest integrator step, i.e. interval between two of the resampler's knots [s] ...
 pub const MAX_KNOT_INTERVAL: f64 = 1e-4;
 /// ... and at most this fraction of a revolution (cubic Hermite error ~ (w h)^4 / 384 < 2e-4).
 pub const KNOT_REVOLUTION_FRACTION: f64 = 1.0 / 12.0;
@@ -67,6 +69,10 @@ pub struct RunningOutputs {
     state: RunningState,
     extent: SlidingExtent,
     estimator: WhirlEstimator,
+    /// Probe displacement rows over the reduced positions, x then y per probe (`nr` entries
+    /// each): a probe's velocity is the same row over the velocities.
+    rows: Vec<f64>,
+    nr: usize,
     /// Knot scratch: positions and velocities (x, y per probe).
     p: [f64; 2 * PROBE_COUNT],
     v: [f64; 2 * PROBE_COUNT],
@@ -81,6 +87,21 @@ impl RunningOutputs {
     pub fn new(settings: &RunningSettings, sim: &Simulator) -> Result<Self, FmuError> {
         let n = settings.window_samples()?;
         let channels = 2 * PROBE_COUNT;
+        // The probe displacements are linear in the positions: read the rows off unit states
+        // (the same products, in the same order, as `probe_position`).
+        let sys = sim.system();
+        let nr = sys.reduced_dofs();
+        let mut rows = vec![0.0; channels * nr];
+        let mut unit = vec![0.0; nr];
+        for c in 0..nr {
+            unit[c] = 1.0;
+            for i in 0..PROBE_COUNT.min(sys.probe_count()) {
+                let (px, py) = sys.probe_position(i, &unit);
+                rows[2 * i * nr + c] = px;
+                rows[(2 * i + 1) * nr + c] = py;
+            }
+            unit[c] = 0.0;
+        }
         let mut out = RunningOutputs {
             state: RunningState {
                 resampler: HermiteResampler::new(sim.time(), settings.sample_interval, channels),
@@ -97,10 +118,12 @@ impl RunningOutputs {
                     ..WhirlSearch::default()
                 },
             ),
+            rows,
+            nr,
             p: [0.0; 2 * PROBE_COUNT],
             v: [0.0; 2 * PROBE_COUNT],
         };
-        out.feed(sim);
+        out.knot(sim.time(), &sim.state().y);
         Ok(out)
     }
 
@@ -113,34 +136,45 @@ impl RunningOutputs {
         }
     }
 
-    /// Take in the simulator's current state as a knot (call after every `advance_to`).
-    pub fn feed(&mut self, sim: &Simulator) {
-        let sys = sim.system();
-        let y = &sim.state().y;
-        let nr = sys.reduced_dofs();
-        for i in 0..PROBE_COUNT.min(sys.probe_count()) {
-            let (px, py) = sys.probe_position(i, y);
-            let (vx, vy) = sys.probe_position(i, &y[nr..2 * nr]);
-            (self.p[2 * i], self.p[2 * i + 1]) = (px, py);
-            (self.v[2 * i], self.v[2 * i + 1]) = (vx, vy);
+    /// Take in the ODE state `y` at time `t` (after an accepted integrator step) as a knot.
+    pub fn knot(&mut self, t: f64, y: &[f64]) {
+        let nr = self.nr;
+        let (q, dq) = (&y[..nr], &y[nr..2 * nr]);
+        for (c, row) in self.rows.chunks_exact(nr).enumerate() {
+            let (mut p, mut v) = (0.0, 0.0);
+            for k in 0..nr {
+                p += row[k] * q[k];
+                v += row[k] * dq[k];
+            }
+            (self.p[c], self.v[c]) = (p, v);
         }
+        let RunningState {
+            resampler,
+            ring,
+            since_whirl,
+            ..
+        } = &mut self.state;
+        let extent = &mut self.extent;
+        let mut new_samples = 0u64;
+        resampler.push_knot(t, &self.p, &self.v, |sample| {
+            ring.push(sample);
+            extent.update(ring);
+            new_samples += 1;
+        });
+        *since_whirl += new_samples;
+    }
+
+    /// End of a communication step at shaft speed `omega` [rad/s]: a fresh whirl estimate once
+    /// the window is full and a quarter window of new samples has come in since the last one.
+    pub fn refresh_whirl(&mut self, omega: f64) {
         let RunningState {
             resampler,
             ring,
             whirl,
             since_whirl,
         } = &mut self.state;
-        let extent = &mut self.extent;
-        let mut new_samples = 0u64;
-        resampler.push_knot(sim.time(), &self.p, &self.v, |sample| {
-            ring.push(sample);
-            extent.update(ring);
-            new_samples += 1;
-        });
-        *since_whirl += new_samples;
-        // A fresh whirl estimate every quarter window once the window is full.
         if ring.is_full() && *since_whirl >= (ring.capacity() as u64).div_ceil(4) {
-            let running_hz = outputs_running_hz(sim);
+            let running_hz = omega / std::f64::consts::TAU;
             *whirl = self
                 .estimator
                 .estimate(ring, 0, 1, resampler.dt(), running_hz);
@@ -184,11 +218,6 @@ impl RunningOutputs {
         self.extent.rebuild(&self.state.ring);
         Ok(())
     }
-}
-
-/// Running frequency [Hz] of the simulator's prescribed shaft speed.
-fn outputs_running_hz(sim: &Simulator) -> f64 {
-    sim.state().shaft_speed / std::f64::consts::TAU
 }
 
 /// Which running amplitude of a probe.

@@ -1165,11 +1165,49 @@ pub static VARIABLES: &[Variable] = &[
     ),
 ];
 
-/// The variable of a base type with this value reference.
+/// The variable of a base type with this value reference. O(1): masters look up every output
+/// at every communication step.
 pub fn find(base_type: BaseType, value_reference: u32) -> Option<&'static Variable> {
-    VARIABLES
-        .iter()
-        .find(|v| v.base_type == base_type && v.value_reference == value_reference)
+    let table = &lookup_table()[base_type as usize];
+    let row = *table.get(usize::try_from(value_reference).ok()?)?;
+    (row != NO_ROW).then(|| &VARIABLES[row as usize])
+}
+
+const NO_ROW: u16 = u16::MAX;
+
+/// Per base type: row in VARIABLES by value reference (NO_ROW where there is none). Built on
+/// first use (fmi2Instantiate reads the table before any step).
+fn lookup_table() -> &'static [Vec<u16>; 3] {
+    static TABLE: std::sync::OnceLock<[Vec<u16>; 3]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut table: [Vec<u16>; 3] = Default::default();
+        for (row, v) in VARIABLES.iter().enumerate() {
+            let t = &mut table[v.base_type as usize];
+            let vr = v.value_reference as usize;
+            if t.len() <= vr {
+                t.resize(vr + 1, NO_ROW);
+            }
+            // The first row wins, as in a linear search (value references are unique per base
+            // type: a unit test checks it).
+            if t[vr] == NO_ROW {
+                t[vr] = row as u16;
+            }
+        }
+        table
+    })
+}
+
+/// The variables of the continuous Real inputs: [shaft speed, oil supply temperature, viscosity
+/// scale] (looked up once; fmi2DoStep needs their ranges).
+pub fn continuous_inputs() -> &'static [&'static Variable; 3] {
+    static INPUTS: std::sync::OnceLock<[&'static Variable; 3]> = std::sync::OnceLock::new();
+    INPUTS.get_or_init(|| {
+        [
+            setting_variable(Setting::ShaftSpeed),
+            setting_variable(Setting::OilSupplyTemperature),
+            setting_variable(Setting::ViscosityScale),
+        ]
+    })
 }
 
 /// The variable bound to a setting (every setting has exactly one).
@@ -1184,6 +1222,24 @@ pub fn setting_variable(setting: Setting) -> &'static Variable {
 mod tests {
     use super::*;
     use std::collections::HashSet;
+
+    #[test]
+    fn find_agrees_with_a_linear_search() {
+        for base_type in [BaseType::Real, BaseType::Boolean, BaseType::String] {
+            for vr in 0..2000u32 {
+                let linear = VARIABLES
+                    .iter()
+                    .find(|v| v.base_type == base_type && v.value_reference == vr);
+                assert_eq!(
+                    find(base_type, vr).map(|v| v as *const Variable),
+                    linear.map(|v| v as *const Variable),
+                    "{base_type:?} {vr}"
+                );
+            }
+        }
+        assert!(find(BaseType::Real, u32::MAX).is_none());
+        assert!(VARIABLES.len() < NO_ROW as usize);
+    }
 
     #[test]
     fn names_are_unique_and_value_references_unique_per_base_type() {

@@ -240,6 +240,19 @@ impl DormandPrince {
         t_end: f64,
         ctl: &mut StepControl,
     ) -> Result<(), IntegrationError> {
+        self.advance_observed(sys, t, y, t_end, ctl, |_, _| {})
+    }
+
+    /// `advance`, calling `on_step(t, y)` after every accepted step with the state at its end.
+    pub fn advance_observed<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        ctl: &mut StepControl,
+        mut on_step: impl FnMut(f64, &[f64]),
+    ) -> Result<(), IntegrationError> {
         let n = y.len();
         if t_end <= *t {
             return Ok(());
@@ -291,6 +304,7 @@ impl DormandPrince {
                 } else {
                     h * fac
                 };
+                on_step(*t, y);
             } else {
                 ctl.rejected += 1;
                 let fac = if err.is_finite() {

@@ -538,6 +538,19 @@ impl Rosenbrock {
         t_end: f64,
         ctl: &mut StepControl,
     ) -> Result<(), IntegrationError> {
+        self.advance_observed(sys, t, y, t_end, ctl, |_, _| {})
+    }
+
+    /// `advance`, calling `on_step(t, y)` after every accepted step with the state at its end.
+    pub fn advance_observed<S: OdeSystem>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        ctl: &mut StepControl,
+        mut on_step: impl FnMut(f64, &[f64]),
+    ) -> Result<(), IntegrationError> {
         if t_end <= *t {
             return Ok(());
         }
@@ -605,6 +618,7 @@ impl Rosenbrock {
                 } else {
                     h * fac
                 };
+                on_step(*t, y);
             } else {
                 ctl.rejected += 1;
                 let fac = if err.is_finite() {
@@ -625,7 +639,7 @@ impl Rosenbrock {
 
     /// Fixed cost: the fewest equal steps no longer than `max_step`, a Jacobian and a
     /// factorisation every `jacobian_reuse` steps (every step for Ros4), no error control and
-    /// no rejection. `ctl.accepted` counts steps.
+    /// no rejection. `ctl.accepted` counts steps; `on_step(t, y)` sees the state after each.
     pub fn advance_fixed<S: OdeSystem>(
         &mut self,
         sys: &mut S,
@@ -634,6 +648,7 @@ impl Rosenbrock {
         t_end: f64,
         max_step: f64,
         ctl: &mut StepControl,
+        mut on_step: impl FnMut(f64, &[f64]),
     ) -> Result<(), IntegrationError> {
         let span = t_end - *t;
         if span <= 0.0 {
@@ -662,6 +677,7 @@ impl Rosenbrock {
             *t = if i == count { t_end } else { t0 + h * i as f64 };
             ctl.accepted += 1;
             w.jac_age += 1;
+            on_step(*t, y);
         }
         Ok(())
     }
@@ -775,8 +791,16 @@ mod tests {
                 // error wave and mislead the observed order).
                 let mut worst: f64 = 0.0;
                 for k in 1..=20 {
-                    ros.advance_fixed(&mut sys, &mut t, &mut y, k as f64 * 0.05, h, &mut ctl)
-                        .unwrap();
+                    ros.advance_fixed(
+                        &mut sys,
+                        &mut t,
+                        &mut y,
+                        k as f64 * 0.05,
+                        h,
+                        &mut ctl,
+                        |_, _| {},
+                    )
+                    .unwrap();
                     worst = worst.max((y[0] - exact(50.0, 0.05, t)).abs());
                 }
                 assert_eq!(ctl.accepted, (1.0 / h).round() as u64);
@@ -825,8 +849,16 @@ mod tests {
         let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0], StepControl::default());
         let mut worst: f64 = 0.0;
         for k in 1..=8 {
-            ros.advance_fixed(&mut sys, &mut t, &mut y, k as f64 * 0.5, h, &mut ctl)
-                .unwrap();
+            ros.advance_fixed(
+                &mut sys,
+                &mut t,
+                &mut y,
+                k as f64 * 0.5,
+                h,
+                &mut ctl,
+                |_, _| {},
+            )
+            .unwrap();
             let exact = 4.0 / 3.0 * t.cos() - (2.0 * t).cos() / 3.0;
             worst = worst.max((y[0] - exact).abs());
         }

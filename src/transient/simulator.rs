@@ -339,6 +339,17 @@ impl Simulator {
     /// `speed_end` [rad/s] over the interval (speed change terms of the unbalance and of the
     /// gyroscopic forces included); the speed is `speed_end` from then on.
     pub fn advance_ramp_to(&mut self, t_end: f64, speed_end: f64) -> Result<(), SimError> {
+        self.advance_ramp_to_observed(t_end, speed_end, f64::INFINITY, &mut |_, _| {})
+    }
+
+    /// `advance_ramp_to` with a step observer (see `advance_to_observed`).
+    pub fn advance_ramp_to_observed(
+        &mut self,
+        t_end: f64,
+        speed_end: f64,
+        max_step: f64,
+        on_step: &mut dyn FnMut(f64, &[f64]),
+    ) -> Result<(), SimError> {
         let t0 = self.state.time;
         if !speed_end.is_finite() || !(0.0..=MAX_SHAFT_SPEED).contains(&speed_end) {
             return Err(SimError::InvalidInput {
@@ -357,7 +368,7 @@ impl Simulator {
         let w0 = self.state.shaft_speed;
         let rate = (speed_end - w0) / (t_end - t0);
         self.ramp = Some((w0, rate, t0));
-        let res = self.advance_to(t_end);
+        let res = self.advance_to_observed(t_end, max_step, on_step);
         self.ramp = None;
         self.state.shaft_speed = speed_end;
         self.apply_speed();
@@ -397,7 +408,28 @@ impl Simulator {
 
     /// Integrate from the current time to `t_end` (>= current time), landing exactly on it.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
+        self.advance_to_observed(t_end, f64::INFINITY, &mut |_, _| {})
+    }
+
+    /// `advance_to` with a step observer: `on_step(t, y)` sees the ODE state after every accepted
+    /// integrator step (positions, then velocities: see `RotorBearingSystem`), the last at
+    /// `t_end`, and no step is longer than `max_step` [s] (infinity: the settings' own limit).
+    /// Lets a caller sample the trajectory between communication points (the FMU's running
+    /// outputs) without forcing landing points, which would break the integrator's step sequence.
+    pub fn advance_to_observed(
+        &mut self,
+        t_end: f64,
+        max_step: f64,
+        on_step: &mut dyn FnMut(f64, &[f64]),
+    ) -> Result<(), SimError> {
         let t0 = self.state.time;
+        if !(max_step > 0.0) {
+            return Err(SimError::InvalidInput {
+                field: "max_step".into(),
+                value: max_step,
+                expected: "a step > 0 s (infinity: no limit)".into(),
+            });
+        }
         if !t_end.is_finite() || t_end < t0 || t_end - t0 > self.settings.max_advance {
             return Err(SimError::InvalidInput {
                 field: "t_end".into(),
@@ -421,33 +453,55 @@ impl Simulator {
         }
         let st = &mut self.state;
         let mut t = st.time;
+        // The step limit of this call only (restored below).
+        let h_max = (self.integrator.h_max, self.rosenbrock.h_max);
+        self.integrator.h_max = h_max.0.min(max_step);
+        self.rosenbrock.h_max = h_max.1.min(max_step);
         let res = match self.settings.effective_solver() {
-            SolverKind::Explicit | SolverKind::Auto => {
-                self.integrator
-                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
-            }
+            SolverKind::Explicit | SolverKind::Auto => self.integrator.advance_observed(
+                &mut self.system,
+                &mut t,
+                &mut st.y,
+                t_end,
+                &mut st.control,
+                &mut *on_step,
+            ),
             SolverKind::Rosenbrock => {
                 self.rosenbrock.method = Method::W23;
-                self.rosenbrock
-                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+                self.rosenbrock.advance_observed(
+                    &mut self.system,
+                    &mut t,
+                    &mut st.y,
+                    t_end,
+                    &mut st.control,
+                    &mut *on_step,
+                )
             }
             SolverKind::Rosenbrock4 => {
                 self.rosenbrock.method = Method::Ros4;
-                self.rosenbrock
-                    .advance(&mut self.system, &mut t, &mut st.y, t_end, &mut st.control)
+                self.rosenbrock.advance_observed(
+                    &mut self.system,
+                    &mut t,
+                    &mut st.y,
+                    t_end,
+                    &mut st.control,
+                    &mut *on_step,
+                )
             }
-            SolverKind::FixedStep { max_step } => {
+            SolverKind::FixedStep { max_step: fixed } => {
                 self.rosenbrock.method = FIXED_COST_METHOD;
                 self.rosenbrock.advance_fixed(
                     &mut self.system,
                     &mut t,
                     &mut st.y,
                     t_end,
-                    max_step,
+                    fixed.min(max_step),
                     &mut st.control,
+                    &mut *on_step,
                 )
             }
         };
+        (self.integrator.h_max, self.rosenbrock.h_max) = h_max;
         st.time = t;
         for (g, v) in st.ring_guess.iter_mut().zip(self.system.ring_guess()) {
             *g = v;
