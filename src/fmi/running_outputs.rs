@@ -69,8 +69,9 @@ pub struct RunningOutputs {
     state: RunningState,
     extent: SlidingExtent,
     estimator: WhirlEstimator,
-    /// Probe displacement rows over the reduced positions, x then y per probe (`nr` entries
-    /// each): a probe's velocity is the same row over the velocities.
+    /// Probe displacement rows over the reduced positions, transposed: entry k * channels + c
+    /// is the weight of position k in channel c (x, y per probe). A probe's velocity is the same
+    /// row over the velocities.
     rows: Vec<f64>,
     nr: usize,
     /// Knot scratch: positions and velocities (x, y per probe).
@@ -97,8 +98,8 @@ impl RunningOutputs {
             unit[c] = 1.0;
             for i in 0..PROBE_COUNT.min(sys.probe_count()) {
                 let (px, py) = sys.probe_position(i, &unit);
-                rows[2 * i * nr + c] = px;
-                rows[(2 * i + 1) * nr + c] = py;
+                rows[c * channels + 2 * i] = px;
+                rows[c * channels + 2 * i + 1] = py;
             }
             unit[c] = 0.0;
         }
@@ -140,14 +141,17 @@ impl RunningOutputs {
     pub fn knot(&mut self, t: f64, y: &[f64]) {
         let nr = self.nr;
         let (q, dq) = (&y[..nr], &y[nr..2 * nr]);
-        for (c, row) in self.rows.chunks_exact(nr).enumerate() {
-            let (mut p, mut v) = (0.0, 0.0);
-            for k in 0..nr {
-                p += row[k] * q[k];
-                v += row[k] * dq[k];
+        // All channels at once (independent sums, vectorised), each summed over k in order.
+        const C: usize = 2 * PROBE_COUNT;
+        let (mut p, mut v) = ([0.0; C], [0.0; C]);
+        for ((row, &qk), &vk) in self.rows.chunks_exact(C).zip(q).zip(dq) {
+            let row: &[f64; C] = row.try_into().unwrap_or(&[0.0; C]);
+            for c in 0..C {
+                p[c] += row[c] * qk;
+                v[c] += row[c] * vk;
             }
-            (self.p[c], self.v[c]) = (p, v);
         }
+        (self.p, self.v) = (p, v);
         let RunningState {
             resampler,
             ring,

@@ -12,7 +12,7 @@
 //!
 //! Pure numerics: no simulator, no FMI types.
 
-use super::fft::{fft_in_place, Complex};
+use super::fft::Complex;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -212,8 +212,7 @@ impl SampleRing {
 /// last n samples) is the tail of the previous block plus the head of the current one, so its
 /// max is max(suffix max of the previous block at the head's length, running max of the head).
 /// The running max costs one comparison per sample and lane; the suffix maxima are computed in
-/// one backward pass over the ring when a block completes (when the ring holds exactly that
-/// block). Each lane (orbit, direction) is branch-free and contiguous, so the per-sample work is
+/// one backward pass over the block's stored projections when it completes. Each lane (orbit, direction) is branch-free and contiguous, so the per-sample work is
 /// a few vectorisable loops; the values are exactly the max and min of the window's samples.
 #[derive(Debug, Clone)]
 pub struct SlidingExtent {
@@ -231,10 +230,10 @@ pub struct SlidingExtent {
     head_max: Vec<f64>,
     head_min: Vec<f64>,
     /// Suffix max / min of the previous block: entry k * lanes + lane covers offsets k .. n.
+    /// Rows below the head's length are out of the window's reach: there `tail_max` holds the
+    /// current block's projections instead.
     tail_max: Vec<f64>,
     tail_min: Vec<f64>,
-    /// Projections of one sample (scratch).
-    projected: Vec<f64>,
 }
 
 impl SlidingExtent {
@@ -267,7 +266,6 @@ impl SlidingExtent {
             head_min: vec![f64::INFINITY; lanes],
             tail_max: vec![f64::NEG_INFINITY; capacity * lanes],
             tail_min: vec![f64::INFINITY; capacity * lanes],
-            projected: vec![0.0; lanes],
         }
     }
 
@@ -305,19 +303,23 @@ impl SlidingExtent {
         debug_assert_eq!(ring.capacity(), self.capacity);
         self.absorb(ring, ring.next_sequence() - 1);
         if self.head_len == self.capacity {
-            // The ring now holds exactly the completed block.
-            self.fill_tail(ring, ring.next_sequence() - self.capacity as u64, 0);
+            self.fill_tail(0);
         }
     }
 
-    /// Add sample `seq` to the head's running extrema.
+    /// Add sample `seq` to the head's running extrema, and keep its projections in the tail's
+    /// row at its offset: the window no longer reaches that row of the previous block, and the
+    /// block's completion turns the rows into suffix extrema without projecting again.
     fn absorb(&mut self, ring: &SampleRing, seq: u64) {
-        Self::project(&self.pairs, &self.dirs, ring, seq, &mut self.projected);
+        let lanes = self.lanes();
+        let row = self.head_len * lanes..(self.head_len + 1) * lanes;
+        let projected = &mut self.tail_max[row];
+        Self::project(&self.pairs, &self.dirs, ring, seq, projected);
         for ((hi, lo), &v) in self
             .head_max
             .iter_mut()
             .zip(self.head_min.iter_mut())
-            .zip(&self.projected)
+            .zip(projected.iter())
         {
             // Comparisons rather than f64::max: identical results in every replay.
             if v > *hi {
@@ -330,10 +332,10 @@ impl SlidingExtent {
         self.head_len += 1;
     }
 
-    /// The block starting at sequence `block_start` is complete and held by the ring from
-    /// offset `from` on: its suffix extrema (offsets `from` .. n) become the tail, and the head
-    /// starts empty. Allocates nothing (the head's buffers serve as the running extrema).
-    fn fill_tail(&mut self, ring: &SampleRing, block_start: u64, from: usize) {
+    /// The block is complete, its projections stored in the tail's rows `from` .. n: turn them
+    /// into suffix extrema (row k covers offsets k .. n), and start an empty head. Allocates
+    /// nothing (the head's buffers serve as the running extrema).
+    fn fill_tail(&mut self, from: usize) {
         let lanes = self.lanes();
         let (mut hi, mut lo) = (
             std::mem::take(&mut self.head_max),
@@ -342,23 +344,12 @@ impl SlidingExtent {
         hi.fill(f64::NEG_INFINITY);
         lo.fill(f64::INFINITY);
         for k in (from..self.capacity).rev() {
-            Self::project(
-                &self.pairs,
-                &self.dirs,
-                ring,
-                block_start + k as u64,
-                &mut self.projected,
-            );
             let row = k * lanes..(k + 1) * lanes;
             let tails = self.tail_max[row.clone()]
                 .iter_mut()
                 .zip(&mut self.tail_min[row]);
-            for (((h, l), &v), (th, tl)) in hi
-                .iter_mut()
-                .zip(lo.iter_mut())
-                .zip(&self.projected)
-                .zip(tails)
-            {
+            for ((h, l), (th, tl)) in hi.iter_mut().zip(lo.iter_mut()).zip(tails) {
+                let v = *th;
                 if v > *h {
                     *h = v;
                 }
@@ -390,7 +381,19 @@ impl SlidingExtent {
         if next >= n {
             // The ring holds the previous block from offset `head` on (all the window can still
             // reach of it), then the current block's head.
-            self.fill_tail(ring, next - head - n, head as usize);
+            let lanes = self.lanes();
+            let block_start = next - head - n;
+            for k in head as usize..self.capacity {
+                let row = k * lanes..(k + 1) * lanes;
+                Self::project(
+                    &self.pairs,
+                    &self.dirs,
+                    ring,
+                    block_start + k as u64,
+                    &mut self.tail_max[row],
+                );
+            }
+            self.fill_tail(head as usize);
         }
         for seq in next - head..next {
             self.absorb(ring, seq);
@@ -486,6 +489,8 @@ pub struct WhirlEstimator {
     z: Vec<Complex>,
     /// Zero-padded spectrum (power of two >= 2 x capacity).
     spectrum: Vec<Complex>,
+    /// exp(-2 pi i k / spectrum length), k < length / 2: the FFT's twiddle factors.
+    twiddles: Vec<Complex>,
 }
 
 impl WhirlEstimator {
@@ -497,32 +502,92 @@ impl WhirlEstimator {
             .map(|k| 0.5 - 0.5 * (2.0 * PI * (k as f64 + 0.5) / n as f64).cos())
             .collect();
         let window_sum = window.iter().sum();
+        let m = (2 * n).next_power_of_two();
+        let twiddles = (0..m / 2)
+            .map(|k| {
+                let a = -2.0 * PI * k as f64 / m as f64;
+                (a.cos(), a.sin())
+            })
+            .collect();
         WhirlEstimator {
             search,
             window,
             window_sum,
             z: vec![(0.0, 0.0); n],
-            spectrum: vec![(0.0, 0.0); (2 * n).next_power_of_two()],
+            spectrum: vec![(0.0, 0.0); m],
+            twiddles,
+        }
+    }
+
+    /// In-place forward DFT of `spectrum` (radix 2, decimation in time) with the tabulated
+    /// twiddles: no serial twiddle recurrence, and exact twiddles.
+    fn transform(&mut self) {
+        let data = &mut self.spectrum;
+        let m = data.len();
+        let bits = m.trailing_zeros();
+        for i in 0..m {
+            let j = i.reverse_bits() >> (usize::BITS - bits);
+            if j > i {
+                data.swap(i, j);
+            }
+        }
+        let mut half = 1;
+        while half < m {
+            let stride = m / (2 * half);
+            for block in data.chunks_exact_mut(2 * half) {
+                let (lo, hi) = block.split_at_mut(half);
+                for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
+                    let w = self.twiddles[k * stride];
+                    let t = (b.0 * w.0 - b.1 * w.1, b.0 * w.1 + b.1 * w.0);
+                    (*a, *b) = ((a.0 + t.0, a.1 + t.1), (a.0 - t.0, a.1 - t.1));
+                }
+            }
+            half *= 2;
         }
     }
 
     /// |windowed DTFT| / window sum of the stored samples at `f` [Hz]: the radius of a forward
     /// circular component at exactly f (negative f: backward).
     fn amplitude_at(&self, f: f64, dt: f64) -> f64 {
+        const LANES: usize = 4;
         let step = -2.0 * PI * f * dt;
-        let (sr, si) = (step.cos(), step.sin());
-        let (mut c, mut s) = (1.0, 0.0);
-        let (mut re, mut im) = (0.0, 0.0);
-        for (k, zk) in self.z.iter().enumerate() {
-            re += zk.0 * c - zk.1 * s;
-            im += zk.0 * s + zk.1 * c;
-            // Re-seed the phasor now and then to bound round-off.
-            if k % 256 == 255 {
-                let a = step * (k + 1) as f64;
-                (c, s) = (a.cos(), a.sin());
-            } else {
-                (c, s) = (c * sr - s * si, c * si + s * sr);
+        let phasor = |k: usize| {
+            let a = step * k as f64;
+            (a.cos(), a.sin())
+        };
+        // Four interleaved phasor chains (samples 4 j + r), each advanced by four steps: the
+        // recurrences are independent, so they run in parallel.
+        let advance = phasor(LANES);
+        let mut ph: [Complex; LANES] = std::array::from_fn(phasor);
+        let mut acc = [(0.0, 0.0); LANES];
+        let chunks = self.z.chunks_exact(LANES);
+        let tail = chunks.remainder();
+        for (j, chunk) in chunks.enumerate() {
+            for r in 0..LANES {
+                let (z, (c, s)) = (chunk[r], ph[r]);
+                acc[r].0 += z.0 * c - z.1 * s;
+                acc[r].1 += z.0 * s + z.1 * c;
             }
+            // Re-seed the phasors now and then to bound round-off.
+            if j % 64 == 63 {
+                ph = std::array::from_fn(|r| phasor(LANES * (j + 1) + r));
+            } else {
+                for p in &mut ph {
+                    *p = (
+                        p.0 * advance.0 - p.1 * advance.1,
+                        p.0 * advance.1 + p.1 * advance.0,
+                    );
+                }
+            }
+        }
+        let start = self.z.len() - tail.len();
+        let (mut re, mut im) = acc
+            .iter()
+            .fold((0.0, 0.0), |(re, im), a| (re + a.0, im + a.1));
+        for (k, z) in tail.iter().enumerate() {
+            let (c, s) = phasor(start + k);
+            re += z.0 * c - z.1 * s;
+            im += z.0 * s + z.1 * c;
         }
         (re * re + im * im).sqrt() / self.window_sum
     }
@@ -571,7 +636,7 @@ impl WhirlEstimator {
         for v in &mut self.spectrum[n..] {
             *v = (0.0, 0.0);
         }
-        fft_in_place(&mut self.spectrum);
+        self.transform();
         let m = self.spectrum.len();
         let df = 1.0 / (m as f64 * dt);
         // Hann main lobe half width: 2 / T. Stay clear of the mean (DC) and of the 1x line.
@@ -786,6 +851,51 @@ mod tests {
                 w.amplitude
             );
             assert!((w.synchronous_amplitude - 5e-6).abs() < 0.01 * 5e-6);
+        }
+    }
+
+    #[test]
+    fn tabulated_fft_and_phasor_dtft_match_direct_sums() {
+        let n = 1001;
+        let mut est = WhirlEstimator::new(n, WhirlSearch::default());
+        for k in 0..n {
+            let t = k as f64;
+            est.z[k] = (
+                (0.37 * t).sin() + 0.1 * (t * 1e-2).cos(),
+                (0.11 * t).cos() - 0.3,
+            );
+        }
+        let m = est.spectrum.len();
+        est.spectrum[..n].copy_from_slice(&est.z);
+        est.transform();
+        let scale: f64 = est.z.iter().map(|z| z.0.abs() + z.1.abs()).sum();
+        for bin in [0, 1, 7, 300, m / 2, m - 1] {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (k, z) in est.z.iter().enumerate() {
+                let a = -2.0 * PI * (bin * k) as f64 / m as f64;
+                re += z.0 * a.cos() - z.1 * a.sin();
+                im += z.0 * a.sin() + z.1 * a.cos();
+            }
+            let got = est.spectrum[bin];
+            assert!(
+                (got.0 - re).abs() + (got.1 - im).abs() < 1e-12 * scale,
+                "bin {bin}"
+            );
+        }
+        let dt = 2e-5;
+        for f in [0.0, 123.4, 1666.7, -800.0] {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (k, z) in est.z.iter().enumerate() {
+                let a = -2.0 * PI * f * k as f64 * dt;
+                re += z.0 * a.cos() - z.1 * a.sin();
+                im += z.0 * a.sin() + z.1 * a.cos();
+            }
+            let want = (re * re + im * im).sqrt() / est.window_sum;
+            let got = est.amplitude_at(f, dt);
+            assert!(
+                (got - want).abs() < 1e-12 * scale / est.window_sum,
+                "{f}: {got} vs {want}"
+            );
         }
     }
 
