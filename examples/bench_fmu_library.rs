@@ -7,7 +7,8 @@
 //! landing points) from the master's.
 //!
 //! cargo run --release --example bench_fmu_library [-- simulated_seconds [library|instance]]
-//! (the second argument runs one side only, for profiling; best of `BENCH_REPEATS` runs, default 3)
+//! (the second argument runs one side only, for profiling; best of `BENCH_REPEATS` runs, default 3;
+//! `BENCH_H` picks one communication step size)
 
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -30,7 +31,12 @@ fn main() {
         .unwrap_or(3);
     let model = reference_model();
     // Alternate library and instance runs so that both see the same machine load.
-    for h in [5e-5, 1e-3] {
+    // BENCH_H=<s>: one communication step size only.
+    let steps: Vec<f64> = match std::env::var("BENCH_H").ok().and_then(|s| s.parse().ok()) {
+        Some(h) => vec![h],
+        None => vec![5e-5, 1e-3],
+    };
+    for h in steps {
         if only != "instance" {
             library(&model, h, t_end, repeats);
         }

@@ -592,6 +592,24 @@ impl Instance {
             .ok_or_else(|| FmuError::Simulation("the simulator could not be built".into()))
     }
 
+    /// The live simulator for fmi2DoStep. Parameters and the experiment are fixed once
+    /// initialization is over (the setters refuse them; fmi2SetFMUstate and fmi2Reset rebuild or
+    /// drop the simulator), so in StepComplete a live simulator is current without comparing
+    /// its key (a string comparison per step).
+    fn stepping_simulator(&mut self) -> Result<&mut LiveSimulator, FmuError> {
+        let current = self.state.phase == Phase::StepComplete && self.live.is_some();
+        if !current {
+            return self.ensure_simulator();
+        }
+        debug_assert!(self.live.as_ref().is_some_and(|live| {
+            live.key.parameters == self.state.parameters
+                && live.key.experiment == self.state.experiment
+        }));
+        self.live
+            .as_mut()
+            .ok_or_else(|| FmuError::Simulation("no simulator".into()))
+    }
+
     // ---- life cycle ------------------------------------------------------------------------
 
     pub fn setup_experiment(
@@ -705,7 +723,7 @@ impl Instance {
         );
         let slopes = self.state.input_derivatives;
         let [speed_var, supply_var, scale_var] = *variables::continuous_inputs();
-        let live = self.ensure_simulator()?;
+        let live = self.stepping_simulator()?;
         let t0 = live.simulator.time();
         let target = t_end.max(t0);
         // The inputs at the end of the step (the lines clamped to the input ranges).
@@ -795,8 +813,7 @@ impl Instance {
                     }
                 }
             }
-            live.running
-                .refresh_whirl(live.simulator.state().shaft_speed);
+            live.running.finish_step(live.simulator.state().shaft_speed);
             if oil_ramps {
                 live.apply_oil(supply_end, scale_end, false)?;
             }

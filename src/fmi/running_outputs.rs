@@ -74,6 +74,10 @@ pub struct RunningOutputs {
     /// row over the velocities.
     rows: Vec<f64>,
     nr: usize,
+    /// p-p x, p-p y and orbit diameter per probe as of the last `finish_step` (what the
+    /// outputs read), and the per-lane extents they come from.
+    amplitudes: [[f64; 3]; PROBE_COUNT],
+    extents: Vec<f64>,
     /// Knot scratch: positions and velocities (x, y per probe).
     p: [f64; 2 * PROBE_COUNT],
     v: [f64; 2 * PROBE_COUNT],
@@ -121,10 +125,13 @@ impl RunningOutputs {
             ),
             rows,
             nr,
+            amplitudes: [[0.0; 3]; PROBE_COUNT],
+            extents: vec![0.0; PROBE_COUNT * DIAMETER_DIRECTIONS],
             p: [0.0; 2 * PROBE_COUNT],
             v: [0.0; 2 * PROBE_COUNT],
         };
         out.knot(sim.time(), &sim.state().y);
+        out.update_amplitudes();
         Ok(out)
     }
 
@@ -168,9 +175,26 @@ impl RunningOutputs {
         *since_whirl += new_samples;
     }
 
-    /// End of a communication step at shaft speed `omega` [rad/s]: a fresh whirl estimate once
-    /// the window is full and a quarter window of new samples has come in since the last one.
-    pub fn refresh_whirl(&mut self, omega: f64) {
+    /// End of a communication step at shaft speed `omega` [rad/s]: the amplitudes over the
+    /// window, and a fresh whirl estimate once the window is full and a quarter window of new
+    /// samples has come in since the last one.
+    pub fn finish_step(&mut self, omega: f64) {
+        self.update_amplitudes();
+        self.refresh_whirl(omega);
+    }
+
+    /// p-p and diameters of every probe from the extents of all lanes at once.
+    fn update_amplitudes(&mut self) {
+        let ring = &self.state.ring;
+        self.extent.extents_into(ring, &mut self.extents);
+        let d = self.extent.directions();
+        for (a, lanes) in self.amplitudes.iter_mut().zip(self.extents.chunks_exact(d)) {
+            let diameter = lanes.iter().fold(0.0, |m: f64, &e| m.max(e));
+            *a = [lanes[0], lanes[d / 2], diameter];
+        }
+    }
+
+    fn refresh_whirl(&mut self, omega: f64) {
         let RunningState {
             resampler,
             ring,
@@ -186,13 +210,14 @@ impl RunningOutputs {
         }
     }
 
-    /// p-p of x (dir = 0), y or the orbit diameter of probe `i` over the trailing window [m].
+    /// p-p of x, y or the orbit diameter of probe `i` over the trailing window [m], as of the
+    /// last `finish_step`.
     pub fn peak_to_peak(&self, i: usize, kind: PeakToPeak) -> f64 {
-        let ring = &self.state.ring;
+        let a = self.amplitudes.get(i).copied().unwrap_or_default();
         match kind {
-            PeakToPeak::X => self.extent.peak_to_peak_x(ring, i),
-            PeakToPeak::Y => self.extent.peak_to_peak_y(ring, i),
-            PeakToPeak::Diameter => self.extent.diameter(ring, i),
+            PeakToPeak::X => a[0],
+            PeakToPeak::Y => a[1],
+            PeakToPeak::Diameter => a[2],
         }
     }
 
@@ -220,6 +245,7 @@ impl RunningOutputs {
         self.state = saved.clone();
         self.state.resampler.restore_buffers();
         self.extent.rebuild(&self.state.ring);
+        self.update_amplitudes();
         Ok(())
     }
 }

@@ -321,47 +321,46 @@ impl SlidingExtent {
             .zip(self.head_min.iter_mut())
             .zip(projected.iter())
         {
-            // Comparisons rather than f64::max: identical results in every replay.
-            if v > *hi {
-                *hi = v;
-            }
-            if v < *lo {
-                *lo = v;
-            }
+            // Selects (maxpd/minpd), the same operations in every replay.
+            *hi = if v > *hi { v } else { *hi };
+            *lo = if v < *lo { v } else { *lo };
         }
         self.head_len += 1;
     }
 
     /// The block is complete, its projections stored in the tail's rows `from` .. n: turn them
-    /// into suffix extrema (row k covers offsets k .. n), and start an empty head. Allocates
-    /// nothing (the head's buffers serve as the running extrema).
+    /// into suffix extrema (row k covers offsets k .. n), and start an empty head.
     fn fill_tail(&mut self, from: usize) {
+        const G: usize = 4;
         let lanes = self.lanes();
-        let (mut hi, mut lo) = (
-            std::mem::take(&mut self.head_max),
-            std::mem::take(&mut self.head_min),
-        );
-        hi.fill(f64::NEG_INFINITY);
-        lo.fill(f64::INFINITY);
-        for k in (from..self.capacity).rev() {
-            let row = k * lanes..(k + 1) * lanes;
-            let tails = self.tail_max[row.clone()]
-                .iter_mut()
-                .zip(&mut self.tail_min[row]);
-            for ((h, l), (th, tl)) in hi.iter_mut().zip(lo.iter_mut()).zip(tails) {
-                let v = *th;
-                if v > *h {
-                    *h = v;
+        // Lanes in groups of G, each group's running extrema in registers down the rows (the
+        // group's loads, selects and stores vectorise).
+        for g in (0..lanes).step_by(G) {
+            let width = G.min(lanes - g);
+            let (mut hi, mut lo) = ([f64::NEG_INFINITY; G], [f64::INFINITY; G]);
+            for k in (from..self.capacity).rev() {
+                let at = k * lanes + g;
+                let th = &mut self.tail_max[at..at + width];
+                let tl = &mut self.tail_min[at..at + width];
+                if width == G {
+                    for r in 0..G {
+                        let v = th[r];
+                        hi[r] = if v > hi[r] { v } else { hi[r] };
+                        lo[r] = if v < lo[r] { v } else { lo[r] };
+                        (th[r], tl[r]) = (hi[r], lo[r]);
+                    }
+                } else {
+                    for r in 0..width {
+                        let v = th[r];
+                        hi[r] = if v > hi[r] { v } else { hi[r] };
+                        lo[r] = if v < lo[r] { v } else { lo[r] };
+                        (th[r], tl[r]) = (hi[r], lo[r]);
+                    }
                 }
-                if v < *l {
-                    *l = v;
-                }
-                (*th, *tl) = (*h, *l);
             }
         }
-        hi.fill(f64::NEG_INFINITY);
-        lo.fill(f64::INFINITY);
-        (self.head_max, self.head_min) = (hi, lo);
+        self.head_max.fill(f64::NEG_INFINITY);
+        self.head_min.fill(f64::INFINITY);
         self.head_len = 0;
         self.has_tail = true;
     }
@@ -408,6 +407,30 @@ impl SlidingExtent {
             (hi, lo) = (hi.max(self.tail_max[k]), lo.min(self.tail_min[k]));
         }
         (hi, lo)
+    }
+
+    /// `extent` of every (orbit, direction) lane at once into `out` (orbit-major; as many as
+    /// `out` holds).
+    pub fn extents_into(&self, ring: &SampleRing, out: &mut [f64]) {
+        let lanes = self.lanes();
+        let n = out.len().min(lanes);
+        if ring.is_empty() {
+            out[..n].fill(0.0);
+            return;
+        }
+        let (hi, lo) = (&self.head_max[..n], &self.head_min[..n]);
+        if self.has_tail {
+            let row = self.head_len * lanes;
+            let (th, tl) = (&self.tail_max[row..row + n], &self.tail_min[row..row + n]);
+            for i in 0..n {
+                let (h, l) = (hi[i].max(th[i]), lo[i].min(tl[i]));
+                out[i] = if h >= l { h - l } else { 0.0 };
+            }
+        } else {
+            for i in 0..n {
+                out[i] = if hi[i] >= lo[i] { hi[i] - lo[i] } else { 0.0 };
+            }
+        }
     }
 
     /// max - min of orbit `pair` along direction `dir` over the ring's samples (0 when empty).
