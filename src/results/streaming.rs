@@ -218,8 +218,9 @@ impl SampleRing {
 pub struct SlidingExtent {
     /// (x channel, y channel) of each orbit in the ring.
     pairs: Vec<(usize, usize)>,
-    /// (cos, sin) of each direction.
-    dirs: Vec<(f64, f64)>,
+    /// cos and sin of each direction (separate arrays: the projections vectorise).
+    cos: Vec<f64>,
+    sin: Vec<f64>,
     /// Block length = window length = ring capacity.
     capacity: usize,
     /// Samples in the current block (0 .. capacity).
@@ -242,7 +243,7 @@ impl SlidingExtent {
     pub fn new(pairs: &[(usize, usize)], directions: usize, capacity: usize) -> Self {
         let d = directions.max(2);
         let capacity = capacity.max(1);
-        let dirs = (0..d)
+        let dirs: Vec<(f64, f64)> = (0..d)
             .map(|j| {
                 let a = j as f64 * PI / d as f64;
                 // Exact axes: the p-p of x and y must be exactly max - min.
@@ -258,7 +259,8 @@ impl SlidingExtent {
         let lanes = pairs.len() * d;
         SlidingExtent {
             pairs: pairs.to_vec(),
-            dirs,
+            cos: dirs.iter().map(|d| d.0).collect(),
+            sin: dirs.iter().map(|d| d.1).collect(),
             capacity,
             head_len: 0,
             has_tail: false,
@@ -270,7 +272,7 @@ impl SlidingExtent {
     }
 
     pub fn directions(&self) -> usize {
-        self.dirs.len()
+        self.cos.len()
     }
 
     fn lanes(&self) -> usize {
@@ -279,16 +281,15 @@ impl SlidingExtent {
 
     /// Project sample `seq` of `ring` onto every lane, into `out`.
     fn project(
-        pairs: &[(usize, usize)],
-        dirs: &[(f64, f64)],
+        (pairs, cos, sin): (&[(usize, usize)], &[f64], &[f64]),
         ring: &SampleRing,
         seq: u64,
         out: &mut [f64],
     ) {
-        let d = dirs.len();
-        for (pair, &(cx, cy)) in pairs.iter().enumerate() {
+        let d = cos.len();
+        for (&(cx, cy), o) in pairs.iter().zip(out.chunks_exact_mut(d)) {
             let (x, y) = (ring.value(seq, cx), ring.value(seq, cy));
-            for (o, &(c, s)) in out[pair * d..(pair + 1) * d].iter_mut().zip(dirs) {
+            for ((o, &c), &s) in o.iter_mut().zip(cos).zip(sin) {
                 *o = x * c + y * s;
             }
         }
@@ -314,7 +315,7 @@ impl SlidingExtent {
         let lanes = self.lanes();
         let row = self.head_len * lanes..(self.head_len + 1) * lanes;
         let projected = &mut self.tail_max[row];
-        Self::project(&self.pairs, &self.dirs, ring, seq, projected);
+        Self::project((&self.pairs, &self.cos, &self.sin), ring, seq, projected);
         for ((hi, lo), &v) in self
             .head_max
             .iter_mut()
@@ -331,36 +332,25 @@ impl SlidingExtent {
     /// The block is complete, its projections stored in the tail's rows `from` .. n: turn them
     /// into suffix extrema (row k covers offsets k .. n), and start an empty head.
     fn fill_tail(&mut self, from: usize) {
-        const G: usize = 4;
         let lanes = self.lanes();
-        // Lanes in groups of G, each group's running extrema in registers down the rows (the
-        // group's loads, selects and stores vectorise).
-        for g in (0..lanes).step_by(G) {
-            let width = G.min(lanes - g);
-            let (mut hi, mut lo) = ([f64::NEG_INFINITY; G], [f64::INFINITY; G]);
-            for k in (from..self.capacity).rev() {
-                let at = k * lanes + g;
-                let th = &mut self.tail_max[at..at + width];
-                let tl = &mut self.tail_min[at..at + width];
-                if width == G {
-                    for r in 0..G {
-                        let v = th[r];
-                        hi[r] = if v > hi[r] { v } else { hi[r] };
-                        lo[r] = if v < lo[r] { v } else { lo[r] };
-                        (th[r], tl[r]) = (hi[r], lo[r]);
-                    }
-                } else {
-                    for r in 0..width {
-                        let v = th[r];
-                        hi[r] = if v > hi[r] { v } else { hi[r] };
-                        lo[r] = if v < lo[r] { v } else { lo[r] };
-                        (th[r], tl[r]) = (hi[r], lo[r]);
-                    }
-                }
+        // Row by row (contiguous), the running extrema in the head's buffers.
+        let (hi, lo) = (&mut self.head_max, &mut self.head_min);
+        hi.fill(f64::NEG_INFINITY);
+        lo.fill(f64::INFINITY);
+        let rows = self
+            .tail_max
+            .chunks_exact_mut(lanes)
+            .zip(self.tail_min.chunks_exact_mut(lanes));
+        for (th, tl) in rows.skip(from).rev() {
+            for (((h, l), t), u) in hi.iter_mut().zip(lo.iter_mut()).zip(th).zip(tl) {
+                let v = *t;
+                *h = if v > *h { v } else { *h };
+                *l = if v < *l { v } else { *l };
+                (*t, *u) = (*h, *l);
             }
         }
-        self.head_max.fill(f64::NEG_INFINITY);
-        self.head_min.fill(f64::INFINITY);
+        hi.fill(f64::NEG_INFINITY);
+        lo.fill(f64::INFINITY);
         self.head_len = 0;
         self.has_tail = true;
     }
@@ -385,8 +375,7 @@ impl SlidingExtent {
             for k in head as usize..self.capacity {
                 let row = k * lanes..(k + 1) * lanes;
                 Self::project(
-                    &self.pairs,
-                    &self.dirs,
+                    (&self.pairs, &self.cos, &self.sin),
                     ring,
                     block_start + k as u64,
                     &mut self.tail_max[row],
@@ -438,7 +427,7 @@ impl SlidingExtent {
         if ring.is_empty() {
             return 0.0;
         }
-        let (hi, lo) = self.lane_extrema(pair * self.dirs.len() + dir);
+        let (hi, lo) = self.lane_extrema(pair * self.cos.len() + dir);
         if hi >= lo {
             hi - lo
         } else {
@@ -453,12 +442,12 @@ impl SlidingExtent {
 
     /// Peak-to-peak of the y channel (needs an even direction count).
     pub fn peak_to_peak_y(&self, ring: &SampleRing, pair: usize) -> f64 {
-        self.extent(ring, pair, self.dirs.len() / 2)
+        self.extent(ring, pair, self.cos.len() / 2)
     }
 
     /// Largest projected extent: the orbit diameter within cos(pi / (2 directions)) below.
     pub fn diameter(&self, ring: &SampleRing, pair: usize) -> f64 {
-        (0..self.dirs.len())
+        (0..self.cos.len())
             .map(|d| self.extent(ring, pair, d))
             .fold(0.0, f64::max)
     }
