@@ -293,7 +293,7 @@ def test_a_speed_line_leaving_the_range_is_held_at_the_bound_with_a_warning(slav
 def test_an_oil_input_derivative_moves_the_film_viscosity_inside_the_step(slave_factory, vrs):
     """oil.viscosity_scale ramping 1 -> 2 over 5 steps of 1 ms with its derivative, against
     holds: per step at the start value (H) and per 0.1 ms at the sub-step midpoints (H / 10).
-    The FMU applies the viscosity piecewise at the midpoints of its landing-point intervals
+    The FMU applies the viscosity piecewise at the midpoints of its integration pieces
     (at most 0.1 ms), so the fine midpoint hold is nearly the same input: its deviation from the
     ramp run must be far below the coarse hold's, which lags the viscosity by up to 0.2 (bound
     0.01; measured: orbit 1.3e-4 m, deviations 9.0e-6 m and 5.6e-9 m)."""

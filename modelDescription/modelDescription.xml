@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="2341a15e-b1a2-e4c7-670f-7e8cbbe9bfc2"
+  guid="e33b4db1-5125-8da8-662b-e2f70c97a6b7"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -225,7 +225,7 @@
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="outputs.sample_interval" valueReference="11" causality="parameter" variability="fixed" initial="exact"
-        description="Uniform sample interval of the running outputs (samples interpolated between integrator landing points); the window must hold 16 to 131072 samples">
+        description="Uniform sample interval of the running outputs (samples interpolated between integrator steps); the window must hold 16 to 131072 samples">
       <Real declaredType="Time" unit="s" min="1e-6" max="0.001" start="2e-5"/>
     </ScalarVariable>
     <!-- 24 -->

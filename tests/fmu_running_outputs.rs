@@ -17,7 +17,7 @@ use turborotor::fmi::instance::{apply_parameters, bearing_layout, Instance, Para
 use turborotor::fmi::logging::Logger;
 use turborotor::fmi::variables::{BaseType, VARIABLES};
 use turborotor::model::load_model_file;
-use turborotor::transient::{SimSettings, Simulator};
+use turborotor::transient::{SimSettings, Simulator, SolverKind};
 
 const SPEED: f64 = 100_000.0 * PI / 30.0;
 const WINDOW: f64 = 0.02;
@@ -239,21 +239,37 @@ fn running_outputs_match_a_finely_sampled_library_run() {
 
 #[test]
 fn the_step_observer_sees_every_accepted_step_and_the_cap_holds() {
+    for solver in [
+        SolverKind::Auto,
+        SolverKind::Explicit,
+        SolverKind::Rosenbrock4,
+        SolverKind::FixedStep { max_step: 2.5e-5 },
+    ] {
+        observe(&SimSettings {
+            solver,
+            ..SimSettings::default()
+        });
+    }
+}
+
+fn observe(settings: &SimSettings) {
     let model = turborotor::model::reference_model();
-    let settings = SimSettings::default();
+    let (span, count) = (1e-3, 3);
     let run = |cap: f64| {
-        let mut sim = Simulator::new(&model, &settings, 0.0).unwrap();
+        let mut sim = Simulator::new(&model, settings, 0.0).unwrap();
         sim.set_shaft_speed(SPEED).unwrap();
         let mut seen: Vec<(f64, Vec<f64>)> = vec![];
-        for k in 1..=4 {
-            let t_end = k as f64 * 1e-3;
+        for k in 1..=count {
+            let t_end = k as f64 * span;
             let before = sim.state().control.accepted;
             let first = seen.len();
             sim.advance_to_observed(t_end, cap, &mut |t, y| seen.push((t, y.to_vec())))
                 .unwrap();
             assert_eq!(
                 (seen.len() - first) as u64,
-                sim.state().control.accepted - before
+                sim.state().control.accepted - before,
+                "{:?}",
+                settings.solver
             );
             let (t_last, y_last) = seen.last().unwrap();
             assert_eq!(*t_last, t_end);
@@ -262,24 +278,25 @@ fn the_step_observer_sees_every_accepted_step_and_the_cap_holds() {
         (sim, seen)
     };
     let (observed, seen) = run(f64::INFINITY);
-    let mut plain = Simulator::new(&model, &settings, 0.0).unwrap();
+    let mut plain = Simulator::new(&model, settings, 0.0).unwrap();
     plain.set_shaft_speed(SPEED).unwrap();
-    for k in 1..=4 {
-        plain.advance_to(k as f64 * 1e-3).unwrap();
+    for k in 1..=count {
+        plain.advance_to(k as f64 * span).unwrap();
     }
     assert_eq!(plain.state(), observed.state(), "observing changed the run");
     let longest =
         |seen: &[(f64, Vec<f64>)]| seen.windows(2).map(|w| w[1].0 - w[0].0).fold(0.0, f64::max);
-    let natural = longest(&seen);
-    // A cap below the natural steps binds: more steps, none longer than the cap.
-    let cap = 0.5 * natural;
+    // A cap at half the median natural step binds: more steps, none longer than the cap.
+    let mut steps: Vec<f64> = seen.windows(2).map(|w| w[1].0 - w[0].0).collect();
+    steps.sort_by(f64::total_cmp);
+    let cap = 0.5 * steps[steps.len() / 2];
     let (_, capped) = run(cap);
-    assert!(capped.len() > seen.len());
+    assert!(capped.len() > seen.len(), "{:?}", settings.solver);
     assert!(
         longest(&capped) <= cap * (1.0 + 1e-9),
         "{} > {cap}",
         longest(&capped)
     );
-    let mut sim = Simulator::new(&model, &settings, 0.0).unwrap();
+    let mut sim = Simulator::new(&model, settings, 0.0).unwrap();
     assert!(sim.advance_to_observed(1e-3, 0.0, &mut |_, _| {}).is_err());
 }

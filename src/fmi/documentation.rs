@@ -63,15 +63,16 @@ multiply the model's Alford stiffnesses and unbalances. All parameters are fixed
 fmi2ExitInitializationMode. The solver uses the smaller of solver.relative_tolerance and the \
 tolerance given in fmi2SetupExperiment.";
 
-const RUNNING_NOTES: &str = "Running outputs. After every integrator landing point (the \
-communication points, plus intermediate points no more than 0.1 ms or 1/12 revolution apart) the \
-probe positions and velocities are resampled by cubic Hermite interpolation onto a uniform grid \
-(outputs.sample_interval, default 20 us) and kept over the trailing window outputs.pp_window \
-(default 20 ms). probe[k].pp_x and pp_y are max - min over the window (over the samples so far \
+const RUNNING_NOTES: &str = "Running outputs. After every accepted integrator step (steps are \
+at most 0.1 ms or 1/12 revolution long; the communication points are the only forced landings, \
+so the FMU integrates with the library's own step sequence) the probe positions and velocities \
+are resampled by cubic Hermite interpolation onto a uniform grid (outputs.sample_interval, \
+default 20 us) and kept over the trailing window outputs.pp_window (default 20 ms); the outputs \
+show the window at the end of each fmi2DoStep. probe[k].pp_x and pp_y are max - min over the window (over the samples so far \
 while the first window fills); probe[k].orbit_diameter is the largest extent over 12 directions \
 (at most 0.86 % below the true largest distance between two orbit points). whirl.* analyse \
-z = x + i y at probe 1 (the compressor end) once a full window is sampled, every quarter window: \
-Hann window, zero-padded FFT, peak refined on the windowed DTFT; the band is 0.05 to 0.95 of the \
+z = x + i y at probe 1 (the compressor end) once a full window is sampled, refreshed at the end \
+of the first fmi2DoStep after a quarter window of new samples: Hann window, zero-padded FFT, peak refined on the windowed DTFT; the band is 0.05 to 0.95 of the \
 running speed, kept two Hann lobe half-widths (2 / window) clear of 0 Hz and of the synchronous \
 line, forward whirl only. Convention: whirl.frequency = whirl.frequency_ratio = 0 when the \
 strongest local maximum in the band is below outputs.whirl_threshold x the 1x amplitude or below \
@@ -104,8 +105,8 @@ it), so steps without new values continue one straight line. The shaft speed ram
 inside the step (the integrator sees the linear speed and its constant rate, so the rotor angle \
 shaft.angle grows by u0 h + du h^2 / 2); if the line leaves [0, 50000] rad/s the speed is held at \
 the bound from the crossing on and fmi2DoStep returns fmi2Warning with a logged message. The oil \
-inputs change the film viscosities piecewise: constant over each landing-point interval (at most \
-0.1 ms or 1/12 revolution) at the value of its midpoint. Orders >= 2 are accepted and ignored \
+inputs change the film viscosities piecewise: while an oil input ramps, the step is integrated \
+in pieces of at most 0.1 ms or 1/12 revolution, each at the viscosity of its midpoint. Orders >= 2 are accepted and ignored \
 (fmi2Warning, logged; the extrapolation is linear). Derivatives of variables that are not inputs, \
 orders < 1, NaN or infinite values and unknown value references give fmi2Error with a logged \
 message naming the variable (or the unknown value reference), and the call changes nothing.";

@@ -769,7 +769,7 @@ impl Instance {
                 };
                 if oil_ramps {
                     // Film viscosities are parameters of the film model: piecewise constant at
-                    // the landing-point pieces' midpoints (second order in the piece length).
+                    // the pieces' midpoints (second order in the piece length).
                     let mid = 0.5 * (a + b) - t0;
                     live.apply_oil(
                         extrapolate(supply_var, supply, slopes.oil_supply_temperature, mid),

@@ -788,7 +788,7 @@ pub static VARIABLES: &[Variable] = &[
         1e-6,
         1e-3,
         false,
-        "Uniform sample interval of the running outputs (samples interpolated between integrator landing points); the window must hold 16 to 131072 samples",
+        "Uniform sample interval of the running outputs (samples interpolated between integrator steps); the window must hold 16 to 131072 samples",
         Setting::SampleInterval,
     ),
     real_parameter(
