@@ -342,12 +342,7 @@ impl SlidingExtent {
             .chunks_exact_mut(lanes)
             .zip(self.tail_min.chunks_exact_mut(lanes));
         for (th, tl) in rows.skip(from).rev() {
-            for (((h, l), t), u) in hi.iter_mut().zip(lo.iter_mut()).zip(th).zip(tl) {
-                let v = *t;
-                *h = if v > *h { v } else { *h };
-                *l = if v < *l { v } else { *l };
-                (*t, *u) = (*h, *l);
-            }
+            suffix_row(hi, lo, th, tl);
         }
         hi.fill(f64::NEG_INFINITY);
         lo.fill(f64::INFINITY);
@@ -453,6 +448,19 @@ impl SlidingExtent {
     }
 }
 
+/// One row of the suffix pass: running extrema `hi`, `lo` take in the projections in `th`,
+/// which become the row's suffix max, and `tl` its suffix min. A function of its own so that
+/// the four slices are known not to overlap (the loop vectorises).
+#[inline(never)]
+fn suffix_row(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
+    for (((h, l), t), u) in hi.iter_mut().zip(lo.iter_mut()).zip(th).zip(tl) {
+        let v = *t;
+        *h = if v > *h { v } else { *h };
+        *l = if v < *l { v } else { *l };
+        (*t, *u) = (*h, *l);
+    }
+}
+
 /// Settings of the sub-synchronous whirl search.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WhirlSearch {
@@ -499,6 +507,9 @@ pub struct WhirlEstimator {
     window_sum: f64,
     /// Windowed, mean-free samples (length = ring capacity).
     z: Vec<Complex>,
+    /// The same samples' real and imaginary parts as separate arrays (the DTFT vectorises).
+    z_re: Vec<f64>,
+    z_im: Vec<f64>,
     /// Zero-padded spectrum (power of two >= 2 x capacity).
     spectrum: Vec<Complex>,
     /// exp(-2 pi i k / spectrum length), k < length / 2: the FFT's twiddle factors.
@@ -526,6 +537,8 @@ impl WhirlEstimator {
             window,
             window_sum,
             z: vec![(0.0, 0.0); n],
+            z_re: vec![0.0; n],
+            z_im: vec![0.0; n],
             spectrum: vec![(0.0, 0.0); m],
             twiddles,
         }
@@ -562,44 +575,49 @@ impl WhirlEstimator {
     /// circular component at exactly f (negative f: backward).
     fn amplitude_at(&self, f: f64, dt: f64) -> f64 {
         const LANES: usize = 4;
+        /// Chunks of LANES samples between re-seeds of the phasors (round-off of the recurrence
+        /// grows like its length times 1e-16).
+        const RESEED: usize = 1024;
         let step = -2.0 * PI * f * dt;
         let phasor = |k: usize| {
-            let a = step * k as f64;
-            (a.cos(), a.sin())
+            let (s, c) = (step * k as f64).sin_cos();
+            (c, s)
         };
+        let mul = |a: Complex, b: Complex| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
         // Four interleaved phasor chains (samples 4 j + r), each advanced by four steps: the
-        // recurrences are independent, so they run in parallel.
-        let advance = phasor(LANES);
-        let mut ph: [Complex; LANES] = std::array::from_fn(phasor);
-        let mut acc = [(0.0, 0.0); LANES];
-        let chunks = self.z.chunks_exact(LANES);
-        let tail = chunks.remainder();
-        for (j, chunk) in chunks.enumerate() {
+        // recurrences are independent, and real and imaginary parts sit in lane arrays, so the
+        // lanes run in parallel (SIMD).
+        let p1 = phasor(1);
+        let p2 = mul(p1, p1);
+        let (ar, ai) = mul(p2, p2);
+        let seed = |base: Complex| {
+            let ph = [base, mul(base, p1), mul(base, p2), mul(mul(base, p2), p1)];
+            (ph.map(|p| p.0), ph.map(|p| p.1))
+        };
+        let (mut cr, mut ci) = seed((1.0, 0.0));
+        let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
+        let re_chunks = self.z_re.chunks_exact(LANES);
+        let n_full = self.z_re.len() - re_chunks.remainder().len();
+        for (j, (zr, zi)) in re_chunks.zip(self.z_im.chunks_exact(LANES)).enumerate() {
             for r in 0..LANES {
-                let (z, (c, s)) = (chunk[r], ph[r]);
-                acc[r].0 += z.0 * c - z.1 * s;
-                acc[r].1 += z.0 * s + z.1 * c;
+                sr[r] += zr[r] * cr[r] - zi[r] * ci[r];
+                si[r] += zr[r] * ci[r] + zi[r] * cr[r];
             }
-            // Re-seed the phasors now and then to bound round-off.
-            if j % 64 == 63 {
-                ph = std::array::from_fn(|r| phasor(LANES * (j + 1) + r));
+            if j % RESEED == RESEED - 1 {
+                (cr, ci) = seed(phasor(LANES * (j + 1)));
             } else {
-                for p in &mut ph {
-                    *p = (
-                        p.0 * advance.0 - p.1 * advance.1,
-                        p.0 * advance.1 + p.1 * advance.0,
-                    );
+                for r in 0..LANES {
+                    (cr[r], ci[r]) = (cr[r] * ar - ci[r] * ai, cr[r] * ai + ci[r] * ar);
                 }
             }
         }
-        let start = self.z.len() - tail.len();
-        let (mut re, mut im) = acc
-            .iter()
-            .fold((0.0, 0.0), |(re, im), a| (re + a.0, im + a.1));
-        for (k, z) in tail.iter().enumerate() {
-            let (c, s) = phasor(start + k);
-            re += z.0 * c - z.1 * s;
-            im += z.0 * s + z.1 * c;
+        let (mut re, mut im) = (sr.iter().sum::<f64>(), si.iter().sum::<f64>());
+        // The tail continues chain 0.
+        let mut p = (cr[0], ci[0]);
+        for (zr, zi) in self.z_re[n_full..].iter().zip(&self.z_im[n_full..]) {
+            re += zr * p.0 - zi * p.1;
+            im += zr * p.1 + zi * p.0;
+            p = mul(p, p1);
         }
         (re * re + im * im).sqrt() / self.window_sum
     }
@@ -637,6 +655,7 @@ impl WhirlEstimator {
             let w = self.window[k];
             let s = first + k as u64;
             self.z[k] = (w * (ring.value(s, cx) - mx), w * (ring.value(s, cy) - my));
+            (self.z_re[k], self.z_im[k]) = self.z[k];
         }
         let sync = self.amplitude_at(running_hz, dt);
         let mut result = WhirlEstimate {
@@ -876,6 +895,7 @@ mod tests {
                 (0.37 * t).sin() + 0.1 * (t * 1e-2).cos(),
                 (0.11 * t).cos() - 0.3,
             );
+            (est.z_re[k], est.z_im[k]) = est.z[k];
         }
         let m = est.spectrum.len();
         est.spectrum[..n].copy_from_slice(&est.z);
