@@ -191,6 +191,18 @@ impl SampleRing {
         self.data[slot * self.channels + c]
     }
 
+    /// The held samples as slot-major rows, oldest first: the rows from the oldest slot to the
+    /// end of the buffer, then those before it.
+    pub fn rows_oldest_first(&self) -> (&[f64], &[f64]) {
+        let c = self.channels;
+        if self.is_full() {
+            let (before, after) = self.data.split_at(self.head * c);
+            (after, before)
+        } else {
+            (&self.data[..self.head * c], &[])
+        }
+    }
+
     /// The held samples of channel `c`, oldest first.
     pub fn channel(&self, c: usize) -> impl Iterator<Item = f64> + '_ {
         (self.oldest_sequence()..self.next).map(move |s| self.value(s, c))
@@ -461,6 +473,37 @@ fn suffix_row(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
     }
 }
 
+/// In-place forward DFT of `data` (radix 2, decimation in time; length a power of two dividing
+/// 2 x twiddles.len()) with the twiddles exp(-2 pi i k / (2 twiddles.len())), k < len: no serial
+/// twiddle recurrence, and exact twiddles.
+fn fft_radix2(data: &mut [Complex], twiddles: &[Complex]) {
+    let m = data.len();
+    let bits = m.trailing_zeros();
+    if m < 2 {
+        return;
+    }
+    for i in 0..m {
+        let j = i.reverse_bits() >> (usize::BITS - bits);
+        if j > i {
+            data.swap(i, j);
+        }
+    }
+    let table = 2 * twiddles.len();
+    let mut half = 1;
+    while half < m {
+        let stride = table / (2 * half);
+        for block in data.chunks_exact_mut(2 * half) {
+            let (lo, hi) = block.split_at_mut(half);
+            for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
+                let w = twiddles[k * stride];
+                let t = (b.0 * w.0 - b.1 * w.1, b.0 * w.1 + b.1 * w.0);
+                (*a, *b) = ((a.0 + t.0, a.1 + t.1), (a.0 - t.0, a.1 - t.1));
+            }
+        }
+        half *= 2;
+    }
+}
+
 /// Settings of the sub-synchronous whirl search.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WhirlSearch {
@@ -514,6 +557,8 @@ pub struct WhirlEstimator {
     spectrum: Vec<Complex>,
     /// exp(-2 pi i k / spectrum length), k < length / 2: the FFT's twiddle factors.
     twiddles: Vec<Complex>,
+    /// The low bins of the spectrum (the searched band and its neighbours).
+    bins: Vec<Complex>,
 }
 
 impl WhirlEstimator {
@@ -541,33 +586,50 @@ impl WhirlEstimator {
             z_im: vec![0.0; n],
             spectrum: vec![(0.0, 0.0); m],
             twiddles,
+            bins: vec![(0.0, 0.0); m],
         }
     }
 
-    /// In-place forward DFT of `spectrum` (radix 2, decimation in time) with the tabulated
-    /// twiddles: no serial twiddle recurrence, and exact twiddles.
-    fn transform(&mut self) {
-        let data = &mut self.spectrum;
-        let m = data.len();
-        let bits = m.trailing_zeros();
-        for i in 0..m {
-            let j = i.reverse_bits() >> (usize::BITS - bits);
-            if j > i {
-                data.swap(i, j);
-            }
+    /// Bins 0 .. count of the DFT of the zero-padded samples (length = spectrum length m) into
+    /// `bins`, by transform decomposition: with L >= count a power of two and P = m / L,
+    /// X[k] = sum_r W^(r k) Y_r[k] (W = exp(-2 pi i / m)), where Y_r is the L-point DFT of the
+    /// samples r, r + P, r + 2P, ... So P short FFTs and count x P products instead of one
+    /// m-point FFT: the whirl band holds a few dozen of the m bins. Uses `spectrum` as scratch.
+    fn low_bins(&mut self, count: usize) {
+        let m = self.spectrum.len();
+        let n = self.z.len();
+        let count = count.min(m);
+        let l = count.next_power_of_two().max(2);
+        if l >= m {
+            self.spectrum[..n].copy_from_slice(&self.z);
+            self.spectrum[n..].fill((0.0, 0.0));
+            fft_radix2(&mut self.spectrum, &self.twiddles);
+            self.bins[..count].copy_from_slice(&self.spectrum[..count]);
+            return;
         }
-        let mut half = 1;
-        while half < m {
-            let stride = m / (2 * half);
-            for block in data.chunks_exact_mut(2 * half) {
-                let (lo, hi) = block.split_at_mut(half);
-                for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
-                    let w = self.twiddles[k * stride];
-                    let t = (b.0 * w.0 - b.1 * w.1, b.0 * w.1 + b.1 * w.0);
-                    (*a, *b) = ((a.0 + t.0, a.1 + t.1), (a.0 - t.0, a.1 - t.1));
-                }
+        let p = m / l;
+        for (r, y) in self.spectrum.chunks_exact_mut(l).enumerate() {
+            for (q, v) in y.iter_mut().enumerate() {
+                *v = self.z.get(r + p * q).copied().unwrap_or((0.0, 0.0));
             }
-            half *= 2;
+            fft_radix2(y, &self.twiddles);
+        }
+        let half = m / 2;
+        for (k, bin) in self.bins[..count].iter_mut().enumerate() {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (r, y) in self.spectrum.chunks_exact(l).enumerate() {
+                let j = r * k; // < P L = m
+                let w = if j < half {
+                    self.twiddles[j]
+                } else {
+                    let t = self.twiddles[j - half];
+                    (-t.0, -t.1)
+                };
+                let v = y[k];
+                re += v.0 * w.0 - v.1 * w.1;
+                im += v.0 * w.1 + v.1 * w.0;
+            }
+            *bin = (re, im);
         }
     }
 
@@ -641,20 +703,24 @@ impl WhirlEstimator {
         {
             return WhirlEstimate::default();
         }
-        let first = ring.oldest_sequence();
+        // The held samples oldest first, as rows of the ring's channels.
+        let rows = || {
+            let (old, new) = ring.rows_oldest_first();
+            let c = ring.channels();
+            old.chunks_exact(c).chain(new.chunks_exact(c))
+        };
         let (mut mx, mut my) = (0.0, 0.0);
-        for k in 0..n as u64 {
-            mx += ring.value(first + k, cx);
-            my += ring.value(first + k, cy);
+        for row in rows() {
+            mx += row[cx];
+            my += row[cy];
         }
         (mx, my) = (mx / n as f64, my / n as f64);
         if !(mx.is_finite() && my.is_finite()) {
             return WhirlEstimate::default();
         }
-        for k in 0..n {
+        for (k, row) in rows().enumerate() {
             let w = self.window[k];
-            let s = first + k as u64;
-            self.z[k] = (w * (ring.value(s, cx) - mx), w * (ring.value(s, cy) - my));
+            self.z[k] = (w * (row[cx] - mx), w * (row[cy] - my));
             (self.z_re[k], self.z_im[k]) = self.z[k];
         }
         let sync = self.amplitude_at(running_hz, dt);
@@ -663,11 +729,6 @@ impl WhirlEstimator {
             ..WhirlEstimate::default()
         };
 
-        self.spectrum[..n].copy_from_slice(&self.z);
-        for v in &mut self.spectrum[n..] {
-            *v = (0.0, 0.0);
-        }
-        self.transform();
         let m = self.spectrum.len();
         let df = 1.0 / (m as f64 * dt);
         // Hann main lobe half width: 2 / T. Stay clear of the mean (DC) and of the 1x line.
@@ -679,12 +740,16 @@ impl WhirlEstimator {
         if f_hi <= f_lo {
             return result;
         }
-        let mag = |k: usize| -> f64 {
-            let (re, im) = self.spectrum[k];
-            (re * re + im * im).sqrt()
-        };
         let k_lo = ((f_lo / df).ceil() as usize).max(1);
         let k_hi = ((f_hi / df).floor() as usize).min(m / 2 - 1);
+        if k_hi < k_lo {
+            return result;
+        }
+        self.low_bins(k_hi + 2);
+        let mag = |k: usize| -> f64 {
+            let (re, im) = self.bins[k];
+            (re * re + im * im).sqrt()
+        };
         let mut best: Option<(usize, f64)> = None;
         for k in k_lo..=k_hi {
             let a = mag(k);
@@ -751,6 +816,9 @@ mod tests {
         let mut ring = SampleRing::new(4, 1);
         for k in 0..10 {
             ring.push(&[k as f64]);
+            let (a, b) = ring.rows_oldest_first();
+            let rows: Vec<f64> = a.iter().chain(b).copied().collect();
+            assert_eq!(rows, ring.channel(0).collect::<Vec<_>>());
         }
         assert_eq!(ring.len(), 4);
         assert_eq!(
@@ -898,21 +966,26 @@ mod tests {
             (est.z_re[k], est.z_im[k]) = est.z[k];
         }
         let m = est.spectrum.len();
-        est.spectrum[..n].copy_from_slice(&est.z);
-        est.transform();
         let scale: f64 = est.z.iter().map(|z| z.0.abs() + z.1.abs()).sum();
-        for bin in [0, 1, 7, 300, m / 2, m - 1] {
-            let (mut re, mut im) = (0.0, 0.0);
-            for (k, z) in est.z.iter().enumerate() {
-                let a = -2.0 * PI * (bin * k) as f64 / m as f64;
-                re += z.0 * a.cos() - z.1 * a.sin();
-                im += z.0 * a.sin() + z.1 * a.cos();
+        // Decomposed low bins (and the full FFT when all bins are asked for).
+        for (count, bins) in [
+            (70, vec![0, 1, 7, 64, 69]),
+            (m, vec![0, 7, 300, m / 2, m - 1]),
+        ] {
+            est.low_bins(count);
+            for bin in bins {
+                let (mut re, mut im) = (0.0, 0.0);
+                for (k, z) in est.z.iter().enumerate() {
+                    let a = -2.0 * PI * (bin * k) as f64 / m as f64;
+                    re += z.0 * a.cos() - z.1 * a.sin();
+                    im += z.0 * a.sin() + z.1 * a.cos();
+                }
+                let got = est.bins[bin];
+                assert!(
+                    (got.0 - re).abs() + (got.1 - im).abs() < 1e-12 * scale,
+                    "{count}: bin {bin}"
+                );
             }
-            let got = est.spectrum[bin];
-            assert!(
-                (got.0 - re).abs() + (got.1 - im).abs() < 1e-12 * scale,
-                "bin {bin}"
-            );
         }
         let dt = 2e-5;
         for f in [0.0, 123.4, 1666.7, -800.0] {
