@@ -12,7 +12,7 @@
 //!
 //! Pure numerics: no simulator, no FMI types.
 
-use super::fft::{fft_in_place, Complex};
+use super::fft::Complex;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -191,6 +191,18 @@ impl SampleRing {
         self.data[slot * self.channels + c]
     }
 
+    /// The held samples as slot-major rows, oldest first: the rows from the oldest slot to the
+    /// end of the buffer, then those before it.
+    pub fn rows_oldest_first(&self) -> (&[f64], &[f64]) {
+        let c = self.channels;
+        if self.is_full() {
+            let (before, after) = self.data.split_at(self.head * c);
+            (after, before)
+        } else {
+            (&self.data[..self.head * c], &[])
+        }
+    }
+
     /// The held samples of channel `c`, oldest first.
     pub fn channel(&self, c: usize) -> impl Iterator<Item = f64> + '_ {
         (self.oldest_sequence()..self.next).map(move |s| self.value(s, c))
@@ -202,83 +214,48 @@ impl SampleRing {
     }
 }
 
-/// Fixed-capacity double-ended queue of sequence numbers (a circular buffer).
-#[derive(Debug, Clone)]
-struct SeqDeque {
-    /// (sequence number, projected value): the value is kept so that comparisons need no
-    /// second look into the ring.
-    buf: Vec<(u64, f64)>,
-    head: usize,
-    len: usize,
-}
-
-impl SeqDeque {
-    fn new(capacity: usize) -> Self {
-        SeqDeque {
-            buf: vec![(0, 0.0); capacity.max(1)],
-            head: 0,
-            len: 0,
-        }
-    }
-    /// head + k wrapped (k <= capacity): no division in the hot path.
-    fn at(&self, k: usize) -> usize {
-        let i = self.head + k;
-        if i >= self.buf.len() {
-            i - self.buf.len()
-        } else {
-            i
-        }
-    }
-    fn front(&self) -> Option<(u64, f64)> {
-        (self.len > 0).then(|| self.buf[self.head])
-    }
-    fn back(&self) -> Option<(u64, f64)> {
-        (self.len > 0).then(|| self.buf[self.at(self.len - 1)])
-    }
-    fn pop_front(&mut self) {
-        if self.len > 0 {
-            self.head = self.at(1);
-            self.len -= 1;
-        }
-    }
-    fn pop_back(&mut self) {
-        self.len = self.len.saturating_sub(1);
-    }
-    /// The caller keeps len < capacity by popping samples that left the window first.
-    fn push_back(&mut self, s: u64, v: f64) {
-        if self.len == self.buf.len() {
-            self.pop_front();
-        }
-        let i = self.at(self.len);
-        self.buf[i] = (s, v);
-        self.len += 1;
-    }
-    fn clear(&mut self) {
-        self.head = 0;
-        self.len = 0;
-    }
-}
-
 /// Running extent (max - min over the samples of a `SampleRing`) of planar orbits projected on
 /// `directions` directions theta_j = j pi / directions (j = 0 is x; with an even count,
 /// j = directions / 2 is y). The largest projected extent is the orbit diameter (the largest
 /// distance between two samples) from below, within the factor cos(pi / (2 directions)).
+///
+/// Sliding max/min by blocks (van Herk / Gil-Werman): the sample sequence is cut into blocks of
+/// `capacity` samples (block b holds sequence numbers b n .. (b + 1) n). The window (the ring's
+/// last n samples) is the tail of the previous block plus the head of the current one, so its
+/// max is max(suffix max of the previous block at the head's length, running max of the head).
+/// The running max costs one comparison per sample and lane; the suffix maxima are computed in
+/// one backward pass over the block's stored projections when it completes. Each lane (orbit, direction) is branch-free and contiguous, so the per-sample work is
+/// a few vectorisable loops; the values are exactly the max and min of the window's samples.
 #[derive(Debug, Clone)]
 pub struct SlidingExtent {
     /// (x channel, y channel) of each orbit in the ring.
     pairs: Vec<(usize, usize)>,
-    /// (cos, sin) of each direction.
-    dirs: Vec<(f64, f64)>,
-    /// Per (pair, direction): deques of candidates for the max and for the min.
-    max_q: Vec<SeqDeque>,
-    min_q: Vec<SeqDeque>,
+    /// cos and sin of each direction (separate arrays: the projections vectorise).
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+    /// Block length = window length = ring capacity.
+    capacity: usize,
+    /// Samples in the current block (0 .. capacity).
+    head_len: usize,
+    /// A completed block precedes the current one.
+    has_tail: bool,
+    /// Running max / min of the current block per lane (lane = orbit * directions + direction).
+    head_max: Vec<f64>,
+    head_min: Vec<f64>,
+    /// Suffix max / min of the previous block: entry k * lanes + lane covers offsets k .. n.
+    /// Rows below the head's length are out of the window's reach: there `tail_max` holds the
+    /// current block's projections instead.
+    tail_max: Vec<f64>,
+    tail_min: Vec<f64>,
 }
 
 impl SlidingExtent {
-    /// For orbits `pairs` of a ring with `capacity` samples (`directions` >= 2).
+    /// For orbits `pairs` of a ring with `capacity` samples (`directions` >= 2). Allocates
+    /// 2 x capacity x lanes values for the suffix extrema.
     pub fn new(pairs: &[(usize, usize)], directions: usize, capacity: usize) -> Self {
         let d = directions.max(2);
-        let dirs = (0..d)
+        let capacity = capacity.max(1);
+        let dirs: Vec<(f64, f64)> = (0..d)
             .map(|j| {
                 let a = j as f64 * PI / d as f64;
                 // Exact axes: the p-p of x and y must be exactly max - min.
@@ -291,78 +268,177 @@ impl SlidingExtent {
                 }
             })
             .collect();
-        let n = pairs.len() * d;
+        let lanes = pairs.len() * d;
         SlidingExtent {
             pairs: pairs.to_vec(),
-            dirs,
-            max_q: (0..n).map(|_| SeqDeque::new(capacity + 1)).collect(),
-            min_q: (0..n).map(|_| SeqDeque::new(capacity + 1)).collect(),
+            cos: dirs.iter().map(|d| d.0).collect(),
+            sin: dirs.iter().map(|d| d.1).collect(),
+            capacity,
+            head_len: 0,
+            has_tail: false,
+            head_max: vec![f64::NEG_INFINITY; lanes],
+            head_min: vec![f64::INFINITY; lanes],
+            tail_max: vec![f64::NEG_INFINITY; capacity * lanes],
+            tail_min: vec![f64::INFINITY; capacity * lanes],
         }
     }
 
     pub fn directions(&self) -> usize {
-        self.dirs.len()
+        self.cos.len()
     }
 
-    /// Take in the newest sample of `ring` (call after every `ring.push`).
-    pub fn update(&mut self, ring: &SampleRing) {
-        if !ring.is_empty() {
-            self.insert(ring, ring.next_sequence() - 1, ring.oldest_sequence());
-        }
+    fn lanes(&self) -> usize {
+        self.head_max.len()
     }
 
-    /// Rebuild from the samples held in `ring` (after restoring a saved ring).
-    pub fn rebuild(&mut self, ring: &SampleRing) {
-        for q in self.max_q.iter_mut().chain(self.min_q.iter_mut()) {
-            q.clear();
-        }
-        // Replay: every held sample is inside the window that ends at the newest one.
-        let first = ring.oldest_sequence();
-        for seq in first..ring.next_sequence() {
-            self.insert(ring, seq, first);
-        }
-    }
-
-    /// Insert sample `seq`; samples before `oldest` have left the window.
-    fn insert(&mut self, ring: &SampleRing, seq: u64, oldest: u64) {
-        let d = self.dirs.len();
-        for pair in 0..self.pairs.len() {
-            let (cx, cy) = self.pairs[pair];
+    /// Project sample `seq` of `ring` onto every lane, into `out`.
+    fn project(
+        (pairs, cos, sin): (&[(usize, usize)], &[f64], &[f64]),
+        ring: &SampleRing,
+        seq: u64,
+        out: &mut [f64],
+    ) {
+        let d = cos.len();
+        for (&(cx, cy), o) in pairs.iter().zip(out.chunks_exact_mut(d)) {
             let (x, y) = (ring.value(seq, cx), ring.value(seq, cy));
-            for dir in 0..d {
-                let i = pair * d + dir;
-                let (c, s) = self.dirs[dir];
-                let v = x * c + y * s;
-                // Max deque: values strictly decreasing from front to back; min: increasing.
-                while let Some((b, bv)) = self.max_q[i].back() {
-                    if b >= oldest && bv > v {
-                        break;
-                    }
-                    self.max_q[i].pop_back();
-                }
-                self.max_q[i].push_back(seq, v);
-                while let Some((b, bv)) = self.min_q[i].back() {
-                    if b >= oldest && bv < v {
-                        break;
-                    }
-                    self.min_q[i].pop_back();
-                }
-                self.min_q[i].push_back(seq, v);
-                for q in [&mut self.max_q[i], &mut self.min_q[i]] {
-                    while q.front().is_some_and(|(f, _)| f < oldest) {
-                        q.pop_front();
-                    }
-                }
+            for ((o, &c), &s) in o.iter_mut().zip(cos).zip(sin) {
+                *o = x * c + y * s;
+            }
+        }
+    }
+
+    /// Take in the newest sample of `ring` (call after every `ring.push`; the ring's capacity
+    /// must be the one given to `new`).
+    pub fn update(&mut self, ring: &SampleRing) {
+        if ring.is_empty() {
+            return;
+        }
+        debug_assert_eq!(ring.capacity(), self.capacity);
+        self.absorb(ring, ring.next_sequence() - 1);
+        if self.head_len == self.capacity {
+            self.fill_tail(0);
+        }
+    }
+
+    /// Add sample `seq` to the head's running extrema, and keep its projections in the tail's
+    /// row at its offset: the window no longer reaches that row of the previous block, and the
+    /// block's completion turns the rows into suffix extrema without projecting again.
+    fn absorb(&mut self, ring: &SampleRing, seq: u64) {
+        let lanes = self.lanes();
+        let row = self.head_len * lanes..(self.head_len + 1) * lanes;
+        let projected = &mut self.tail_max[row];
+        Self::project((&self.pairs, &self.cos, &self.sin), ring, seq, projected);
+        for ((hi, lo), &v) in self
+            .head_max
+            .iter_mut()
+            .zip(self.head_min.iter_mut())
+            .zip(projected.iter())
+        {
+            // Selects (maxpd/minpd), the same operations in every replay.
+            *hi = if v > *hi { v } else { *hi };
+            *lo = if v < *lo { v } else { *lo };
+        }
+        self.head_len += 1;
+    }
+
+    /// The block is complete, its projections stored in the tail's rows `from` .. n: turn them
+    /// into suffix extrema (row k covers offsets k .. n), and start an empty head.
+    fn fill_tail(&mut self, from: usize) {
+        let lanes = self.lanes();
+        // Row by row (contiguous), the running extrema in the head's buffers.
+        let (hi, lo) = (&mut self.head_max, &mut self.head_min);
+        hi.fill(f64::NEG_INFINITY);
+        lo.fill(f64::INFINITY);
+        let rows = self
+            .tail_max
+            .chunks_exact_mut(lanes)
+            .zip(self.tail_min.chunks_exact_mut(lanes));
+        for (th, tl) in rows.skip(from).rev() {
+            suffix_row(hi, lo, th, tl);
+        }
+        hi.fill(f64::NEG_INFINITY);
+        lo.fill(f64::INFINITY);
+        self.head_len = 0;
+        self.has_tail = true;
+    }
+
+    /// Rebuild from the samples held in `ring` (after restoring a saved ring): the same state as
+    /// if every sample had been fed through `update`.
+    pub fn rebuild(&mut self, ring: &SampleRing) {
+        self.head_max.fill(f64::NEG_INFINITY);
+        self.head_min.fill(f64::INFINITY);
+        self.head_len = 0;
+        self.has_tail = false;
+        let (n, next) = (self.capacity as u64, ring.next_sequence());
+        if ring.capacity() != self.capacity || next == 0 {
+            return;
+        }
+        let head = next % n;
+        if next >= n {
+            // The ring holds the previous block from offset `head` on (all the window can still
+            // reach of it), then the current block's head.
+            let lanes = self.lanes();
+            let block_start = next - head - n;
+            for k in head as usize..self.capacity {
+                let row = k * lanes..(k + 1) * lanes;
+                Self::project(
+                    (&self.pairs, &self.cos, &self.sin),
+                    ring,
+                    block_start + k as u64,
+                    &mut self.tail_max[row],
+                );
+            }
+            self.fill_tail(head as usize);
+        }
+        for seq in next - head..next {
+            self.absorb(ring, seq);
+        }
+    }
+
+    /// (max, min) of lane `i` over the window.
+    fn lane_extrema(&self, i: usize) -> (f64, f64) {
+        let (mut hi, mut lo) = (self.head_max[i], self.head_min[i]);
+        if self.has_tail {
+            let k = self.head_len * self.lanes() + i;
+            (hi, lo) = (hi.max(self.tail_max[k]), lo.min(self.tail_min[k]));
+        }
+        (hi, lo)
+    }
+
+    /// `extent` of every (orbit, direction) lane at once into `out` (orbit-major; as many as
+    /// `out` holds).
+    pub fn extents_into(&self, ring: &SampleRing, out: &mut [f64]) {
+        let lanes = self.lanes();
+        let n = out.len().min(lanes);
+        if ring.is_empty() {
+            out[..n].fill(0.0);
+            return;
+        }
+        let (hi, lo) = (&self.head_max[..n], &self.head_min[..n]);
+        if self.has_tail {
+            let row = self.head_len * lanes;
+            let (th, tl) = (&self.tail_max[row..row + n], &self.tail_min[row..row + n]);
+            for i in 0..n {
+                let (h, l) = (hi[i].max(th[i]), lo[i].min(tl[i]));
+                out[i] = if h >= l { h - l } else { 0.0 };
+            }
+        } else {
+            for i in 0..n {
+                out[i] = if hi[i] >= lo[i] { hi[i] - lo[i] } else { 0.0 };
             }
         }
     }
 
     /// max - min of orbit `pair` along direction `dir` over the ring's samples (0 when empty).
     pub fn extent(&self, ring: &SampleRing, pair: usize, dir: usize) -> f64 {
-        let i = pair * self.dirs.len() + dir;
-        match (self.max_q[i].front(), self.min_q[i].front()) {
-            (Some((_, hi)), Some((_, lo))) if !ring.is_empty() => hi - lo,
-            _ => 0.0,
+        if ring.is_empty() {
+            return 0.0;
+        }
+        let (hi, lo) = self.lane_extrema(pair * self.cos.len() + dir);
+        if hi >= lo {
+            hi - lo
+        } else {
+            0.0
         }
     }
 
@@ -373,14 +449,58 @@ impl SlidingExtent {
 
     /// Peak-to-peak of the y channel (needs an even direction count).
     pub fn peak_to_peak_y(&self, ring: &SampleRing, pair: usize) -> f64 {
-        self.extent(ring, pair, self.dirs.len() / 2)
+        self.extent(ring, pair, self.cos.len() / 2)
     }
 
     /// Largest projected extent: the orbit diameter within cos(pi / (2 directions)) below.
     pub fn diameter(&self, ring: &SampleRing, pair: usize) -> f64 {
-        (0..self.dirs.len())
+        (0..self.cos.len())
             .map(|d| self.extent(ring, pair, d))
             .fold(0.0, f64::max)
+    }
+}
+
+/// One row of the suffix pass: running extrema `hi`, `lo` take in the projections in `th`,
+/// which become the row's suffix max, and `tl` its suffix min. A function of its own so that
+/// the four slices are known not to overlap (the loop vectorises).
+#[inline(never)]
+fn suffix_row(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
+    for (((h, l), t), u) in hi.iter_mut().zip(lo.iter_mut()).zip(th).zip(tl) {
+        let v = *t;
+        *h = if v > *h { v } else { *h };
+        *l = if v < *l { v } else { *l };
+        (*t, *u) = (*h, *l);
+    }
+}
+
+/// In-place forward DFT of `data` (radix 2, decimation in time; length a power of two dividing
+/// 2 x twiddles.len()) with the twiddles exp(-2 pi i k / (2 twiddles.len())), k < len: no serial
+/// twiddle recurrence, and exact twiddles.
+fn fft_radix2(data: &mut [Complex], twiddles: &[Complex]) {
+    let m = data.len();
+    let bits = m.trailing_zeros();
+    if m < 2 {
+        return;
+    }
+    for i in 0..m {
+        let j = i.reverse_bits() >> (usize::BITS - bits);
+        if j > i {
+            data.swap(i, j);
+        }
+    }
+    let table = 2 * twiddles.len();
+    let mut half = 1;
+    while half < m {
+        let stride = table / (2 * half);
+        for block in data.chunks_exact_mut(2 * half) {
+            let (lo, hi) = block.split_at_mut(half);
+            for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
+                let w = twiddles[k * stride];
+                let t = (b.0 * w.0 - b.1 * w.1, b.0 * w.1 + b.1 * w.0);
+                (*a, *b) = ((a.0 + t.0, a.1 + t.1), (a.0 - t.0, a.1 - t.1));
+            }
+        }
+        half *= 2;
     }
 }
 
@@ -430,8 +550,15 @@ pub struct WhirlEstimator {
     window_sum: f64,
     /// Windowed, mean-free samples (length = ring capacity).
     z: Vec<Complex>,
+    /// The same samples' real and imaginary parts as separate arrays (the DTFT vectorises).
+    z_re: Vec<f64>,
+    z_im: Vec<f64>,
     /// Zero-padded spectrum (power of two >= 2 x capacity).
     spectrum: Vec<Complex>,
+    /// exp(-2 pi i k / spectrum length), k < length / 2: the FFT's twiddle factors.
+    twiddles: Vec<Complex>,
+    /// The low bins of the spectrum (the searched band and its neighbours).
+    bins: Vec<Complex>,
 }
 
 impl WhirlEstimator {
@@ -443,32 +570,116 @@ impl WhirlEstimator {
             .map(|k| 0.5 - 0.5 * (2.0 * PI * (k as f64 + 0.5) / n as f64).cos())
             .collect();
         let window_sum = window.iter().sum();
+        let m = (2 * n).next_power_of_two();
+        let twiddles = (0..m / 2)
+            .map(|k| {
+                let a = -2.0 * PI * k as f64 / m as f64;
+                (a.cos(), a.sin())
+            })
+            .collect();
         WhirlEstimator {
             search,
             window,
             window_sum,
             z: vec![(0.0, 0.0); n],
-            spectrum: vec![(0.0, 0.0); (2 * n).next_power_of_two()],
+            z_re: vec![0.0; n],
+            z_im: vec![0.0; n],
+            spectrum: vec![(0.0, 0.0); m],
+            twiddles,
+            bins: vec![(0.0, 0.0); m],
+        }
+    }
+
+    /// Bins 0 .. count of the DFT of the zero-padded samples (length = spectrum length m) into
+    /// `bins`, by transform decomposition: with L >= count a power of two and P = m / L,
+    /// X[k] = sum_r W^(r k) Y_r[k] (W = exp(-2 pi i / m)), where Y_r is the L-point DFT of the
+    /// samples r, r + P, r + 2P, ... So P short FFTs and count x P products instead of one
+    /// m-point FFT: the whirl band holds a few dozen of the m bins. Uses `spectrum` as scratch.
+    fn low_bins(&mut self, count: usize) {
+        let m = self.spectrum.len();
+        let n = self.z.len();
+        let count = count.min(m);
+        let l = count.next_power_of_two().max(2);
+        if l >= m {
+            self.spectrum[..n].copy_from_slice(&self.z);
+            self.spectrum[n..].fill((0.0, 0.0));
+            fft_radix2(&mut self.spectrum, &self.twiddles);
+            self.bins[..count].copy_from_slice(&self.spectrum[..count]);
+            return;
+        }
+        let p = m / l;
+        for (r, y) in self.spectrum.chunks_exact_mut(l).enumerate() {
+            for (q, v) in y.iter_mut().enumerate() {
+                *v = self.z.get(r + p * q).copied().unwrap_or((0.0, 0.0));
+            }
+            fft_radix2(y, &self.twiddles);
+        }
+        let half = m / 2;
+        for (k, bin) in self.bins[..count].iter_mut().enumerate() {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (r, y) in self.spectrum.chunks_exact(l).enumerate() {
+                let j = r * k; // < P L = m
+                let w = if j < half {
+                    self.twiddles[j]
+                } else {
+                    let t = self.twiddles[j - half];
+                    (-t.0, -t.1)
+                };
+                let v = y[k];
+                re += v.0 * w.0 - v.1 * w.1;
+                im += v.0 * w.1 + v.1 * w.0;
+            }
+            *bin = (re, im);
         }
     }
 
     /// |windowed DTFT| / window sum of the stored samples at `f` [Hz]: the radius of a forward
     /// circular component at exactly f (negative f: backward).
     fn amplitude_at(&self, f: f64, dt: f64) -> f64 {
+        const LANES: usize = 4;
+        /// Chunks of LANES samples between re-seeds of the phasors (round-off of the recurrence
+        /// grows like its length times 1e-16).
+        const RESEED: usize = 1024;
         let step = -2.0 * PI * f * dt;
-        let (sr, si) = (step.cos(), step.sin());
-        let (mut c, mut s) = (1.0, 0.0);
-        let (mut re, mut im) = (0.0, 0.0);
-        for (k, zk) in self.z.iter().enumerate() {
-            re += zk.0 * c - zk.1 * s;
-            im += zk.0 * s + zk.1 * c;
-            // Re-seed the phasor now and then to bound round-off.
-            if k % 256 == 255 {
-                let a = step * (k + 1) as f64;
-                (c, s) = (a.cos(), a.sin());
-            } else {
-                (c, s) = (c * sr - s * si, c * si + s * sr);
+        let phasor = |k: usize| {
+            let (s, c) = (step * k as f64).sin_cos();
+            (c, s)
+        };
+        let mul = |a: Complex, b: Complex| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+        // Four interleaved phasor chains (samples 4 j + r), each advanced by four steps: the
+        // recurrences are independent, and real and imaginary parts sit in lane arrays, so the
+        // lanes run in parallel (SIMD).
+        let p1 = phasor(1);
+        let p2 = mul(p1, p1);
+        let (ar, ai) = mul(p2, p2);
+        let seed = |base: Complex| {
+            let ph = [base, mul(base, p1), mul(base, p2), mul(mul(base, p2), p1)];
+            (ph.map(|p| p.0), ph.map(|p| p.1))
+        };
+        let (mut cr, mut ci) = seed((1.0, 0.0));
+        let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
+        let re_chunks = self.z_re.chunks_exact(LANES);
+        let n_full = self.z_re.len() - re_chunks.remainder().len();
+        for (j, (zr, zi)) in re_chunks.zip(self.z_im.chunks_exact(LANES)).enumerate() {
+            for r in 0..LANES {
+                sr[r] += zr[r] * cr[r] - zi[r] * ci[r];
+                si[r] += zr[r] * ci[r] + zi[r] * cr[r];
             }
+            if j % RESEED == RESEED - 1 {
+                (cr, ci) = seed(phasor(LANES * (j + 1)));
+            } else {
+                for r in 0..LANES {
+                    (cr[r], ci[r]) = (cr[r] * ar - ci[r] * ai, cr[r] * ai + ci[r] * ar);
+                }
+            }
+        }
+        let (mut re, mut im) = (sr.iter().sum::<f64>(), si.iter().sum::<f64>());
+        // The tail continues chain 0.
+        let mut p = (cr[0], ci[0]);
+        for (zr, zi) in self.z_re[n_full..].iter().zip(&self.z_im[n_full..]) {
+            re += zr * p.0 - zi * p.1;
+            im += zr * p.1 + zi * p.0;
+            p = mul(p, p1);
         }
         (re * re + im * im).sqrt() / self.window_sum
     }
@@ -492,20 +703,25 @@ impl WhirlEstimator {
         {
             return WhirlEstimate::default();
         }
-        let first = ring.oldest_sequence();
+        // The held samples oldest first, as rows of the ring's channels.
+        let rows = || {
+            let (old, new) = ring.rows_oldest_first();
+            let c = ring.channels();
+            old.chunks_exact(c).chain(new.chunks_exact(c))
+        };
         let (mut mx, mut my) = (0.0, 0.0);
-        for k in 0..n as u64 {
-            mx += ring.value(first + k, cx);
-            my += ring.value(first + k, cy);
+        for row in rows() {
+            mx += row[cx];
+            my += row[cy];
         }
         (mx, my) = (mx / n as f64, my / n as f64);
         if !(mx.is_finite() && my.is_finite()) {
             return WhirlEstimate::default();
         }
-        for k in 0..n {
+        for (k, row) in rows().enumerate() {
             let w = self.window[k];
-            let s = first + k as u64;
-            self.z[k] = (w * (ring.value(s, cx) - mx), w * (ring.value(s, cy) - my));
+            self.z[k] = (w * (row[cx] - mx), w * (row[cy] - my));
+            (self.z_re[k], self.z_im[k]) = self.z[k];
         }
         let sync = self.amplitude_at(running_hz, dt);
         let mut result = WhirlEstimate {
@@ -513,11 +729,6 @@ impl WhirlEstimator {
             ..WhirlEstimate::default()
         };
 
-        self.spectrum[..n].copy_from_slice(&self.z);
-        for v in &mut self.spectrum[n..] {
-            *v = (0.0, 0.0);
-        }
-        fft_in_place(&mut self.spectrum);
         let m = self.spectrum.len();
         let df = 1.0 / (m as f64 * dt);
         // Hann main lobe half width: 2 / T. Stay clear of the mean (DC) and of the 1x line.
@@ -529,12 +740,16 @@ impl WhirlEstimator {
         if f_hi <= f_lo {
             return result;
         }
-        let mag = |k: usize| -> f64 {
-            let (re, im) = self.spectrum[k];
-            (re * re + im * im).sqrt()
-        };
         let k_lo = ((f_lo / df).ceil() as usize).max(1);
         let k_hi = ((f_hi / df).floor() as usize).min(m / 2 - 1);
+        if k_hi < k_lo {
+            return result;
+        }
+        self.low_bins(k_hi + 2);
+        let mag = |k: usize| -> f64 {
+            let (re, im) = self.bins[k];
+            (re * re + im * im).sqrt()
+        };
         let mut best: Option<(usize, f64)> = None;
         for k in k_lo..=k_hi {
             let a = mag(k);
@@ -601,6 +816,9 @@ mod tests {
         let mut ring = SampleRing::new(4, 1);
         for k in 0..10 {
             ring.push(&[k as f64]);
+            let (a, b) = ring.rows_oldest_first();
+            let rows: Vec<f64> = a.iter().chain(b).copied().collect();
+            assert_eq!(rows, ring.channel(0).collect::<Vec<_>>());
         }
         assert_eq!(ring.len(), 4);
         assert_eq!(
@@ -629,12 +847,35 @@ mod tests {
             };
             assert_eq!(ext.peak_to_peak_x(&ring, 0), pp(&xs), "k = {k}");
             assert_eq!(ext.peak_to_peak_y(&ring, 0), pp(&ys), "k = {k}");
-        }
-        // A rebuilt tracker agrees with the incrementally updated one.
-        let mut rebuilt = SlidingExtent::new(&[(0, 1)], 8, n);
-        rebuilt.rebuild(&ring);
-        for d in 0..8 {
-            assert_eq!(rebuilt.extent(&ring, 0, d), ext.extent(&ring, 0, d));
+            for d in 0..8 {
+                let (c, s) = (f64::cos(d as f64 * PI / 8.0), f64::sin(d as f64 * PI / 8.0));
+                let proj: Vec<f64> = xs.iter().zip(&ys).map(|(x, y)| x * c + y * s).collect();
+                let want = pp(&proj);
+                let got = ext.extent(&ring, 0, d);
+                assert!((got - want).abs() <= 1e-12 * want, "k = {k}, d = {d}");
+            }
+            // A tracker rebuilt from the ring (a restored state, at every offset within the
+            // blocks) agrees bit for bit with the incrementally updated one, and continues so.
+            let mut rebuilt = SlidingExtent::new(&[(0, 1)], 8, n);
+            rebuilt.rebuild(&ring);
+            for d in 0..8 {
+                assert_eq!(
+                    rebuilt.extent(&ring, 0, d),
+                    ext.extent(&ring, 0, d),
+                    "k = {k}"
+                );
+            }
+            if k % 37 == 0 {
+                let (mut r2, mut e2) = (ring.clone(), ext.clone());
+                for j in 0..2 * n {
+                    r2.push(&[j as f64 * 1e-3, (j as f64).sin()]);
+                    e2.update(&r2);
+                    rebuilt.update(&r2);
+                    for d in 0..8 {
+                        assert_eq!(rebuilt.extent(&r2, 0, d), e2.extent(&r2, 0, d));
+                    }
+                }
+            }
         }
     }
 
@@ -709,6 +950,57 @@ mod tests {
                 w.amplitude
             );
             assert!((w.synchronous_amplitude - 5e-6).abs() < 0.01 * 5e-6);
+        }
+    }
+
+    #[test]
+    fn tabulated_fft_and_phasor_dtft_match_direct_sums() {
+        let n = 1001;
+        let mut est = WhirlEstimator::new(n, WhirlSearch::default());
+        for k in 0..n {
+            let t = k as f64;
+            est.z[k] = (
+                (0.37 * t).sin() + 0.1 * (t * 1e-2).cos(),
+                (0.11 * t).cos() - 0.3,
+            );
+            (est.z_re[k], est.z_im[k]) = est.z[k];
+        }
+        let m = est.spectrum.len();
+        let scale: f64 = est.z.iter().map(|z| z.0.abs() + z.1.abs()).sum();
+        // Decomposed low bins (and the full FFT when all bins are asked for).
+        for (count, bins) in [
+            (70, vec![0, 1, 7, 64, 69]),
+            (m, vec![0, 7, 300, m / 2, m - 1]),
+        ] {
+            est.low_bins(count);
+            for bin in bins {
+                let (mut re, mut im) = (0.0, 0.0);
+                for (k, z) in est.z.iter().enumerate() {
+                    let a = -2.0 * PI * (bin * k) as f64 / m as f64;
+                    re += z.0 * a.cos() - z.1 * a.sin();
+                    im += z.0 * a.sin() + z.1 * a.cos();
+                }
+                let got = est.bins[bin];
+                assert!(
+                    (got.0 - re).abs() + (got.1 - im).abs() < 1e-12 * scale,
+                    "{count}: bin {bin}"
+                );
+            }
+        }
+        let dt = 2e-5;
+        for f in [0.0, 123.4, 1666.7, -800.0] {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (k, z) in est.z.iter().enumerate() {
+                let a = -2.0 * PI * f * k as f64 * dt;
+                re += z.0 * a.cos() - z.1 * a.sin();
+                im += z.0 * a.sin() + z.1 * a.cos();
+            }
+            let want = (re * re + im * im).sqrt() / est.window_sum;
+            let got = est.amplitude_at(f, dt);
+            assert!(
+                (got - want).abs() < 1e-12 * scale / est.window_sum,
+                "{f}: {got} vs {want}"
+            );
         }
     }
 
