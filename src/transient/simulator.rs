@@ -466,19 +466,12 @@ impl Simulator {
                 &mut st.control,
                 &mut *on_step,
             ),
-            SolverKind::Rosenbrock => {
-                self.rosenbrock.method = Method::W23;
-                self.rosenbrock.advance_observed(
-                    &mut self.system,
-                    &mut t,
-                    &mut st.y,
-                    t_end,
-                    &mut st.control,
-                    &mut *on_step,
-                )
-            }
-            SolverKind::Rosenbrock4 => {
-                self.rosenbrock.method = Method::Ros4;
+            kind @ (SolverKind::Rosenbrock | SolverKind::Rosenbrock4) => {
+                self.rosenbrock.method = if kind == SolverKind::Rosenbrock4 {
+                    Method::Ros4
+                } else {
+                    Method::W23
+                };
                 self.rosenbrock.advance_observed(
                     &mut self.system,
                     &mut t,
