@@ -34,6 +34,7 @@
 
 use super::error::{check, FilmError};
 use super::integrals::{booker_j_and_root, booker_j_with_eps_derivative};
+use super::lanes::{Lanes, Plain};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Below this eccentricity ratio the line of centres is taken along the velocity (physics.md A.4).
@@ -151,40 +152,62 @@ pub struct FilmResponse {
     pub in_contact: bool,
 }
 
+/// Relative kinematics in lanes (`FilmKinematics` of each lane).
+#[derive(Clone, Copy)]
+struct Kinematics<P> {
+    x: P,
+    y: P,
+    vx: P,
+    vy: P,
+    omega_inner: P,
+    omega_outer: P,
+}
+
+impl<P: Plain> Kinematics<P> {
+    #[inline(always)]
+    fn gather(k: &[FilmKinematics]) -> Self {
+        Kinematics {
+            x: P::gather(|i| k[i].x),
+            y: P::gather(|i| k[i].y),
+            vx: P::gather(|i| k[i].vx),
+            vy: P::gather(|i| k[i].vy),
+            omega_inner: P::gather(|i| k[i].omega_inner),
+            omega_outer: P::gather(|i| k[i].omega_outer),
+        }
+    }
+}
+
 /// Polar description of the relative state.
 #[derive(Clone, Copy)]
-struct Polar {
-    e: f64,
-    cos: f64,
-    sin: f64,
+struct Polar<P: Plain> {
+    e: P,
+    cos: P,
+    sin: P,
     /// Radial and tangential relative velocity.
-    vr: f64,
-    vt: f64,
-    eps: f64,
-    eps_eff: f64,
-    clamped: bool,
+    vr: P,
+    vt: P,
+    eps: P,
+    eps_eff: P,
+    clamped: P::Mask,
 }
 
 #[inline(always)]
-fn polar(k: &FilmKinematics, inv_c: f64, eps_max: f64) -> Polar {
+fn polar<P: Plain>(k: &Kinematics<P>, inv_c: P, eps_max: f64) -> Polar<P> {
     let e = (k.x * k.x + k.y * k.y).sqrt();
     let eps = e * inv_c;
-    let (cos, sin) = if eps >= CENTRED_EPS {
-        let inv_e = 1.0 / e;
-        (k.x * inv_e, k.y * inv_e)
-    } else {
+    let inv_e = P::splat(1.0) / e;
+    let (mut cos, mut sin) = (k.x * inv_e, k.y * inv_e);
+    let centred = eps.lt(P::splat(CENTRED_EPS));
+    if P::any(centred) {
         // Centred: the force is continuous, take e_r along the velocity.
-        let v = (k.vx * k.vx + k.vy * k.vy).sqrt();
-        if v > 0.0 {
-            (k.vx / v, k.vy / v)
-        } else {
-            (1.0, 0.0)
-        }
-    };
+        let (vc, vs) = direction(k.vx, k.vy);
+        cos = P::select(centred, vc, cos);
+        sin = P::select(centred, vs, sin);
+    }
     let vr = k.vx * cos + k.vy * sin;
     let vt = -k.vx * sin + k.vy * cos;
-    let clamped = eps > eps_max;
-    let eps_eff = if clamped { eps_max } else { eps };
+    let clamped = eps.gt(P::splat(eps_max));
+    let eps_eff = P::select(clamped, P::splat(eps_max), eps);
     Polar {
         e,
         cos,
@@ -197,33 +220,391 @@ fn polar(k: &FilmKinematics, inv_c: f64, eps_max: f64) -> Polar {
     }
 }
 
+/// Unit vector along (x, y), (1, 0) for the zero vector.
+#[inline(always)]
+fn direction<P: Plain>(x: P, y: P) -> (P, P) {
+    let v = (x * x + y * y).sqrt();
+    let moving = v.gt(P::splat(0.0));
+    (
+        P::select(moving, x / v, P::splat(1.0)),
+        P::select(moving, y / v, P::splat(0.0)),
+    )
+}
+
 /// The film rates (a, b) = (eps_dot, eps omega_e), omega_e = wbar - phi_dot (eps phi_dot = v_t / C).
 #[inline(always)]
-fn film_rates(k: &FilmKinematics, p: &Polar, inv_c: f64) -> (f64, f64) {
-    let wbar = 0.5 * (k.omega_inner + k.omega_outer);
+fn film_rates<P: Plain>(k: &Kinematics<P>, p: &Polar<P>, inv_c: P) -> (P, P) {
+    let wbar = P::splat(0.5) * (k.omega_inner + k.omega_outer);
     (p.vr * inv_c, p.eps_eff * wbar - p.vt * inv_c)
 }
 
-/// The film's constants for one evaluation, with one division: 1 / C, the force scale
+/// The films' geometry and constants, with one division: 1 / C, the force scale
 /// mu R L^3 / C^2 and the Couette coefficient 2 pi mu R^3 L / C.
 #[derive(Clone, Copy)]
-struct Constants {
-    inv_c: f64,
-    scale: f64,
-    couette: f64,
+struct Constants<P> {
+    radius: P,
+    clearance: P,
+    inv_c: P,
+    scale: P,
+    couette: P,
+}
+
+impl<P: Plain> Constants<P> {
+    #[inline(always)]
+    fn gather(films: &[&Film]) -> Self {
+        let radius = P::gather(|i| films[i].radius);
+        let length = P::gather(|i| films[i].length);
+        let clearance = P::gather(|i| films[i].clearance);
+        let mu_r = P::gather(|i| films[i].viscosity) * radius;
+        let inv_c = P::splat(1.0) / clearance;
+        Constants {
+            radius,
+            clearance,
+            inv_c,
+            scale: mu_r * (length * length * length) * inv_c * inv_c,
+            couette: P::splat(2.0 * PI) * mu_r * radius * radius * length * inv_c,
+        }
+    }
 }
 
 /// Sine and cosine of the pi-film's leading edge theta1 = pi/2 - atan2(b, a) (physics.md A.4),
 /// a = eps_dot, b = eps omega_e: (a, b) / |(a, b)|, and theta1 = pi/2 when both vanish.
 #[inline(always)]
-fn film_start(a: f64, b: f64) -> (f64, f64) {
-    let rho = (a * a + b * b).sqrt();
-    if rho > 0.0 {
-        let inv = 1.0 / rho;
-        (a * inv, b * inv)
-    } else {
-        (1.0, 0.0)
+fn film_start<P: Plain>(a: P, b: P) -> (P, P) {
+    direction(a, b)
+}
+
+/// `FilmResponse` in lanes.
+#[derive(Clone, Copy)]
+struct Response<P: Plain> {
+    fx: P,
+    fy: P,
+    radial_force: P,
+    tangential_force: P,
+    torque_inner: P,
+    torque_outer: P,
+    couette_torque: P,
+    eccentricity_ratio: P,
+    min_thickness: P,
+    penetration: P,
+    power_loss: P,
+    clamped: P::Mask,
+    in_contact: P::Mask,
+}
+
+impl<P: Plain> Response<P> {
+    #[inline(always)]
+    fn lane(&self, i: usize) -> FilmResponse {
+        FilmResponse {
+            fx: self.fx.lane(i),
+            fy: self.fy.lane(i),
+            radial_force: self.radial_force.lane(i),
+            tangential_force: self.tangential_force.lane(i),
+            torque_inner: self.torque_inner.lane(i),
+            torque_outer: self.torque_outer.lane(i),
+            couette_torque: self.couette_torque.lane(i),
+            eccentricity_ratio: self.eccentricity_ratio.lane(i),
+            min_thickness: self.min_thickness.lane(i),
+            penetration: self.penetration.lane(i),
+            power_loss: self.power_loss.lane(i),
+            clamped: P::mask_lane(self.clamped, i),
+            in_contact: P::mask_lane(self.in_contact, i),
+        }
     }
+
+    /// Lane by lane: `a` where `m`, else `b`.
+    #[inline(always)]
+    fn select(m: P::Mask, a: &Self, b: &Self) -> Self {
+        let s = |x: P, y: P| P::select(m, x, y);
+        Response {
+            fx: s(a.fx, b.fx),
+            fy: s(a.fy, b.fy),
+            radial_force: s(a.radial_force, b.radial_force),
+            tangential_force: s(a.tangential_force, b.tangential_force),
+            torque_inner: s(a.torque_inner, b.torque_inner),
+            torque_outer: s(a.torque_outer, b.torque_outer),
+            couette_torque: s(a.couette_torque, b.couette_torque),
+            eccentricity_ratio: s(a.eccentricity_ratio, b.eccentricity_ratio),
+            min_thickness: s(a.min_thickness, b.min_thickness),
+            penetration: s(a.penetration, b.penetration),
+            power_loss: s(a.power_loss, b.power_loss),
+            clamped: P::select_mask(m, a.clamped, b.clamped),
+            in_contact: P::select_mask(m, a.in_contact, b.in_contact),
+        }
+    }
+}
+
+/// max(v, 0) by a comparison (the same in every lane type).
+#[inline(always)]
+fn positive_part<P: Plain>(v: P) -> P {
+    let zero = P::splat(0.0);
+    P::select(v.gt(zero), v, zero)
+}
+
+/// The response of films in lanes (physics.md A.4-A.5, B.1, the module's contact model).
+#[inline(always)]
+fn respond<P: Plain>(cst: &Constants<P>, k: &Kinematics<P>, opts: &FilmOptions) -> Response<P> {
+    let p = polar(k, cst.inv_c, opts.max_eccentricity_ratio);
+    let (a, b) = film_rates(k, &p, cst.inv_c);
+    let (st1, ct1) = film_start(a, b);
+    let (j, root) = booker_j_and_root(p.eps_eff, st1, ct1);
+    assemble(k, opts, cst, &p, (a, b), j, root)
+}
+
+/// The response from the polar state, the film rates (a, b) = (eps_dot, eps omega_e), the
+/// J integrals at theta1 and sqrt(1 - eps^2): shared by the plain and the Jacobian
+/// evaluations, so both give the same bits.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn assemble<P: Plain>(
+    k: &Kinematics<P>,
+    opts: &FilmOptions,
+    cst: &Constants<P>,
+    p: &Polar<P>,
+    (a, b): (P, P),
+    [j20, j11, j02]: [P; 3],
+    root: P,
+) -> Response<P> {
+    let zero = P::splat(0.0);
+    let c = cst.clearance;
+    let scale = cst.scale;
+    // a = b = 0: no film force (the pi-film has no preferred half).
+    let no_rates = P::and(a.eq(zero), b.eq(zero));
+    let fr_film = P::select(no_rates, zero, -scale * (a * j02 - b * j11));
+    let ft_film = P::select(no_rates, zero, -scale * (a * j11 - b * j20));
+
+    let d_omega = k.omega_inner - k.omega_outer;
+    let couette = cst.couette * d_omega / root;
+    let pressure_torque = if opts.pressure_torque {
+        P::splat(0.5) * p.e * ft_film
+    } else {
+        zero
+    };
+    let mut torque_inner = -couette - pressure_torque;
+    let mut torque_outer = couette - pressure_torque;
+    // Film dissipation: Couette shear plus pressure flow (>= 0 by construction).
+    let mut power = couette * d_omega - c * (fr_film * a - ft_film * b);
+
+    let mut fr = fr_film;
+    let mut ft = ft_film;
+    let in_contact = p.e.gt(c);
+    if P::any(in_contact) {
+        let r = cst.radius;
+        let delta = p.e - c;
+        let normal = P::splat(opts.contact_stiffness) * delta;
+        let slip = p.vt + k.omega_inner * r - k.omega_outer * (r + p.e);
+        let vreg = opts.friction_regularisation_speed;
+        let g = slip / (slip * slip + P::splat(vreg * vreg)).sqrt();
+        let friction = P::splat(-opts.contact_friction) * normal * g;
+        let on = |with: P, without: P| P::select(in_contact, with, without);
+        fr = on(fr - normal, fr);
+        ft = on(ft + friction, ft);
+        // Friction acts at the contact point: radius R from the inner centre, R + e from the outer.
+        torque_inner = on(torque_inner + r * friction, torque_inner);
+        torque_outer = on(torque_outer - (r + p.e) * friction, torque_outer);
+        power = on(power - friction * slip, power);
+    }
+
+    Response {
+        fx: fr * p.cos - ft * p.sin,
+        fy: fr * p.sin + ft * p.cos,
+        radial_force: fr,
+        tangential_force: ft,
+        torque_inner,
+        torque_outer,
+        couette_torque: couette,
+        eccentricity_ratio: p.eps,
+        min_thickness: positive_part(c - p.e),
+        penetration: positive_part(p.e - c),
+        power_loss: power,
+        clamped: p.clamped,
+        in_contact,
+    }
+}
+
+/// Response and full Jacobian of films in lanes (see `Film::full_jacobian`).
+#[inline(always)]
+fn respond_with_jacobian<P: Plain>(
+    cst: &Constants<P>,
+    k: &Kinematics<P>,
+    opts: &FilmOptions,
+) -> (Response<P>, [[P; 6]; 4]) {
+    let zero = P::splat(0.0);
+    let c = cst.clearance;
+    let r = cst.radius;
+    let mut kk = *k;
+    let e = (k.x * k.x + k.y * k.y).sqrt();
+    let min_e = P::splat(JACOBIAN_MIN_EPS) * c;
+    let moved = e.lt(min_e);
+    if P::any(moved) {
+        // Along the displacement, or the velocity when centred exactly.
+        let (vc, vs) = direction(k.vx, k.vy);
+        let off = e.gt(zero);
+        let cx = P::select(off, k.x / e, vc);
+        let sx = P::select(off, k.y / e, vs);
+        kk.x = P::select(moved, min_e * cx, k.x);
+        kk.y = P::select(moved, min_e * sx, k.y);
+    }
+    let p = polar(&kk, cst.inv_c, opts.max_eccentricity_ratio);
+    let wbar = P::splat(0.5) * (kk.omega_inner + kk.omega_outer);
+    let scale = cst.scale;
+    let (a, b) = film_rates(&kk, &p, cst.inv_c);
+    let (st1, ct1) = film_start(a, b);
+    let (j, [dj20, dj11, dj02], sq) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
+    // The values of the dual evaluation are those of the plain one (same operations).
+    let mut response = assemble(&kk, opts, cst, &p, (a, b), j, sq);
+    if P::any(moved) {
+        response = Response::select(moved, &respond(cst, k, opts), &response);
+    }
+    let [j20, j11, j02] = j;
+
+    // Film: F_r(eps_eff, a, b), F_t(eps_eff, a, b). Polar partials are stored as
+    // [e, phi, vx, vy, omega_inner, omega_outer].
+    let fr_film = -scale * (a * j02 - b * j11);
+    let ft_film = -scale * (a * j11 - b * j20);
+    let fr_eps = -scale * (a * dj02 - b * dj11);
+    let ft_eps = -scale * (a * dj11 - b * dj20);
+    let (fr_a, fr_b) = (-scale * j02, scale * j11);
+    let (ft_a, ft_b) = (-scale * j11, scale * j20);
+    let inv_c = cst.inv_c;
+    let deps_de = P::select(p.clamped, zero, inv_c);
+    // Partials of (a, b): e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
+    // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C); each spin -> (0, eps_eff/2).
+    let half = P::splat(0.5);
+    let partials = |f_eps: P, f_a: P, f_b: P| -> [P; 6] {
+        [
+            (f_eps + f_b * wbar) * deps_de,
+            (f_a * p.vt + f_b * p.vr) * inv_c,
+            (f_a * p.cos + f_b * p.sin) * inv_c,
+            (f_a * p.sin - f_b * p.cos) * inv_c,
+            half * f_b * p.eps_eff,
+            half * f_b * p.eps_eff,
+        ]
+    };
+    let mut fr_d = partials(fr_eps, fr_a, fr_b);
+    let ft_film_d = partials(ft_eps, ft_a, ft_b);
+    let mut ft_d = ft_film_d;
+    let mut fr = fr_film;
+    let mut ft = ft_film;
+
+    // Contact friction and its partials.
+    let mut fric = zero;
+    let mut fric_d = [zero; 6];
+    let in_contact = p.e.gt(c);
+    if P::any(in_contact) {
+        let on = |with: P, without: P| P::select(in_contact, with, without);
+        let delta = p.e - c;
+        let kc = P::splat(opts.contact_stiffness);
+        let mu = P::splat(opts.contact_friction);
+        let vreg = P::splat(opts.friction_regularisation_speed);
+        let slip = p.vt + kk.omega_inner * r - kk.omega_outer * (r + p.e);
+        let h = (slip * slip + vreg * vreg).sqrt();
+        let g = slip / h;
+        let dg = vreg * vreg / (h * h * h);
+        fric = on(-mu * kc * delta * g, zero);
+        // slip partials: e -> -omega_outer, phi -> -vr, vx -> -sin, vy -> cos,
+        // omega_inner -> R, omega_outer -> -(R + e).
+        let q = -mu * kc * delta * dg;
+        let contact_d = [
+            -mu * kc * g - q * kk.omega_outer,
+            -q * p.vr,
+            -q * p.sin,
+            q * p.cos,
+            q * r,
+            -q * (r + p.e),
+        ];
+        fr = on(fr - kc * delta, fr);
+        fr_d[0] = on(fr_d[0] - kc, fr_d[0]);
+        ft = on(ft + fric, ft);
+        for i in 0..6 {
+            fric_d[i] = on(contact_d[i], zero);
+            ft_d[i] = on(ft_d[i] + fric_d[i], ft_d[i]);
+        }
+    }
+
+    // Torques (B1) and contact friction moments, polar partials.
+    let coeff = cst.couette / sq;
+    let couette = coeff * (kk.omega_inner - kk.omega_outer);
+    let mut tc_d = [zero; 6];
+    tc_d[0] = couette * p.eps_eff / (sq * sq) * deps_de;
+    tc_d[4] = coeff;
+    tc_d[5] = -coeff;
+    let pt = P::splat(if opts.pressure_torque { 0.5 } else { 0.0 });
+    let mut ti_d = [zero; 6];
+    let mut to_d = [zero; 6];
+    for i in 0..6 {
+        let press = pt * p.e * ft_film_d[i];
+        ti_d[i] = -tc_d[i] - press + r * fric_d[i];
+        to_d[i] = tc_d[i] - press - (r + p.e) * fric_d[i];
+    }
+    ti_d[0] = ti_d[0] - pt * ft_film;
+    to_d[0] = to_d[0] - (pt * ft_film + fric);
+
+    // To Cartesian: d/dx = cos d/de - sin/e d/dphi, d/dy = sin d/de + cos/e d/dphi.
+    let (cs, sn) = (p.cos, p.sin);
+    let inv_e = P::splat(1.0) / p.e;
+    let fx = fr * cs - ft * sn;
+    let fy = fr * sn + ft * cs;
+    let mut fx_d = [zero; 6];
+    let mut fy_d = [zero; 6];
+    for i in 0..6 {
+        fx_d[i] = fr_d[i] * cs - ft_d[i] * sn;
+        fy_d[i] = fr_d[i] * sn + ft_d[i] * cs;
+    }
+    // The rotation itself depends on phi.
+    fx_d[1] = fx_d[1] - fy;
+    fy_d[1] = fy_d[1] + fx;
+    let cart = |d: &[P; 6]| -> [P; 6] {
+        [
+            d[0] * cs - d[1] * sn * inv_e,
+            d[0] * sn + d[1] * cs * inv_e,
+            d[2],
+            d[3],
+            d[4],
+            d[5],
+        ]
+    };
+    (
+        response,
+        [cart(&fx_d), cart(&fy_d), cart(&ti_d), cart(&to_d)],
+    )
+}
+
+/// Lane i of a lane Jacobian.
+#[inline(always)]
+fn jacobian_lane<P: Plain>(j: &[[P; 6]; 4], i: usize) -> [[f64; 6]; 4] {
+    j.map(|row| row.map(|v| v.lane(i)))
+}
+
+/// `Film::response` of N films at once, in SIMD lanes; lane i is bit for bit
+/// `films[i].response(&k[i], opts)`.
+#[inline]
+pub(crate) fn responses<const N: usize>(
+    films: [&Film; N],
+    k: &[FilmKinematics; N],
+    opts: &FilmOptions,
+) -> [FilmResponse; N] {
+    let res = respond(
+        &Constants::<Lanes<N>>::gather(&films),
+        &Kinematics::gather(k),
+        opts,
+    );
+    std::array::from_fn(|i| res.lane(i))
+}
+
+/// `Film::response_with_jacobian` of N films at once, in SIMD lanes (bit for bit per lane).
+#[inline]
+pub(crate) fn responses_with_jacobians<const N: usize>(
+    films: [&Film; N],
+    k: &[FilmKinematics; N],
+    opts: &FilmOptions,
+) -> [(FilmResponse, [[f64; 6]; 4]); N] {
+    let (res, jac) = respond_with_jacobian(
+        &Constants::<Lanes<N>>::gather(&films),
+        &Kinematics::gather(k),
+        opts,
+    );
+    std::array::from_fn(|i| (res.lane(i), jacobian_lane(&jac, i)))
 }
 
 impl Film {
@@ -282,100 +663,12 @@ impl Film {
     /// Forces, torques, power and contact state at one relative state.
     #[inline]
     pub fn response(&self, k: &FilmKinematics, opts: &FilmOptions) -> FilmResponse {
-        let cst = self.constants();
-        let p = polar(k, cst.inv_c, opts.max_eccentricity_ratio);
-        let (a, b) = film_rates(k, &p, cst.inv_c);
-        let (j, root) = if a == 0.0 && b == 0.0 {
-            ([0.0; 3], ((1.0 - p.eps_eff) * (1.0 + p.eps_eff)).sqrt())
-        } else {
-            let (st1, ct1) = film_start(a, b);
-            booker_j_and_root(p.eps_eff, st1, ct1)
-        };
-        self.assemble(k, opts, &cst, &p, (a, b), j, root)
-    }
-
-    #[inline(always)]
-    fn constants(&self) -> Constants {
-        let inv_c = 1.0 / self.clearance;
-        let mu_r = self.viscosity * self.radius;
-        Constants {
-            inv_c,
-            scale: mu_r * self.length.powi(3) * inv_c * inv_c,
-            couette: 2.0 * PI * mu_r * self.radius * self.radius * self.length * inv_c,
-        }
-    }
-
-    /// The response from the polar state, the film rates (a, b) = (eps_dot, eps omega_e), the
-    /// J integrals at theta1 and sqrt(1 - eps^2): shared by `response` and
-    /// `response_with_jacobian`, so both give the same bits.
-    #[allow(clippy::too_many_arguments)]
-    #[inline(always)]
-    fn assemble(
-        &self,
-        k: &FilmKinematics,
-        opts: &FilmOptions,
-        cst: &Constants,
-        p: &Polar,
-        (a, b): (f64, f64),
-        [j20, j11, j02]: [f64; 3],
-        root: f64,
-    ) -> FilmResponse {
-        let c = self.clearance;
-        let scale = cst.scale;
-        let (fr_film, ft_film) = if a == 0.0 && b == 0.0 {
-            (0.0, 0.0)
-        } else {
-            (-scale * (a * j02 - b * j11), -scale * (a * j11 - b * j20))
-        };
-
-        let d_omega = k.omega_inner - k.omega_outer;
-        let couette = cst.couette * d_omega / root;
-        let pressure_torque = if opts.pressure_torque {
-            0.5 * p.e * ft_film
-        } else {
-            0.0
-        };
-        let mut torque_inner = -couette - pressure_torque;
-        let mut torque_outer = couette - pressure_torque;
-        // Film dissipation: Couette shear plus pressure flow (>= 0 by construction).
-        let mut power = couette * d_omega - c * (fr_film * a - ft_film * b);
-
-        let mut fr = fr_film;
-        let mut ft = ft_film;
-        let in_contact = p.e > c;
-        if in_contact {
-            let delta = p.e - c;
-            let normal = opts.contact_stiffness * delta;
-            let slip = p.vt + k.omega_inner * self.radius - k.omega_outer * (self.radius + p.e);
-            // sqrt rather than hypot: hypot pulls in a GLIBC_2.35 symbol and raises the FMU's glibc floor.
-            let g = slip
-                / (slip * slip
-                    + opts.friction_regularisation_speed * opts.friction_regularisation_speed)
-                    .sqrt();
-            let friction = -opts.contact_friction * normal * g;
-            fr -= normal;
-            ft += friction;
-            // Friction acts at the contact point: radius R from the inner centre, R + e from the outer.
-            torque_inner += self.radius * friction;
-            torque_outer -= (self.radius + p.e) * friction;
-            power -= friction * slip;
-        }
-
-        FilmResponse {
-            fx: fr * p.cos - ft * p.sin,
-            fy: fr * p.sin + ft * p.cos,
-            radial_force: fr,
-            tangential_force: ft,
-            torque_inner,
-            torque_outer,
-            couette_torque: couette,
-            eccentricity_ratio: p.eps,
-            min_thickness: (c - p.e).max(0.0),
-            penetration: (p.e - c).max(0.0),
-            power_loss: power,
-            clamped: p.clamped,
-            in_contact,
-        }
+        respond::<f64>(
+            &Constants::gather(&[self]),
+            &Kinematics::gather(std::slice::from_ref(k)),
+            opts,
+        )
+        .lane(0)
     }
 
     /// Analytic Jacobian of (Fx, Fy) on the inner member with respect to the relative state
@@ -413,146 +706,12 @@ impl Film {
         k: &FilmKinematics,
         opts: &FilmOptions,
     ) -> (FilmResponse, [[f64; 6]; 4]) {
-        let c = self.clearance;
-        let r = self.radius;
-        let mut kk = *k;
-        let e = (k.x * k.x + k.y * k.y).sqrt();
-        let moved = e < JACOBIAN_MIN_EPS * c;
-        if moved {
-            let (cx, sx) = if e > 0.0 {
-                (k.x / e, k.y / e)
-            } else {
-                let v = (k.vx * k.vx + k.vy * k.vy).sqrt();
-                if v > 0.0 {
-                    (k.vx / v, k.vy / v)
-                } else {
-                    (1.0, 0.0)
-                }
-            };
-            kk.x = JACOBIAN_MIN_EPS * c * cx;
-            kk.y = JACOBIAN_MIN_EPS * c * sx;
-        }
-        let cst = self.constants();
-        let p = polar(&kk, cst.inv_c, opts.max_eccentricity_ratio);
-        let wbar = 0.5 * (kk.omega_inner + kk.omega_outer);
-        let scale = cst.scale;
-        let (a, b) = film_rates(&kk, &p, cst.inv_c);
-        let (st1, ct1) = film_start(a, b);
-        let (j, [dj20, dj11, dj02], sq) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
-        // The values of the dual evaluation are those of the plain one (same operations).
-        let response = if moved {
-            self.response(k, opts)
-        } else {
-            self.assemble(k, opts, &cst, &p, (a, b), j, sq)
-        };
-        let [j20, j11, j02] = j;
-
-        // Film: F_r(eps_eff, a, b), F_t(eps_eff, a, b). Polar partials are stored as
-        // [e, phi, vx, vy, omega_inner, omega_outer].
-        let fr_film = -scale * (a * j02 - b * j11);
-        let ft_film = -scale * (a * j11 - b * j20);
-        let fr_eps = -scale * (a * dj02 - b * dj11);
-        let ft_eps = -scale * (a * dj11 - b * dj20);
-        let (fr_a, fr_b) = (-scale * j02, scale * j11);
-        let (ft_a, ft_b) = (-scale * j11, scale * j20);
-        let inv_c = cst.inv_c;
-        let deps_de = if p.clamped { 0.0 } else { inv_c };
-        // Partials of (a, b): e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
-        // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C); each spin -> (0, eps_eff/2).
-        let partials = |f_eps: f64, f_a: f64, f_b: f64| -> [f64; 6] {
-            [
-                (f_eps + f_b * wbar) * deps_de,
-                (f_a * p.vt + f_b * p.vr) * inv_c,
-                (f_a * p.cos + f_b * p.sin) * inv_c,
-                (f_a * p.sin - f_b * p.cos) * inv_c,
-                0.5 * f_b * p.eps_eff,
-                0.5 * f_b * p.eps_eff,
-            ]
-        };
-        let mut fr_d = partials(fr_eps, fr_a, fr_b);
-        let ft_film_d = partials(ft_eps, ft_a, ft_b);
-        let mut ft_d = ft_film_d;
-        let mut fr = fr_film;
-        let mut ft = ft_film;
-
-        // Contact friction and its partials.
-        let mut fric = 0.0;
-        let mut fric_d = [0.0; 6];
-        if p.e > c {
-            let delta = p.e - c;
-            let kc = opts.contact_stiffness;
-            let mu = opts.contact_friction;
-            let vreg = opts.friction_regularisation_speed;
-            let slip = p.vt + kk.omega_inner * r - kk.omega_outer * (r + p.e);
-            let h = (slip * slip + vreg * vreg).sqrt();
-            let g = slip / h;
-            let dg = vreg * vreg / (h * h * h);
-            fric = -mu * kc * delta * g;
-            // slip partials: e -> -omega_outer, phi -> -vr, vx -> -sin, vy -> cos,
-            // omega_inner -> R, omega_outer -> -(R + e).
-            let q = -mu * kc * delta * dg;
-            fric_d = [
-                -mu * kc * g - q * kk.omega_outer,
-                -q * p.vr,
-                -q * p.sin,
-                q * p.cos,
-                q * r,
-                -q * (r + p.e),
-            ];
-            fr -= kc * delta;
-            fr_d[0] -= kc;
-            ft += fric;
-            for i in 0..6 {
-                ft_d[i] += fric_d[i];
-            }
-        }
-
-        // Torques (B1) and contact friction moments, polar partials.
-        let coeff = cst.couette / sq;
-        let couette = coeff * (kk.omega_inner - kk.omega_outer);
-        let mut tc_d = [0.0; 6];
-        tc_d[0] = couette * p.eps_eff / (sq * sq) * deps_de;
-        tc_d[4] = coeff;
-        tc_d[5] = -coeff;
-        let pt = if opts.pressure_torque { 0.5 } else { 0.0 };
-        let mut ti_d = [0.0; 6];
-        let mut to_d = [0.0; 6];
-        for i in 0..6 {
-            let press = pt * p.e * ft_film_d[i];
-            ti_d[i] = -tc_d[i] - press + r * fric_d[i];
-            to_d[i] = tc_d[i] - press - (r + p.e) * fric_d[i];
-        }
-        ti_d[0] -= pt * ft_film;
-        to_d[0] -= pt * ft_film + fric;
-
-        // To Cartesian: d/dx = cos d/de - sin/e d/dphi, d/dy = sin d/de + cos/e d/dphi.
-        let (cs, sn) = (p.cos, p.sin);
-        let inv_e = 1.0 / p.e;
-        let fx = fr * cs - ft * sn;
-        let fy = fr * sn + ft * cs;
-        let mut fx_d = [0.0; 6];
-        let mut fy_d = [0.0; 6];
-        for i in 0..6 {
-            fx_d[i] = fr_d[i] * cs - ft_d[i] * sn;
-            fy_d[i] = fr_d[i] * sn + ft_d[i] * cs;
-        }
-        // The rotation itself depends on phi.
-        fx_d[1] -= fy;
-        fy_d[1] += fx;
-        let cart = |d: &[f64; 6]| -> [f64; 6] {
-            [
-                d[0] * cs - d[1] * sn * inv_e,
-                d[0] * sn + d[1] * cs * inv_e,
-                d[2],
-                d[3],
-                d[4],
-                d[5],
-            ]
-        };
-        (
-            response,
-            [cart(&fx_d), cart(&fy_d), cart(&ti_d), cart(&to_d)],
-        )
+        let (res, jac) = respond_with_jacobian::<f64>(
+            &Constants::gather(&[self]),
+            &Kinematics::gather(std::slice::from_ref(k)),
+            opts,
+        );
+        (res.lane(0), jac)
     }
 }
 
@@ -596,6 +755,73 @@ mod fused_tests {
             );
             let separate = film.full_jacobian(&k, &opts);
             assert_eq!(format!("{jac:?}"), format!("{separate:?}"), "{k:?}");
+        }
+    }
+
+    /// Films in lanes give, lane by lane, exactly the single-film evaluation, also when the
+    /// lanes mix regular states with the rare cases (contact, centred, clamped, tiny e, no
+    /// rates), and with different films in the lanes.
+    #[test]
+    fn lanes_are_bit_for_bit_the_single_film() {
+        let films = [
+            Film::new(0.005, 0.004, 20e-6, 0.01).unwrap(),
+            Film::new(0.007, 0.006, 50e-6, 0.02).unwrap(),
+            Film::new(0.004, 0.003, 15e-6, 0.005).unwrap(),
+            Film::new(0.006, 0.002, 30e-6, 0.03).unwrap(),
+        ];
+        for pressure_torque in [true, false] {
+            let opts = FilmOptions {
+                pressure_torque,
+                ..FilmOptions::default()
+            };
+            let states = [
+                (0.3, -0.2, 0.01, 0.02, 9000.0, 2000.0),
+                (1.02, 0.0, 0.001, 0.02, 9000.0, 3000.0),
+                (0.0, 0.0, 0.0, 0.0, 9000.0, 1000.0),
+                (0.99, 0.05, 0.0, 0.0, 9000.0, 3000.0),
+                (3e-10, 0.0, 0.0, 0.0, 9000.0, 1000.0),
+                (0.4, 0.0, 0.0, 0.0, 0.0, 0.0),
+                (-0.5, 0.1, 0.0, -0.3, 2000.0, 9000.0),
+                (0.0, 0.0, 0.02, -0.01, 9000.0, 0.0),
+            ];
+            let kin = |f: &Film, (ex, ey, vx, vy, wi, wo): (f64, f64, f64, f64, f64, f64)| {
+                let c = f.clearance;
+                FilmKinematics {
+                    x: ex * c,
+                    y: ey * c,
+                    vx: vx * c * 9000.0,
+                    vy: vy * c * 9000.0,
+                    omega_inner: wi,
+                    omega_outer: wo,
+                }
+            };
+            // Every state in every lane position, against every other state.
+            for a in 0..states.len() {
+                for b in 0..states.len() {
+                    let picks = [a, b, (a + b) % states.len(), (a + 3 * b + 1) % states.len()];
+                    let ks: [FilmKinematics; 4] =
+                        std::array::from_fn(|i| kin(&films[i], states[picks[i]]));
+                    let lanes = responses_with_jacobians(
+                        [&films[0], &films[1], &films[2], &films[3]],
+                        &ks,
+                        &opts,
+                    );
+                    let plain = responses([&films[0], &films[1], &films[2], &films[3]], &ks, &opts);
+                    for i in 0..4 {
+                        let single = films[i].response_with_jacobian(&ks[i], &opts);
+                        assert_eq!(
+                            format!("{:?}", lanes[i]),
+                            format!("{single:?}"),
+                            "{:?}",
+                            ks[i]
+                        );
+                        assert_eq!(
+                            format!("{:?}", plain[i]),
+                            format!("{:?}", films[i].response(&ks[i], &opts))
+                        );
+                    }
+                }
+            }
         }
     }
 }

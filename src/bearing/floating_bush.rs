@@ -11,7 +11,7 @@
 
 use super::coefficients::{static_operating_point, StaticOperatingPoint};
 use super::error::{check, BearingError};
-use super::film::{Film, FilmKinematics, FilmOptions, FilmResponse};
+use super::film::{self, Film, FilmKinematics, FilmOptions, FilmResponse};
 use crate::model::{FloatingBush, RingSpeed};
 
 /// Translational state of a body centre (journal node or ring) in the fixed frame.
@@ -209,12 +209,15 @@ impl FloatingBushBearing {
         ring_speed: f64,
         opts: &FilmOptions,
     ) -> BushResponse {
-        match self.films(journal, ring, shaft_speed, ring_speed, |f, k| {
-            f.response(k, opts)
-        }) {
-            (None, o) => Self::seized_response(o),
-            (Some(i), o) => Self::bush_response(i, o),
+        if self.seized {
+            let o = self
+                .outer
+                .response(&Self::outer_kinematics(journal, shaft_speed), opts);
+            return Self::seized_response(o);
         }
+        let k = Self::film_kinematics(journal, ring, shaft_speed, ring_speed);
+        let [i, o] = film::responses([&self.inner, &self.outer], &k, opts);
+        Self::bush_response(i, o)
     }
 
     /// `response` and `full_jacobian` in one evaluation of each film (bit for bit the same).
@@ -227,35 +230,31 @@ impl FloatingBushBearing {
         ring_speed: f64,
         opts: &FilmOptions,
     ) -> (BushResponse, [[f64; 9]; 6]) {
-        match self.films(journal, ring, shaft_speed, ring_speed, |f, k| {
-            f.response_with_jacobian(k, opts)
-        }) {
-            (None, (o, jo)) => (Self::seized_response(o), Self::seized_jacobian(&jo)),
-            (Some((i, ji)), (o, jo)) => (Self::bush_response(i, o), Self::bush_jacobian(&ji, &jo)),
+        if self.seized {
+            let (o, jo) = self
+                .outer
+                .response_with_jacobian(&Self::outer_kinematics(journal, shaft_speed), opts);
+            return (Self::seized_response(o), Self::seized_jacobian(&jo));
         }
+        let k = Self::film_kinematics(journal, ring, shaft_speed, ring_speed);
+        let [(i, ji), (o, jo)] =
+            film::responses_with_jacobians([&self.inner, &self.outer], &k, opts);
+        (Self::bush_response(i, o), Self::bush_jacobian(&ji, &jo))
     }
 
-    /// `eval` of the inner film (None when seized) and of the outer film, each at its own
-    /// relative state.
+    /// The relative states of the inner and the outer film: both are evaluated at once, in
+    /// two SIMD lanes.
     #[inline(always)]
-    fn films<R>(
-        &self,
+    fn film_kinematics(
         journal: &BodyState,
         ring: &BodyState,
         shaft_speed: f64,
         ring_speed: f64,
-        eval: impl Fn(&Film, &FilmKinematics) -> R,
-    ) -> (Option<R>, R) {
-        if self.seized {
-            let o = eval(&self.outer, &Self::outer_kinematics(journal, shaft_speed));
-            return (None, o);
-        }
-        let i = eval(
-            &self.inner,
-            &Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
-        );
-        let o = eval(&self.outer, &Self::outer_kinematics(ring, ring_speed));
-        (Some(i), o)
+    ) -> [FilmKinematics; 2] {
+        [
+            Self::inner_kinematics(journal, ring, shaft_speed, ring_speed),
+            Self::outer_kinematics(ring, ring_speed),
+        ]
     }
 
     /// A seized ring: the outer film alone carries the journal.

@@ -6,10 +6,12 @@
 //! give the exact partial derivative with respect to eps (forward-mode dual numbers), which the
 //! analytic force Jacobian needs. Everything is `Copy`, monomorphised, allocation free.
 
+use super::lanes::{atan2_right, Plain};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// The few operations the integrals need.
-pub(crate) trait Real:
+/// The few operations the integrals need, on plain values (one f64 or lanes) or dual numbers
+/// of them. `P` is the plain type: the angle's sine and cosine are plain.
+pub(crate) trait Real<P: Plain>:
     Copy
     + Add<Output = Self>
     + Sub<Output = Self>
@@ -17,79 +19,80 @@ pub(crate) trait Real:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
-    fn cst(v: f64) -> Self;
+    fn cst(v: P) -> Self;
     fn sqrt(self) -> Self;
-    fn atan2(self, x: Self) -> Self;
-    fn scale(self, k: f64) -> Self;
+    /// atan2(self, x) for x > 0.
+    fn atan2_right(self, x: Self) -> Self;
+    fn scale(self, k: P) -> Self;
     /// 1 / self: one division, which products then share (divisions are the slow operation
     /// of these closed forms).
     fn recip(self) -> Self;
 }
 
-impl Real for f64 {
+impl<P: Plain> Real<P> for P {
     #[inline(always)]
-    fn cst(v: f64) -> Self {
+    fn cst(v: P) -> Self {
         v
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
-        f64::sqrt(self)
+        Plain::sqrt(self)
     }
     #[inline(always)]
-    fn atan2(self, x: Self) -> Self {
-        f64::atan2(self, x)
+    fn atan2_right(self, x: Self) -> Self {
+        atan2_right(self, x)
     }
     #[inline(always)]
-    fn scale(self, k: f64) -> Self {
+    fn scale(self, k: P) -> Self {
         self * k
     }
     #[inline(always)]
     fn recip(self) -> Self {
-        1.0 / self
+        P::splat(1.0) / self
     }
 }
 
 /// Value and first derivative with respect to one parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Dual {
-    pub v: f64,
-    pub d: f64,
+pub(crate) struct Dual<P> {
+    pub v: P,
+    pub d: P,
 }
 
-impl Add for Dual {
-    type Output = Dual;
+impl<P: Plain> Add for Dual<P> {
+    type Output = Self;
     #[inline(always)]
-    fn add(self, o: Dual) -> Dual {
+    fn add(self, o: Self) -> Self {
         Dual {
             v: self.v + o.v,
             d: self.d + o.d,
         }
     }
 }
-impl Sub for Dual {
-    type Output = Dual;
+impl<P: Plain> Sub for Dual<P> {
+    type Output = Self;
     #[inline(always)]
-    fn sub(self, o: Dual) -> Dual {
+    fn sub(self, o: Self) -> Self {
         Dual {
             v: self.v - o.v,
             d: self.d - o.d,
         }
     }
 }
-impl Mul for Dual {
-    type Output = Dual;
+impl<P: Plain> Mul for Dual<P> {
+    type Output = Self;
     #[inline(always)]
-    fn mul(self, o: Dual) -> Dual {
+    fn mul(self, o: Self) -> Self {
         Dual {
             v: self.v * o.v,
             d: self.d * o.v + self.v * o.d,
         }
     }
 }
-impl Div for Dual {
-    type Output = Dual;
+impl<P: Plain> Div for Dual<P> {
+    type Output = Self;
     #[inline(always)]
-    fn div(self, o: Dual) -> Dual {
+    fn div(self, o: Self) -> Self {
         let q = self.v / o.v;
         Dual {
             v: q,
@@ -97,39 +100,42 @@ impl Div for Dual {
         }
     }
 }
-impl Neg for Dual {
-    type Output = Dual;
+impl<P: Plain> Neg for Dual<P> {
+    type Output = Self;
     #[inline(always)]
-    fn neg(self) -> Dual {
+    fn neg(self) -> Self {
         Dual {
             v: -self.v,
             d: -self.d,
         }
     }
 }
-impl Real for Dual {
+impl<P: Plain> Real<P> for Dual<P> {
     #[inline(always)]
-    fn cst(v: f64) -> Self {
-        Dual { v, d: 0.0 }
+    fn cst(v: P) -> Self {
+        Dual {
+            v,
+            d: P::splat(0.0),
+        }
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
         let r = self.v.sqrt();
         Dual {
             v: r,
-            d: 0.5 * self.d / r,
+            d: P::splat(0.5) * self.d / r,
         }
     }
     #[inline(always)]
-    fn atan2(self, x: Self) -> Self {
+    fn atan2_right(self, x: Self) -> Self {
         let r2 = self.v * self.v + x.v * x.v;
         Dual {
-            v: self.v.atan2(x.v),
+            v: atan2_right(self.v, x.v),
             d: (x.v * self.d - self.v * x.d) / r2,
         }
     }
     #[inline(always)]
-    fn scale(self, k: f64) -> Self {
+    fn scale(self, k: P) -> Self {
         Dual {
             v: self.v * k,
             d: self.d * k,
@@ -137,7 +143,7 @@ impl Real for Dual {
     }
     #[inline(always)]
     fn recip(self) -> Self {
-        let r = 1.0 / self.v;
+        let r = P::splat(1.0) / self.v;
         Dual {
             v: r,
             d: -self.d * r * r,
@@ -148,13 +154,14 @@ impl Real for Dual {
 /// Antiderivatives (I20, I11, I02) at angle theta (given by its sine and cosine) without the
 /// K1 part, which the caller takes in closed form over the half circle.
 #[inline(always)]
-fn antiderivative_parts<T: Real>(eps: T, one_m_e2: T, sin_t: f64, cos_t: f64) -> [T; 3] {
-    let one = T::cst(1.0);
+fn antiderivative_parts<P: Plain, T: Real<P>>(eps: T, one_m_e2: T, sin_t: P, cos_t: P) -> [T; 3] {
+    let one = T::cst(P::splat(1.0));
     let inv_d = (one + eps.scale(cos_t)).recip();
     let inv_d2 = inv_d * inv_d;
     let i20_rest = -((eps + T::cst(cos_t)).scale(sin_t) * inv_d2);
-    let i11 = inv_d2.scale(-0.5 * cos_t * cos_t);
-    let i02_rest = -(eps.scale(3.0 * sin_t) * inv_d) + one_m_e2.scale(sin_t * cos_t) * inv_d2;
+    let i11 = inv_d2.scale(P::splat(-0.5) * cos_t * cos_t);
+    let i02_rest =
+        -(eps.scale(P::splat(3.0) * sin_t) * inv_d) + one_m_e2.scale(sin_t * cos_t) * inv_d2;
     [i20_rest, i11, i02_rest]
 }
 
@@ -167,39 +174,51 @@ fn antiderivative_parts<T: Real>(eps: T, one_m_e2: T, sin_t: f64, cos_t: f64) ->
 /// transcendental call per evaluation.
 #[cfg(test)]
 #[inline(always)]
-pub(crate) fn booker_j<T: Real>(eps: T, sin_t1: f64, cos_t1: f64) -> [T; 3] {
+pub(crate) fn booker_j(eps: f64, sin_t1: f64, cos_t1: f64) -> [f64; 3] {
     booker_j_and_root(eps, sin_t1, cos_t1).0
 }
 
 /// `booker_j` and sqrt(1 - eps^2), which the caller's Couette torque needs too (computed as
 /// `((1 - eps) (1 + eps)).sqrt()`, so a caller that takes it itself gets the same bits).
 #[inline(always)]
-pub(crate) fn booker_j_and_root<T: Real>(eps: T, sin_t1: f64, cos_t1: f64) -> ([T; 3], T) {
-    let one = T::cst(1.0);
+pub(crate) fn booker_j_and_root<P: Plain, T: Real<P>>(eps: T, sin_t1: P, cos_t1: P) -> ([T; 3], T) {
+    let one = T::cst(P::splat(1.0));
     let one_m_e2 = (one - eps) * (one + eps);
     let s = one_m_e2.sqrt();
     let beta = eps / (one + s);
     let lo = antiderivative_parts(eps, one_m_e2, sin_t1, cos_t1);
     let hi = antiderivative_parts(eps, one_m_e2, -sin_t1, -cos_t1);
-    let dk1 = (T::cst(std::f64::consts::PI)
-        + beta.scale(2.0 * sin_t1).atan2(one - beta * beta).scale(2.0))
+    let dk1 = (T::cst(P::splat(std::f64::consts::PI))
+        + beta
+            .scale(P::splat(2.0) * sin_t1)
+            .atan2_right(one - beta * beta)
+            .scale(P::splat(2.0)))
         / s;
-    let half_inv = one_m_e2.recip().scale(0.5);
+    let half_inv = one_m_e2.recip().scale(P::splat(0.5));
     let j20 = (dk1 + (hi[0] - lo[0])) * half_inv;
     let j11 = hi[1] - lo[1];
-    let j02 =
-        ((one + (eps * eps).scale(2.0)) * dk1 + (hi[2] - lo[2])) * half_inv * half_inv.scale(2.0);
+    let j02 = ((one + (eps * eps).scale(P::splat(2.0))) * dk1 + (hi[2] - lo[2]))
+        * half_inv
+        * half_inv.scale(P::splat(2.0));
     ([j20, j11, j02], s)
 }
 
-/// J integrals and their partial derivatives with respect to eps at fixed theta1.
+/// J integrals, their partial derivatives with respect to eps at fixed theta1, and
+/// sqrt(1 - eps^2).
 #[inline(always)]
-pub(crate) fn booker_j_with_eps_derivative(
-    eps: f64,
-    sin_t1: f64,
-    cos_t1: f64,
-) -> ([f64; 3], [f64; 3], f64) {
-    let (j, s) = booker_j_and_root(Dual { v: eps, d: 1.0 }, sin_t1, cos_t1);
+pub(crate) fn booker_j_with_eps_derivative<P: Plain>(
+    eps: P,
+    sin_t1: P,
+    cos_t1: P,
+) -> ([P; 3], [P; 3], P) {
+    let (j, s) = booker_j_and_root(
+        Dual {
+            v: eps,
+            d: P::splat(1.0),
+        },
+        sin_t1,
+        cos_t1,
+    );
     ([j[0].v, j[1].v, j[2].v], [j[0].d, j[1].d, j[2].d], s.v)
 }
 
@@ -237,7 +256,7 @@ mod tests {
     fn closed_forms_match_quadrature() {
         for &eps in &[0.0, 1e-9, 0.1, 0.5, 0.8, 0.95] {
             for &t1 in &[-2.0f64, -0.3, 0.0, 0.7, 1.5707963, 2.9, 4.0, 6.0] {
-                let j: [f64; 3] = booker_j(eps, t1.sin(), t1.cos());
+                let j = booker_j(eps, t1.sin(), t1.cos());
                 let q = quadrature(eps, t1);
                 for i in 0..3 {
                     let scale = q[i].abs().max(1.0);
@@ -258,8 +277,8 @@ mod tests {
             for &t1 in &[-1.0f64, 0.2, 2.0, 3.5] {
                 let (_, dj, _) = booker_j_with_eps_derivative(eps, t1.sin(), t1.cos());
                 let h = 1e-6;
-                let p: [f64; 3] = booker_j(eps + h, t1.sin(), t1.cos());
-                let m: [f64; 3] = booker_j(eps - h, t1.sin(), t1.cos());
+                let p = booker_j(eps + h, t1.sin(), t1.cos());
+                let m = booker_j(eps - h, t1.sin(), t1.cos());
                 for i in 0..3 {
                     let fd = (p[i] - m[i]) / (2.0 * h);
                     assert!(

@@ -19,6 +19,7 @@ mod error;
 pub mod film;
 pub mod floating_bush;
 mod integrals;
+mod lanes;
 pub mod linear;
 pub mod long;
 pub mod plain;
