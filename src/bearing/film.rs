@@ -276,7 +276,7 @@ fn film_start<P: Plain>(a: P, b: P) -> (P, P) {
 
 /// `FilmResponse` in lanes.
 #[derive(Clone, Copy)]
-struct Response<P: Plain> {
+pub(crate) struct Response<P: Plain> {
     fx: P,
     fy: P,
     radial_force: P,
@@ -294,7 +294,7 @@ struct Response<P: Plain> {
 
 impl<P: Plain> Response<P> {
     #[inline(always)]
-    fn lane(&self, i: usize) -> FilmResponse {
+    pub(crate) fn lane(&self, i: usize) -> FilmResponse {
         FilmResponse {
             fx: self.fx.lane(i),
             fy: self.fy.lane(i),
@@ -572,39 +572,36 @@ fn respond_with_jacobian<P: Plain>(
 
 /// Lane i of a lane Jacobian.
 #[inline(always)]
-fn jacobian_lane<P: Plain>(j: &[[P; 6]; 4], i: usize) -> [[f64; 6]; 4] {
-    j.map(|row| row.map(|v| v.lane(i)))
+pub(crate) fn jacobian_lane<P: Plain>(j: &[[P; 6]; 4], i: usize) -> [[f64; 6]; 4] {
+    let mut out = [[0.0; 6]; 4];
+    for (o, row) in out.iter_mut().zip(j) {
+        for (v, x) in o.iter_mut().zip(row) {
+            *v = x.lane(i);
+        }
+    }
+    out
 }
 
-/// `Film::response` of N films at once, in SIMD lanes; lane i is bit for bit
-/// `films[i].response(&k[i], opts)`.
-#[inline]
+/// `Film::response` of N films at once, in SIMD lanes: lane i is bit for bit
+/// `films[i].response(&k[i], opts)` (`Response::lane`).
+#[inline(always)]
 pub(crate) fn responses<const N: usize>(
     films: [&Film; N],
     k: &[FilmKinematics; N],
     opts: &FilmOptions,
-) -> [FilmResponse; N] {
-    let res = respond(
-        &Constants::<Lanes<N>>::gather(&films),
-        &Kinematics::gather(k),
-        opts,
-    );
-    std::array::from_fn(|i| res.lane(i))
+) -> Response<Lanes<N>> {
+    respond(&Constants::gather(&films), &Kinematics::gather(k), opts)
 }
 
-/// `Film::response_with_jacobian` of N films at once, in SIMD lanes (bit for bit per lane).
-#[inline]
+/// `Film::response_with_jacobian` of N films at once, in SIMD lanes (bit for bit per lane;
+/// `jacobian_lane` takes one film's Jacobian out).
+#[inline(always)]
 pub(crate) fn responses_with_jacobians<const N: usize>(
     films: [&Film; N],
     k: &[FilmKinematics; N],
     opts: &FilmOptions,
-) -> [(FilmResponse, [[f64; 6]; 4]); N] {
-    let (res, jac) = respond_with_jacobian(
-        &Constants::<Lanes<N>>::gather(&films),
-        &Kinematics::gather(k),
-        opts,
-    );
-    std::array::from_fn(|i| (res.lane(i), jacobian_lane(&jac, i)))
+) -> (Response<Lanes<N>>, [[Lanes<N>; 6]; 4]) {
+    respond_with_jacobian(&Constants::gather(&films), &Kinematics::gather(k), opts)
 }
 
 impl Film {
@@ -801,22 +798,15 @@ mod fused_tests {
                     let picks = [a, b, (a + b) % states.len(), (a + 3 * b + 1) % states.len()];
                     let ks: [FilmKinematics; 4] =
                         std::array::from_fn(|i| kin(&films[i], states[picks[i]]));
-                    let lanes = responses_with_jacobians(
-                        [&films[0], &films[1], &films[2], &films[3]],
-                        &ks,
-                        &opts,
-                    );
-                    let plain = responses([&films[0], &films[1], &films[2], &films[3]], &ks, &opts);
+                    let four = [&films[0], &films[1], &films[2], &films[3]];
+                    let (lanes, jac) = responses_with_jacobians(four, &ks, &opts);
+                    let plain = responses(four, &ks, &opts);
                     for i in 0..4 {
                         let single = films[i].response_with_jacobian(&ks[i], &opts);
+                        let lane = (lanes.lane(i), jacobian_lane(&jac, i));
+                        assert_eq!(format!("{lane:?}"), format!("{single:?}"), "{:?}", ks[i]);
                         assert_eq!(
-                            format!("{:?}", lanes[i]),
-                            format!("{single:?}"),
-                            "{:?}",
-                            ks[i]
-                        );
-                        assert_eq!(
-                            format!("{:?}", plain[i]),
+                            format!("{:?}", plain.lane(i)),
                             format!("{:?}", films[i].response(&ks[i], &opts))
                         );
                     }

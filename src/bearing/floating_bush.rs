@@ -12,6 +12,7 @@
 use super::coefficients::{static_operating_point, StaticOperatingPoint};
 use super::error::{check, BearingError};
 use super::film::{self, Film, FilmKinematics, FilmOptions, FilmResponse};
+use super::lanes;
 use crate::model::{FloatingBush, RingSpeed};
 
 /// Translational state of a body centre (journal node or ring) in the fixed frame.
@@ -216,8 +217,8 @@ impl FloatingBushBearing {
             return Self::seized_response(o);
         }
         let k = Self::film_kinematics(journal, ring, shaft_speed, ring_speed);
-        let [i, o] = film::responses([&self.inner, &self.outer], &k, opts);
-        Self::bush_response(i, o)
+        let res = film::responses([&self.inner, &self.outer], &k, opts);
+        Self::bush_response(res.lane(0), res.lane(1))
     }
 
     /// `response` and `full_jacobian` in one evaluation of each film (bit for bit the same).
@@ -237,9 +238,142 @@ impl FloatingBushBearing {
             return (Self::seized_response(o), Self::seized_jacobian(&jo));
         }
         let k = Self::film_kinematics(journal, ring, shaft_speed, ring_speed);
-        let [(i, ji), (o, jo)] =
-            film::responses_with_jacobians([&self.inner, &self.outer], &k, opts);
-        (Self::bush_response(i, o), Self::bush_jacobian(&ji, &jo))
+        let (res, j) = film::responses_with_jacobians([&self.inner, &self.outer], &k, opts);
+        let mut out = [[0.0; 9]; 6];
+        Self::bush_jacobian_into(
+            &film::jacobian_lane(&j, 0),
+            &film::jacobian_lane(&j, 1),
+            &mut out,
+        );
+        (Self::bush_response(res.lane(0), res.lane(1)), out)
+    }
+
+    /// `response` of two bushes at once: four films in four SIMD lanes. Each result is bit for
+    /// bit that bush's own `response`. `states[i]` = (journal, ring, shaft speed, ring speed).
+    pub fn response_pair(
+        bushes: [&Self; 2],
+        states: [(&BodyState, &BodyState, f64, f64); 2],
+        opts: &FilmOptions,
+    ) -> [BushResponse; 2] {
+        if bushes[0].seized || bushes[1].seized {
+            return std::array::from_fn(|i| {
+                let (j, r, w, wr) = states[i];
+                bushes[i].response(j, r, w, wr, opts)
+            });
+        }
+        #[cfg(target_arch = "x86_64")]
+        if lanes::wide_lanes_available() {
+            // SAFETY: the CPU supports AVX (checked at run time just above).
+            return unsafe { Self::response_pair_avx(bushes, states, opts) };
+        }
+        Self::response_pair_lanes(bushes, states, opts)
+    }
+
+    /// `response_with_jacobian` of two bushes at once (four films in four SIMD lanes, each
+    /// result bit for bit that bush's own); the Jacobians go to `jac`.
+    pub fn response_with_jacobian_pair(
+        bushes: [&Self; 2],
+        states: [(&BodyState, &BodyState, f64, f64); 2],
+        opts: &FilmOptions,
+        jac: [&mut [[f64; 9]; 6]; 2],
+    ) -> [BushResponse; 2] {
+        if bushes[0].seized || bushes[1].seized {
+            let [j0, j1] = jac;
+            let (r0, a) = bushes[0].response_with_jacobian(
+                states[0].0,
+                states[0].1,
+                states[0].2,
+                states[0].3,
+                opts,
+            );
+            let (r1, b) = bushes[1].response_with_jacobian(
+                states[1].0,
+                states[1].1,
+                states[1].2,
+                states[1].3,
+                opts,
+            );
+            (*j0, *j1) = (a, b);
+            return [r0, r1];
+        }
+        #[cfg(target_arch = "x86_64")]
+        if lanes::wide_lanes_available() {
+            // SAFETY: the CPU supports AVX (checked at run time just above).
+            return unsafe { Self::response_with_jacobian_pair_avx(bushes, states, opts, jac) };
+        }
+        Self::response_with_jacobian_pair_lanes(bushes, states, opts, jac)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn response_pair_avx(
+        bushes: [&Self; 2],
+        states: [(&BodyState, &BodyState, f64, f64); 2],
+        opts: &FilmOptions,
+    ) -> [BushResponse; 2] {
+        Self::response_pair_lanes(bushes, states, opts)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn response_with_jacobian_pair_avx(
+        bushes: [&Self; 2],
+        states: [(&BodyState, &BodyState, f64, f64); 2],
+        opts: &FilmOptions,
+        jac: [&mut [[f64; 9]; 6]; 2],
+    ) -> [BushResponse; 2] {
+        Self::response_with_jacobian_pair_lanes(bushes, states, opts, jac)
+    }
+
+    #[inline(always)]
+    fn response_pair_lanes(
+        bushes: [&Self; 2],
+        states: [(&BodyState, &BodyState, f64, f64); 2],
+        opts: &FilmOptions,
+    ) -> [BushResponse; 2] {
+        let res = film::responses(
+            Self::films_of_pair(bushes),
+            &Self::kinematics_of_pair(states),
+            opts,
+        );
+        [
+            Self::bush_response(res.lane(0), res.lane(1)),
+            Self::bush_response(res.lane(2), res.lane(3)),
+        ]
+    }
+
+    #[inline(always)]
+    fn response_with_jacobian_pair_lanes(
+        bushes: [&Self; 2],
+        states: [(&BodyState, &BodyState, f64, f64); 2],
+        opts: &FilmOptions,
+        jac: [&mut [[f64; 9]; 6]; 2],
+    ) -> [BushResponse; 2] {
+        let (res, j) = film::responses_with_jacobians(
+            Self::films_of_pair(bushes),
+            &Self::kinematics_of_pair(states),
+            opts,
+        );
+        let [j0, j1] = jac;
+        Self::bush_jacobian_into(&film::jacobian_lane(&j, 0), &film::jacobian_lane(&j, 1), j0);
+        Self::bush_jacobian_into(&film::jacobian_lane(&j, 2), &film::jacobian_lane(&j, 3), j1);
+        [
+            Self::bush_response(res.lane(0), res.lane(1)),
+            Self::bush_response(res.lane(2), res.lane(3)),
+        ]
+    }
+
+    #[inline(always)]
+    fn films_of_pair(b: [&Self; 2]) -> [&Film; 4] {
+        [&b[0].inner, &b[0].outer, &b[1].inner, &b[1].outer]
+    }
+
+    #[inline(always)]
+    fn kinematics_of_pair(states: [(&BodyState, &BodyState, f64, f64); 2]) -> [FilmKinematics; 4] {
+        let [(j0, r0, w0, wr0), (j1, r1, w1, wr1)] = states;
+        let [a, b] = Self::film_kinematics(j0, r0, w0, wr0);
+        let [c, d] = Self::film_kinematics(j1, r1, w1, wr1);
+        [a, b, c, d]
     }
 
     /// The relative states of the inner and the outer film: both are evaluated at once, in
@@ -355,8 +489,8 @@ impl FloatingBushBearing {
     /// columns relative state, Omega_j, Omega_r) and the outer film's (rows [Fx, Fy, T_on_ring,
     /// T_on_housing]; columns ring state, Omega_r, 0).
     #[inline(always)]
-    fn bush_jacobian(ji: &[[f64; 6]; 4], jo: &[[f64; 6]; 4]) -> [[f64; 9]; 6] {
-        let mut out = [[0.0; 9]; 6];
+    fn bush_jacobian_into(ji: &[[f64; 6]; 4], jo: &[[f64; 6]; 4], out: &mut [[f64; 9]; 6]) {
+        *out = [[0.0; 9]; 6];
         for c in 0..4 {
             for r in 0..2 {
                 out[r][c] = ji[r][c];
@@ -375,7 +509,6 @@ impl FloatingBushBearing {
         }
         out[4][8] = ji[3][5] + jo[2][4];
         out[5][8] = ji[2][5];
-        out
     }
 
     /// Steady ring speed at fixed positions: the root of the net ring torque (B2) for
@@ -535,4 +668,56 @@ fn bisect_root(
         }
     }
     Ok(0.5 * (lo + hi))
+}
+
+#[cfg(test)]
+mod pair_tests {
+    use super::*;
+
+    fn bush(inner_clearance: f64, seized: bool) -> FloatingBushBearing {
+        FloatingBushBearing {
+            inner: Film::new(0.0053, 0.0053, inner_clearance, 0.008).unwrap(),
+            outer: Film::new(0.0071, 0.0076, 50.8e-6, 0.012).unwrap(),
+            ring_mass: 0.0046,
+            ring_polar_inertia: 1.8e-7,
+            ring_speed: RingSpeedMode::TorqueBalance,
+            seized,
+        }
+    }
+
+    fn body(x: f64, y: f64, vx: f64, vy: f64) -> BodyState {
+        BodyState { x, y, vx, vy }
+    }
+
+    /// Two bushes in four lanes give exactly what each gives alone, also when one film is in
+    /// contact and when one bush is seized (which falls back to the single evaluation).
+    #[test]
+    fn pair_is_bit_for_bit_each_bush_alone() {
+        let opts = FilmOptions::default();
+        let cases = [
+            (bush(25.4e-6, false), bush(20e-6, false), 1e-5),
+            (bush(25.4e-6, false), bush(20e-6, false), 5.5e-5),
+            (bush(25.4e-6, false), bush(20e-6, true), 1e-5),
+        ];
+        for (a, b, jx) in cases {
+            let j0 = body(jx, -8e-6, 0.03, -0.02);
+            let r0 = body(6e-6, -20e-6, 0.01, 0.015);
+            let j1 = body(-4e-6, 12e-6, -0.02, 0.01);
+            let r1 = body(-10e-6, 9e-6, 0.004, -0.02);
+            let states = [(&j0, &r0, 10_000.0, 2_900.0), (&j1, &r1, 10_000.0, 1_500.0)];
+            let pair = FloatingBushBearing::response_pair([&a, &b], states, &opts);
+            let mut jac = [[[0.0; 9]; 6]; 2];
+            let [ja, jb] = &mut jac;
+            let with =
+                FloatingBushBearing::response_with_jacobian_pair([&a, &b], states, &opts, [ja, jb]);
+            for (i, bush) in [&a, &b].into_iter().enumerate() {
+                let (j, r, w, wr) = states[i];
+                let alone = bush.response(j, r, w, wr, &opts);
+                assert_eq!(format!("{:?}", pair[i]), format!("{alone:?}"));
+                let (res, jac_alone) = bush.response_with_jacobian(j, r, w, wr, &opts);
+                assert_eq!(format!("{:?}", with[i]), format!("{res:?}"));
+                assert_eq!(format!("{:?}", jac[i]), format!("{jac_alone:?}"));
+            }
+        }
+    }
 }

@@ -213,6 +213,15 @@ impl<const N: usize> Plain for Lanes<N> {
     }
 }
 
+/// Whether this CPU has the 256-bit registers that hold four f64 lanes (cached by the standard
+/// library). Without them the same code runs in two 128-bit halves, with the same bits: no
+/// operation is fused in either.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) fn wide_lanes_available() -> bool {
+    std::arch::is_x86_feature_detected!("avx")
+}
+
 /// tan(pi / 8): above it the argument is reduced by atan z = pi/4 + atan((z - 1) / (z + 1)).
 const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 

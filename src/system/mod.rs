@@ -202,6 +202,9 @@ pub struct RotorBearingSystem {
     dense_iteration_matrix: bool,
     /// Quasi-static ring: last ring velocity (x, y) per bearing, the Newton warm start.
     ring_guess: Vec<[f64; 2]>,
+    /// `pair_starts[b]`: bearings b and b + 1 are floating bushes with dynamic rings, whose
+    /// four films the right-hand side evaluates at once (four SIMD lanes).
+    pair_starts: Vec<bool>,
     pub mode_frequencies: Vec<f64>,
     /// Structured Rosenbrock iteration matrix (`iteration_matrix`).
     iteration: iteration_matrix::IterationMatrix,
@@ -515,10 +518,23 @@ impl RotorBearingSystem {
             quasi_static_ring: opts.quasi_static_ring,
             dense_iteration_matrix: opts.dense_iteration_matrix,
             ring_guess: vec![[0.0; 2]; model.bearings.len()],
+            pair_starts: vec![false; model.bearings.len()],
             mode_frequencies: red.mode_frequencies.clone(),
             iteration: Default::default(),
         };
         sys.iteration = iteration_matrix::IterationMatrix::new(&sys);
+        if !sys.quasi_static_ring {
+            let bush = |b: &BearingSlot| matches!(b.element, BearingElement::FloatingBush { .. });
+            let mut ib = 0;
+            while ib + 1 < sys.bearings.len() {
+                if bush(&sys.bearings[ib]) && bush(&sys.bearings[ib + 1]) {
+                    sys.pair_starts[ib] = true;
+                    ib += 2;
+                } else {
+                    ib += 1;
+                }
+            }
+        }
         Ok(sys)
     }
 
@@ -734,20 +750,7 @@ impl RotorBearingSystem {
         let mut rep = BearingReport::default();
         match &b.element {
             BearingElement::FloatingBush { bush, ring, spin } => {
-                let r = *ring;
-                let journal = BodyState {
-                    x: xj,
-                    y: yj,
-                    vx: vxj,
-                    vy: vyj,
-                };
-                let mut ring_body = BodyState {
-                    x: y[r],
-                    y: y[r + 1],
-                    vx: y[r + 2],
-                    vy: y[r + 3],
-                };
-                let wr = self.ring_speed(*spin, y, omega);
+                let (journal, mut ring_body, wr) = self.bush_state(b, y, omega);
                 let res = if self.quasi_static_ring {
                     let (v, res) = self.quasi_static_ring_velocity(
                         bush, &journal, &ring_body, omega, wr, *guess,
@@ -769,30 +772,9 @@ impl RotorBearingSystem {
                     bush.response(&journal, &ring_body, omega, wr, &self.film_options)
                 };
                 if let Some(dy) = dy {
-                    dy[r] = ring_body.vx;
-                    dy[r + 1] = ring_body.vy;
-                    if self.quasi_static_ring {
-                        dy[r + 2] = 0.0;
-                        dy[r + 3] = 0.0;
-                    } else {
-                        dy[r + 2] = res.ring_force[0] / bush.ring_mass;
-                        dy[r + 3] = res.ring_force[1] / bush.ring_mass - self.gravity;
-                    }
-                    if let RingSpin::State(i) = spin {
-                        dy[*i] = res.ring_torque / bush.ring_polar_inertia;
-                    }
+                    self.ring_derivatives(bush, *ring, *spin, &ring_body, &res, dy);
                 }
-                let (fi, fo) = (res.inner, res.outer);
-                rep.ring_speed = wr;
-                rep.inner_eccentricity = fi.eccentricity_ratio;
-                rep.outer_eccentricity = fo.eccentricity_ratio;
-                rep.inner_min_film = fi.min_thickness;
-                rep.outer_min_film = fo.min_thickness;
-                rep.journal_force = res.journal_force;
-                rep.housing_force = res.housing_force;
-                rep.friction_power = res.power_loss;
-                rep.shaft_torque = res.journal_torque;
-                rep.in_contact = fi.in_contact || fo.in_contact;
+                rep = bush_report(wr, &res);
             }
             BearingElement::Plain { film } => {
                 let k = FilmKinematics {
@@ -834,6 +816,95 @@ impl RotorBearingSystem {
             }
         }
         Ok(rep)
+    }
+
+    /// Journal and ring states of floating bush `b` at y, and its ring speed.
+    #[inline(always)]
+    fn bush_state(&self, b: &BearingSlot, y: &[f64], omega: f64) -> (BodyState, BodyState, f64) {
+        let nr = self.nr;
+        let journal = BodyState {
+            x: y[b.jx],
+            y: y[b.jy],
+            vx: y[nr + b.jx],
+            vy: y[nr + b.jy],
+        };
+        let (ring, wr) = match &b.element {
+            BearingElement::FloatingBush { ring, spin, .. } => {
+                let r = *ring;
+                let body = BodyState {
+                    x: y[r],
+                    y: y[r + 1],
+                    vx: y[r + 2],
+                    vy: y[r + 3],
+                };
+                (body, self.ring_speed(*spin, y, omega))
+            }
+            _ => (BodyState::default(), omega),
+        };
+        (journal, ring, wr)
+    }
+
+    /// The ring's state derivatives from the bush response (position rates, film force and
+    /// gravity, torque balance).
+    #[inline(always)]
+    fn ring_derivatives(
+        &self,
+        bush: &FloatingBushBearing,
+        r: usize,
+        spin: RingSpin,
+        ring_body: &BodyState,
+        res: &BushResponse,
+        dy: &mut [f64],
+    ) {
+        dy[r] = ring_body.vx;
+        dy[r + 1] = ring_body.vy;
+        if self.quasi_static_ring {
+            dy[r + 2] = 0.0;
+            dy[r + 3] = 0.0;
+        } else {
+            dy[r + 2] = res.ring_force[0] / bush.ring_mass;
+            dy[r + 3] = res.ring_force[1] / bush.ring_mass - self.gravity;
+        }
+        if let RingSpin::State(i) = spin {
+            dy[i] = res.ring_torque / bush.ring_polar_inertia;
+        }
+    }
+
+    /// Bearings `ib` and `ib + 1` (a pair, `pair_starts`): both bushes' films in one four-lane
+    /// evaluation, bit for bit what `bearing_forces` gives each; with `jac` also their local
+    /// Jacobians. None (nothing evaluated) unless both are floating bushes.
+    fn bush_pair_forces(
+        &self,
+        ib: usize,
+        y: &[f64],
+        dy: &mut [f64],
+        jac: Option<&mut [[[f64; 9]; 6]]>,
+        omega: f64,
+    ) -> Option<[BearingReport; 2]> {
+        let slots = [&self.bearings[ib], &self.bearings[ib + 1]];
+        let (s0, s1) = (
+            self.bush_state(slots[0], y, omega),
+            self.bush_state(slots[1], y, omega),
+        );
+        let (Some(b0), Some(b1)) = (bush_of(slots[0]), bush_of(slots[1])) else {
+            return None;
+        };
+        let states = [(&s0.0, &s0.1, omega, s0.2), (&s1.0, &s1.1, omega, s1.2)];
+        let res = match jac {
+            Some(local) => {
+                let (a, b) = local.split_at_mut(ib + 1);
+                FloatingBushBearing::response_with_jacobian_pair(
+                    [b0.0, b1.0],
+                    states,
+                    &self.film_options,
+                    [&mut a[ib], &mut b[0]],
+                )
+            }
+            None => FloatingBushBearing::response_pair([b0.0, b1.0], states, &self.film_options),
+        };
+        self.ring_derivatives(b0.0, b0.1, b0.2, &s0.1, &res[0], dy);
+        self.ring_derivatives(b1.0, b1.1, b1.2, &s1.1, &res[1], dy);
+        Some([bush_report(s0.2, &res[0]), bush_report(s1.2, &res[1])])
     }
 
     /// Massless ring: the ring velocity v_r with F_outer(x_r, v_r) - F_inner(x_j - x_r, v_j - v_r)
@@ -994,6 +1065,32 @@ impl RotorBearingSystem {
 }
 
 /// A plain journal's local Jacobian (the journal block) from its film's full Jacobian.
+/// The bush, ring offset and ring spin of a floating-bush slot.
+fn bush_of(b: &BearingSlot) -> Option<(&FloatingBushBearing, usize, RingSpin)> {
+    match &b.element {
+        BearingElement::FloatingBush { bush, ring, spin } => Some((bush, *ring, *spin)),
+        _ => None,
+    }
+}
+
+/// What a floating bush reports from its response at ring speed `wr`.
+#[inline(always)]
+fn bush_report(wr: f64, res: &BushResponse) -> BearingReport {
+    let (fi, fo) = (&res.inner, &res.outer);
+    BearingReport {
+        ring_speed: wr,
+        inner_eccentricity: fi.eccentricity_ratio,
+        outer_eccentricity: fo.eccentricity_ratio,
+        inner_min_film: fi.min_thickness,
+        outer_min_film: fo.min_thickness,
+        journal_force: res.journal_force,
+        housing_force: res.housing_force,
+        friction_power: res.power_loss,
+        shaft_torque: res.journal_torque,
+        in_contact: fi.in_contact || fo.in_contact,
+    }
+}
+
 fn plain_local_jacobian(j: &[[f64; 6]; 4]) -> [[f64; 9]; 6] {
     let mut out = [[0.0; 9]; 6];
     for r in 0..2 {
@@ -1151,7 +1248,24 @@ impl RotorBearingSystem {
         add_scaled_columns(&mut acc, &self.a_g_cols, &gyro, -1.0);
         self.gyro_rate = gyro;
         let mut w = std::mem::take(&mut self.load_weights);
-        for ib in 0..self.bearings.len() {
+        let mut ib = 0;
+        while ib < self.bearings.len() {
+            let pair = if self.pair_starts[ib] {
+                let jac = if prepare { Some(&mut local[..]) } else { None };
+                self.bush_pair_forces(ib, y, dy, jac, omega)
+            } else {
+                None
+            };
+            if let Some(reps) = pair {
+                for (i, rep) in (ib..ib + 2).zip(reps) {
+                    if prepare {
+                        self.prepared.reports[i] = rep;
+                    }
+                    [w[2 * i], w[2 * i + 1]] = rep.journal_force;
+                }
+                ib += 2;
+                continue;
+            }
             let b = &self.bearings[ib];
             let mut guess = self.ring_guess[ib];
             let jac = if prepare { local.get_mut(ib) } else { None };
@@ -1170,6 +1284,7 @@ impl RotorBearingSystem {
                 self.prepared.reports[ib] = rep;
             }
             [w[2 * ib], w[2 * ib + 1]] = rep.journal_force;
+            ib += 1;
         }
         let mut rub_contact = false;
         for rb in &self.rubs {
