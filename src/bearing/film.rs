@@ -181,6 +181,7 @@ impl<P: Plain> Kinematics<P> {
 #[derive(Clone, Copy)]
 struct Polar<P: Plain> {
     e: P,
+    inv_e: P,
     cos: P,
     sin: P,
     /// Radial and tangential relative velocity.
@@ -210,6 +211,7 @@ fn polar<P: Plain>(k: &Kinematics<P>, inv_c: P, eps_max: f64) -> Polar<P> {
     let eps_eff = P::select(clamped, P::splat(eps_max), eps);
     Polar {
         e,
+        inv_e,
         cos,
         sin,
         vr,
@@ -225,9 +227,10 @@ fn polar<P: Plain>(k: &Kinematics<P>, inv_c: P, eps_max: f64) -> Polar<P> {
 fn direction<P: Plain>(x: P, y: P) -> (P, P) {
     let v = (x * x + y * y).sqrt();
     let moving = v.gt(P::splat(0.0));
+    let inv = P::splat(1.0) / v;
     (
-        P::select(moving, x / v, P::splat(1.0)),
-        P::select(moving, y / v, P::splat(0.0)),
+        P::select(moving, x * inv, P::splat(1.0)),
+        P::select(moving, y * inv, P::splat(0.0)),
     )
 }
 
@@ -347,12 +350,12 @@ fn respond<P: Plain>(cst: &Constants<P>, k: &Kinematics<P>, opts: &FilmOptions) 
     let p = polar(k, cst.inv_c, opts.max_eccentricity_ratio);
     let (a, b) = film_rates(k, &p, cst.inv_c);
     let (st1, ct1) = film_start(a, b);
-    let (j, root) = booker_j_and_root(p.eps_eff, st1, ct1);
-    assemble(k, opts, cst, &p, (a, b), j, root)
+    let (j, _, inv_root) = booker_j_and_root(p.eps_eff, st1, ct1);
+    assemble(k, opts, cst, &p, (a, b), j, inv_root)
 }
 
 /// The response from the polar state, the film rates (a, b) = (eps_dot, eps omega_e), the
-/// J integrals at theta1 and sqrt(1 - eps^2): shared by the plain and the Jacobian
+/// J integrals at theta1 and 1 / sqrt(1 - eps^2): shared by the plain and the Jacobian
 /// evaluations, so both give the same bits.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
@@ -363,7 +366,7 @@ fn assemble<P: Plain>(
     p: &Polar<P>,
     (a, b): (P, P),
     [j20, j11, j02]: [P; 3],
-    root: P,
+    inv_root: P,
 ) -> Response<P> {
     let zero = P::splat(0.0);
     let c = cst.clearance;
@@ -374,7 +377,7 @@ fn assemble<P: Plain>(
     let ft_film = P::select(no_rates, zero, -scale * (a * j11 - b * j20));
 
     let d_omega = k.omega_inner - k.omega_outer;
-    let couette = cst.couette * d_omega / root;
+    let couette = cst.couette * d_omega * inv_root;
     let pressure_torque = if opts.pressure_torque {
         P::splat(0.5) * p.e * ft_film
     } else {
@@ -450,9 +453,9 @@ fn respond_with_jacobian<P: Plain>(
     let scale = cst.scale;
     let (a, b) = film_rates(&kk, &p, cst.inv_c);
     let (st1, ct1) = film_start(a, b);
-    let (j, [dj20, dj11, dj02], sq) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
+    let (j, [dj20, dj11, dj02], _, inv_sq) = booker_j_with_eps_derivative(p.eps_eff, st1, ct1);
     // The values of the dual evaluation are those of the plain one (same operations).
-    let mut response = assemble(&kk, opts, cst, &p, (a, b), j, sq);
+    let mut response = assemble(&kk, opts, cst, &p, (a, b), j, inv_sq);
     if P::any(moved) {
         response = Response::select(moved, &respond(cst, k, opts), &response);
     }
@@ -523,10 +526,10 @@ fn respond_with_jacobian<P: Plain>(
     }
 
     // Torques (B1) and contact friction moments, polar partials.
-    let coeff = cst.couette / sq;
+    let coeff = cst.couette * inv_sq;
     let couette = coeff * (kk.omega_inner - kk.omega_outer);
     let mut tc_d = [zero; 6];
-    tc_d[0] = couette * p.eps_eff / (sq * sq) * deps_de;
+    tc_d[0] = couette * p.eps_eff * (inv_sq * inv_sq) * deps_de;
     tc_d[4] = coeff;
     tc_d[5] = -coeff;
     let pt = P::splat(if opts.pressure_torque { 0.5 } else { 0.0 });
@@ -542,7 +545,7 @@ fn respond_with_jacobian<P: Plain>(
 
     // To Cartesian: d/dx = cos d/de - sin/e d/dphi, d/dy = sin d/de + cos/e d/dphi.
     let (cs, sn) = (p.cos, p.sin);
-    let inv_e = P::splat(1.0) / p.e;
+    let inv_e = p.inv_e;
     let fx = fr * cs - ft * sn;
     let fy = fr * sn + ft * cs;
     let mut fx_d = [zero; 6];

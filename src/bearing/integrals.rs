@@ -93,10 +93,12 @@ impl<P: Plain> Div for Dual<P> {
     type Output = Self;
     #[inline(always)]
     fn div(self, o: Self) -> Self {
-        let q = self.v / o.v;
+        // One division: the value and the derivative share 1 / o.
+        let r = P::splat(1.0) / o.v;
+        let q = self.v * r;
         Dual {
             v: q,
-            d: (self.d - q * o.d) / o.v,
+            d: (self.d - q * o.d) * r,
         }
     }
 }
@@ -152,11 +154,16 @@ impl<P: Plain> Real<P> for Dual<P> {
 }
 
 /// Antiderivatives (I20, I11, I02) at angle theta (given by its sine and cosine) without the
-/// K1 part, which the caller takes in closed form over the half circle.
+/// K1 part, which the caller takes in closed form over the half circle; `inv_d` is
+/// 1 / (1 + eps cos theta).
 #[inline(always)]
-fn antiderivative_parts<P: Plain, T: Real<P>>(eps: T, one_m_e2: T, sin_t: P, cos_t: P) -> [T; 3] {
-    let one = T::cst(P::splat(1.0));
-    let inv_d = (one + eps.scale(cos_t)).recip();
+fn antiderivative_parts<P: Plain, T: Real<P>>(
+    eps: T,
+    one_m_e2: T,
+    inv_d: T,
+    sin_t: P,
+    cos_t: P,
+) -> [T; 3] {
     let inv_d2 = inv_d * inv_d;
     let i20_rest = -((eps + T::cst(cos_t)).scale(sin_t) * inv_d2);
     let i11 = inv_d2.scale(P::splat(-0.5) * cos_t * cos_t);
@@ -178,40 +185,52 @@ pub(crate) fn booker_j(eps: f64, sin_t1: f64, cos_t1: f64) -> [f64; 3] {
     booker_j_and_root(eps, sin_t1, cos_t1).0
 }
 
-/// `booker_j` and sqrt(1 - eps^2), which the caller's Couette torque needs too (computed as
-/// `((1 - eps) (1 + eps)).sqrt()`, so a caller that takes it itself gets the same bits).
+/// `booker_j`, sqrt(1 - eps^2) and its reciprocal, which the caller's Couette torque needs too.
+///
+/// Divisions are the slow operations here, so the few there are get shared: 1 / (1 - eps^2)
+/// gives 1 / sqrt(1 - eps^2) = sqrt(1 - eps^2) / (1 - eps^2), and the two ends' 1 / (1 +- eps
+/// cos theta1) come from one reciprocal of their product (at least 1 - eps^2, so well
+/// conditioned).
 #[inline(always)]
-pub(crate) fn booker_j_and_root<P: Plain, T: Real<P>>(eps: T, sin_t1: P, cos_t1: P) -> ([T; 3], T) {
+pub(crate) fn booker_j_and_root<P: Plain, T: Real<P>>(
+    eps: T,
+    sin_t1: P,
+    cos_t1: P,
+) -> ([T; 3], T, T) {
     let one = T::cst(P::splat(1.0));
     let one_m_e2 = (one - eps) * (one + eps);
     let s = one_m_e2.sqrt();
+    let inv_1me2 = one_m_e2.recip();
+    let inv_s = s * inv_1me2;
     let beta = eps / (one + s);
-    let lo = antiderivative_parts(eps, one_m_e2, sin_t1, cos_t1);
-    let hi = antiderivative_parts(eps, one_m_e2, -sin_t1, -cos_t1);
+    let (d_lo, d_hi) = (one + eps.scale(cos_t1), one - eps.scale(cos_t1));
+    let inv_prod = (d_lo * d_hi).recip();
+    let lo = antiderivative_parts(eps, one_m_e2, d_hi * inv_prod, sin_t1, cos_t1);
+    let hi = antiderivative_parts(eps, one_m_e2, d_lo * inv_prod, -sin_t1, -cos_t1);
     let dk1 = (T::cst(P::splat(std::f64::consts::PI))
         + beta
             .scale(P::splat(2.0) * sin_t1)
             .atan2_right(one - beta * beta)
             .scale(P::splat(2.0)))
-        / s;
-    let half_inv = one_m_e2.recip().scale(P::splat(0.5));
+        * inv_s;
+    let half_inv = inv_1me2.scale(P::splat(0.5));
     let j20 = (dk1 + (hi[0] - lo[0])) * half_inv;
     let j11 = hi[1] - lo[1];
     let j02 = ((one + (eps * eps).scale(P::splat(2.0))) * dk1 + (hi[2] - lo[2]))
         * half_inv
         * half_inv.scale(P::splat(2.0));
-    ([j20, j11, j02], s)
+    ([j20, j11, j02], s, inv_s)
 }
 
 /// J integrals, their partial derivatives with respect to eps at fixed theta1, and
-/// sqrt(1 - eps^2).
+/// sqrt(1 - eps^2) and its reciprocal.
 #[inline(always)]
 pub(crate) fn booker_j_with_eps_derivative<P: Plain>(
     eps: P,
     sin_t1: P,
     cos_t1: P,
-) -> ([P; 3], [P; 3], P) {
-    let (j, s) = booker_j_and_root(
+) -> ([P; 3], [P; 3], P, P) {
+    let (j, s, inv_s) = booker_j_and_root(
         Dual {
             v: eps,
             d: P::splat(1.0),
@@ -219,7 +238,12 @@ pub(crate) fn booker_j_with_eps_derivative<P: Plain>(
         sin_t1,
         cos_t1,
     );
-    ([j[0].v, j[1].v, j[2].v], [j[0].d, j[1].d, j[2].d], s.v)
+    (
+        [j[0].v, j[1].v, j[2].v],
+        [j[0].d, j[1].d, j[2].d],
+        s.v,
+        inv_s.v,
+    )
 }
 
 #[cfg(test)]
@@ -275,7 +299,7 @@ mod tests {
     fn eps_derivative_matches_central_difference() {
         for &eps in &[0.05, 0.3, 0.6, 0.9] {
             for &t1 in &[-1.0f64, 0.2, 2.0, 3.5] {
-                let (_, dj, _) = booker_j_with_eps_derivative(eps, t1.sin(), t1.cos());
+                let (_, dj, _, _) = booker_j_with_eps_derivative(eps, t1.sin(), t1.cos());
                 let h = 1e-6;
                 let p = booker_j(eps + h, t1.sin(), t1.cos());
                 let m = booker_j(eps - h, t1.sin(), t1.cos());
