@@ -55,6 +55,18 @@ pub fn congruence_eigen(
 /// diagonal, U on and above it), row swaps in `piv`. False when a pivot is zero or not finite.
 /// Allocation free: for the small systems of the integrator's step loop.
 pub fn lu_factor_in_place(a: &mut [f64], m: usize, piv: &mut [usize]) -> bool {
+    // The interface systems of the time-stepping loop are 2 per bearing: with a literal size
+    // the compiler unrolls the loops (the same operations, so the same bits).
+    match m {
+        2 => lu_factor_sized(a, 2, piv),
+        4 => lu_factor_sized(a, 4, piv),
+        6 => lu_factor_sized(a, 6, piv),
+        _ => lu_factor_sized(a, m, piv),
+    }
+}
+
+#[inline(always)]
+fn lu_factor_sized(a: &mut [f64], m: usize, piv: &mut [usize]) -> bool {
     for k in 0..m {
         let mut p = k;
         let mut best = a[k * m + k].abs();
@@ -117,6 +129,23 @@ pub fn lu_solve_in_place_recip(
 /// Row swaps, forward and back substitution; `divide(r, s)` is s / U[r][r].
 #[inline(always)]
 fn lu_substitute(
+    lu: &[f64],
+    m: usize,
+    piv: &[usize],
+    x: &mut [f64],
+    divide: impl Fn(usize, f64) -> f64,
+) {
+    // Literal sizes unroll (see `lu_factor_in_place`).
+    match m {
+        2 => lu_substitute_sized(lu, 2, piv, x, divide),
+        4 => lu_substitute_sized(lu, 4, piv, x, divide),
+        6 => lu_substitute_sized(lu, 6, piv, x, divide),
+        _ => lu_substitute_sized(lu, m, piv, x, divide),
+    }
+}
+
+#[inline(always)]
+fn lu_substitute_sized(
     lu: &[f64],
     m: usize,
     piv: &[usize],

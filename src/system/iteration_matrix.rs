@@ -507,26 +507,31 @@ impl RotorBearingSystem {
                 bb.r[i] = row[0] * rhs[0] + row[1] * rhs[1] + row[2] * rhs[2];
             }
         }
-        // u_a = x_j,a + hd sum_b PS_ab (f_b + Jw_ur r0_b) + hd sum_b PS_ab G_b u_b.
+        // The journal force increments at u = 0, load0_b = f_b + Jw_ur r0_b (once each).
+        let g = &mut it.g;
+        for (ib, bb) in it.blocks.iter().enumerate() {
+            g[2 * ib] = bb.load0(0);
+            g[2 * ib + 1] = bb.load0(1);
+        }
+        // u_a = x_j,a + hd sum_b PS_ab load0_b + hd sum_b PS_ab G_b u_b.
         let m = it.m;
         let u = &mut it.u;
         for (ia, ba) in it.blocks.iter().enumerate() {
             for (i, jrow) in [ba.jx, ba.jy].into_iter().enumerate() {
                 let p = &e.ps[(2 * ia + i) * m..(2 * ia + i + 1) * m];
                 let mut s = 0.0;
-                for (ib, bb) in it.blocks.iter().enumerate() {
-                    s += p[2 * ib] * bb.load0(0) + p[2 * ib + 1] * bb.load0(1);
+                for (pb, gb) in p.chunks_exact(2).zip(g.chunks_exact(2)) {
+                    s += pb[0] * gb[0] + pb[1] * gb[1];
                 }
                 u[2 * ia + i] = x[jrow] + hd * s;
             }
         }
         lu_solve_in_place_recip(&it.lu, m, &it.piv, &it.inv_diag, u);
         // Rings r = r0 + F u; x_v = W0^-1 r + hd sum_b S_b g_b, g_b = load0_b + G_b u_b.
-        let g = &mut it.g;
         for (ib, bb) in it.blocks.iter_mut().enumerate() {
             let ub = [u[2 * ib], u[2 * ib + 1]];
-            g[2 * ib] = bb.load0(0) + bb.g[0][0] * ub[0] + bb.g[0][1] * ub[1];
-            g[2 * ib + 1] = bb.load0(1) + bb.g[1][0] * ub[0] + bb.g[1][1] * ub[1];
+            g[2 * ib] = g[2 * ib] + bb.g[0][0] * ub[0] + bb.g[0][1] * ub[1];
+            g[2 * ib + 1] = g[2 * ib + 1] + bb.g[1][0] * ub[0] + bb.g[1][1] * ub[1];
             for i in 0..bb.nring {
                 bb.r[i] += bb.f_ring[i][0] * ub[0] + bb.f_ring[i][1] * ub[1];
             }

@@ -74,11 +74,13 @@ impl Method {
             Method::Ros4 => ros4::GAMMA,
         }
     }
-    /// Exponent of the step-size controller: 1 / (order of the error estimate + 1).
-    fn error_exponent(self) -> f64 {
+    /// err^(-1 / (order of the error estimate + 1)), the step-size controller's factor before
+    /// safety and limits: a cube root or two square roots instead of `powf` (a libm call
+    /// that cost 1.5 % of a step).
+    fn error_factor(self, err: f64) -> f64 {
         match self {
-            Method::W23 => 1.0 / 3.0,
-            Method::Ros4 => 1.0 / 4.0,
+            Method::W23 => 1.0 / err.cbrt(),
+            Method::Ros4 => 1.0 / err.sqrt().sqrt(),
         }
     }
 }
@@ -594,7 +596,6 @@ impl Rosenbrock {
             jac_age: 0,
             h: 0.0,
         };
-        let q = self.method.error_exponent();
         let mut steps = 0u64;
         // Equal steps to the end of the interval; recomputed only when the proposal shrinks.
         let mut h_step = 0.0;
@@ -635,7 +636,7 @@ impl Rosenbrock {
                 let fac = if err == 0.0 {
                     5.0
                 } else {
-                    (0.9 * err.powf(-q)).clamp(0.2, 5.0)
+                    (0.9 * self.method.error_factor(err)).clamp(0.2, 5.0)
                 };
                 ctl.err_prev = err.max(1e-4);
                 ctl.accepted += 1;
@@ -654,7 +655,7 @@ impl Rosenbrock {
             } else {
                 ctl.rejected += 1;
                 let fac = if err.is_finite() {
-                    (0.9 * err.powf(-q)).clamp(0.1, 0.9)
+                    (0.9 * self.method.error_factor(err)).clamp(0.1, 0.9)
                 } else {
                     0.1
                 };
