@@ -719,13 +719,29 @@ impl Film {
 mod fused_tests {
     use super::*;
 
+    /// A relative state from (x/C, y/C, vx/(C w0), vy/(C w0), omega_inner, omega_outer),
+    /// w0 = 9000 rad/s.
+    fn kinematics(
+        f: &Film,
+        (ex, ey, vx, vy, wi, wo): (f64, f64, f64, f64, f64, f64),
+    ) -> FilmKinematics {
+        let c = f.clearance;
+        FilmKinematics {
+            x: ex * c,
+            y: ey * c,
+            vx: vx * c * 9000.0,
+            vy: vy * c * 9000.0,
+            omega_inner: wi,
+            omega_outer: wo,
+        }
+    }
+
     /// The fused evaluation returns exactly (to the bit, signed zeros included) what the
     /// separate `response` and `full_jacobian` calls return: the integrator mixes both paths.
     #[test]
     fn response_with_jacobian_is_bit_for_bit_the_separate_calls() {
         let film = Film::new(0.005, 0.004, 20e-6, 0.01).unwrap();
         let opts = FilmOptions::default();
-        let c = film.clearance;
         let states = [
             // General, squeezing, whirling backwards, clamped, in contact, centred, tiny e,
             // the degenerate a = b = 0 point.
@@ -738,15 +754,8 @@ mod fused_tests {
             (3e-10, 0.0, 0.0, 0.0, 9000.0, 1000.0),
             (0.4, 0.0, 0.0, 0.0, 0.0, 0.0),
         ];
-        for (ex, ey, vx, vy, wi, wo) in states {
-            let k = FilmKinematics {
-                x: ex * c,
-                y: ey * c,
-                vx: vx * c * 9000.0,
-                vy: vy * c * 9000.0,
-                omega_inner: wi,
-                omega_outer: wo,
-            };
+        for state in states {
+            let k = kinematics(&film, state);
             let (res, jac) = film.response_with_jacobian(&k, &opts);
             assert_eq!(
                 format!("{res:?}"),
@@ -784,23 +793,12 @@ mod fused_tests {
                 (-0.5, 0.1, 0.0, -0.3, 2000.0, 9000.0),
                 (0.0, 0.0, 0.02, -0.01, 9000.0, 0.0),
             ];
-            let kin = |f: &Film, (ex, ey, vx, vy, wi, wo): (f64, f64, f64, f64, f64, f64)| {
-                let c = f.clearance;
-                FilmKinematics {
-                    x: ex * c,
-                    y: ey * c,
-                    vx: vx * c * 9000.0,
-                    vy: vy * c * 9000.0,
-                    omega_inner: wi,
-                    omega_outer: wo,
-                }
-            };
             // Every state in every lane position, against every other state.
             for a in 0..states.len() {
                 for b in 0..states.len() {
                     let picks = [a, b, (a + b) % states.len(), (a + 3 * b + 1) % states.len()];
                     let ks: [FilmKinematics; 4] =
-                        std::array::from_fn(|i| kin(&films[i], states[picks[i]]));
+                        std::array::from_fn(|i| kinematics(&films[i], states[picks[i]]));
                     let four = [&films[0], &films[1], &films[2], &films[3]];
                     let (lanes, jac) = responses_with_jacobians(four, &ks, &opts);
                     let plain = responses(four, &ks, &opts);

@@ -8,7 +8,6 @@
 
 use super::{BearingElement, BearingSlot, RingSpin, RotorBearingSystem};
 use crate::bearing::film::FilmKinematics;
-use crate::bearing::floating_bush::BodyState;
 
 impl RotorBearingSystem {
     /// Row-major n x n Jacobian at (t, y) into `jac`.
@@ -94,24 +93,10 @@ impl RotorBearingSystem {
         y: &[f64],
         omega: f64,
     ) -> Result<[[f64; 9]; 6], String> {
-        let nr = self.nr;
-        let journal = BodyState {
-            x: y[b.jx],
-            y: y[b.jy],
-            vx: y[nr + b.jx],
-            vy: y[nr + b.jy],
-        };
+        let (journal, mut ring_body, wr) = self.bush_state(b, y, omega);
         let out;
         match &b.element {
-            BearingElement::FloatingBush { bush, ring, spin } => {
-                let r = *ring;
-                let mut ring_body = BodyState {
-                    x: y[r],
-                    y: y[r + 1],
-                    vx: y[r + 2],
-                    vy: y[r + 3],
-                };
-                let wr = self.ring_speed(*spin, y, omega);
+            BearingElement::FloatingBush { bush, .. } => {
                 if self.quasi_static_ring {
                     let (v, _) = self.quasi_static_ring_velocity(
                         bush,

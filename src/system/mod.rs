@@ -818,7 +818,8 @@ impl RotorBearingSystem {
         Ok(rep)
     }
 
-    /// Journal and ring states of floating bush `b` at y, and its ring speed.
+    /// Journal state of bearing `b` at y; for a floating bush also its ring's state and speed
+    /// (else a resting ring and the shaft speed).
     #[inline(always)]
     fn bush_state(&self, b: &BearingSlot, y: &[f64], omega: f64) -> (BodyState, BodyState, f64) {
         let nr = self.nr;
