@@ -249,7 +249,16 @@ fn small_inverse(a: &[[f64; 3]; 3], n: usize) -> Option<[[f64; 3]; 3]> {
 /// Factor the ring rows of one bearing, R = I - hd D Jw_rr, and form F = R^-1 hd D Jw_ru and
 /// G = Jw_uu + Jw_ur F. False when R is singular.
 fn eliminate_ring(block: &mut Block, hd: f64) -> bool {
-    let n = block.nring;
+    // Literal ring sizes unroll the small loops (the same operations, so the same bits).
+    match block.nring {
+        3 => eliminate_ring_sized(block, hd, 3),
+        2 => eliminate_ring_sized(block, hd, 2),
+        n => eliminate_ring_sized(block, hd, n),
+    }
+}
+
+#[inline(always)]
+fn eliminate_ring_sized(block: &mut Block, hd: f64, n: usize) -> bool {
     let scale = [block.inv_mass, block.inv_mass, block.inv_inertia];
     let mut r = [[0.0; 3]; 3];
     for i in 0..n {

@@ -125,6 +125,8 @@ struct RubSlot {
     /// Rows of T giving the physical x and y at the station.
     row_x: Vec<f64>,
     row_y: Vec<f64>,
+    /// The same rows interleaved, [x_0, y_0, x_1, y_1, ...]: both dots in one pass.
+    rows_xy: Vec<f64>,
     /// M_r^-1 T^T e_x and e_y at the station.
     col_x: Vec<f64>,
     col_y: Vec<f64>,
@@ -445,9 +447,16 @@ impl RotorBearingSystem {
                     rb.name, rb.z
                 ))
             })?;
+            let (row_x, row_y) = (t_row(rotor.dof(s, Dof::X)), t_row(rotor.dof(s, Dof::Y)));
+            let rows_xy = row_x
+                .iter()
+                .zip(&row_y)
+                .flat_map(|(&a, &b)| [a, b])
+                .collect();
             rubs.push(RubSlot {
-                row_x: t_row(rotor.dof(s, Dof::X)),
-                row_y: t_row(rotor.dof(s, Dof::Y)),
+                row_x,
+                row_y,
+                rows_xy,
                 col_x: load_column(rotor.dof(s, Dof::X)),
                 col_y: load_column(rotor.dof(s, Dof::Y)),
                 contact: rub::RubContact {
@@ -1012,31 +1021,14 @@ impl RotorBearingSystem {
     fn rub_force(&self, rb: &RubSlot, y: &[f64], omega: f64) -> rub::RubForce {
         let nr = self.nr;
         let (q, v) = (&y[..nr], &y[nr..2 * nr]);
-        let dot = |row: &[f64], z: &[f64]| -> f64 {
-            // Four partial sums: a single running sum is one long chain of dependent additions.
-            let mut p = [0.0; 4];
-            let (rc, zc) = (row.chunks_exact(4), z.chunks_exact(4));
-            let tail: f64 = rc
-                .remainder()
-                .iter()
-                .zip(zc.remainder())
-                .map(|(a, b)| a * b)
-                .sum();
-            for (r4, z4) in rc.zip(zc) {
-                for k in 0..4 {
-                    p[k] += r4[k] * z4[k];
-                }
-            }
-            (p[0] + p[1]) + (p[2] + p[3]) + tail
-        };
-        let (x, yy) = (dot(&rb.row_x, q), dot(&rb.row_y, q));
+        let (x, yy) = pair_dot(&rb.rows_xy, q);
         let c = rb.contact.clearance;
         if x * x + yy * yy <= c * c {
             // Clear of the housing: the velocities are not needed.
             return rub::RubForce::default();
         }
-        rb.contact
-            .force(x, yy, dot(&rb.row_x, v), dot(&rb.row_y, v), omega)
+        let (vx, vy) = pair_dot(&rb.rows_xy, v);
+        rb.contact.force(x, yy, vx, vy, omega)
     }
 
     pub fn rub_count(&self) -> usize {
@@ -1066,6 +1058,30 @@ impl RotorBearingSystem {
 }
 
 /// A plain journal's local Jacobian (the journal block) from its film's full Jacobian.
+/// (row_x . z, row_y . z) from the rows interleaved [x_0, y_0, x_1, y_1, ...]: one pass, in
+/// four partial sums per component (a single running sum is one long chain of dependent
+/// additions).
+#[inline(always)]
+fn pair_dot(xy: &[f64], z: &[f64]) -> (f64, f64) {
+    let mut acc = [0.0f64; 8];
+    let (rows, zs) = (xy.chunks_exact(8), z.chunks_exact(4));
+    let (rows_rest, zs_rest) = (rows.remainder(), zs.remainder());
+    for (r8, z4) in rows.zip(zs) {
+        for k in 0..8 {
+            acc[k] += r8[k] * z4[k / 2];
+        }
+    }
+    let mut tail = [0.0; 2];
+    for (r2, &zk) in rows_rest.chunks_exact(2).zip(zs_rest) {
+        tail[0] += r2[0] * zk;
+        tail[1] += r2[1] * zk;
+    }
+    (
+        (acc[0] + acc[2]) + (acc[4] + acc[6]) + tail[0],
+        (acc[1] + acc[3]) + (acc[5] + acc[7]) + tail[1],
+    )
+}
+
 /// The bush, ring offset and ring spin of a floating-bush slot.
 fn bush_of(b: &BearingSlot) -> Option<(&FloatingBushBearing, usize, RingSpin)> {
     match &b.element {
