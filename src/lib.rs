@@ -10,6 +10,7 @@
 pub mod analysis;
 pub mod bearing;
 pub mod cli;
+pub mod elementary;
 pub mod fe;
 pub mod fmi;
 pub mod linalg;

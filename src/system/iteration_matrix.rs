@@ -333,7 +333,7 @@ impl RotorBearingSystem {
         let theta = if prepared {
             self.prepared.theta_sin_cos
         } else {
-            y[self.theta].sin_cos()
+            crate::elementary::sin_cos(y[self.theta])
         };
         for u in &self.unbalances {
             let (s, c) = u.angle(theta);

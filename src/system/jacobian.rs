@@ -60,7 +60,7 @@ impl RotorBearingSystem {
                 }
             }
         }
-        let theta = y[self.theta].sin_cos();
+        let theta = crate::elementary::sin_cos(y[self.theta]);
         for u in &self.unbalances {
             let (s, c) = u.angle(theta);
             let dfx = u.magnitude * (-omega * omega * s + omega_dot * c);

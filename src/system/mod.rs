@@ -1313,7 +1313,7 @@ impl RotorBearingSystem {
                 }
             }
         }
-        let theta = y[self.theta].sin_cos();
+        let theta = crate::elementary::sin_cos(y[self.theta]);
         self.prepared.theta_sin_cos = theta;
         self.prepared.rub_contact = rub_contact;
         let nb2 = 2 * self.bearings.len();

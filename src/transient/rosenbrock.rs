@@ -75,11 +75,12 @@ impl Method {
         }
     }
     /// err^(-1 / (order of the error estimate + 1)), the step-size controller's factor before
-    /// safety and limits: a cube root or two square roots instead of `powf` (a libm call
-    /// that cost 1.5 % of a step).
+    /// safety and limits: an inverse cube root by Newton's iteration or two square roots
+    /// (`powf` and `cbrt` are library calls that each cost about 1.5 % of a step). Exact
+    /// for the controller's range (the factor is clamped to [0.1, 5] after it).
     fn error_factor(self, err: f64) -> f64 {
         match self {
-            Method::W23 => 1.0 / err.cbrt(),
+            Method::W23 => crate::elementary::inverse_cube_root(err),
             Method::Ros4 => 1.0 / err.sqrt().sqrt(),
         }
     }
