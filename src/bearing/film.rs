@@ -34,7 +34,9 @@
 
 use super::error::{check, FilmError};
 use super::integrals::{booker_j_and_root, booker_j_with_eps_derivative};
-use super::lanes::{Lanes, Plain};
+#[cfg(test)]
+use super::lanes::Lanes;
+use super::lanes::Plain;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Below this eccentricity ratio the line of centres is taken along the velocity (physics.md A.4).
@@ -318,19 +320,18 @@ impl<P: Plain> Response<P> {
     /// Lane by lane: `a` where `m`, else `b`.
     #[inline(always)]
     fn select(m: P::Mask, a: &Self, b: &Self) -> Self {
-        let s = |x: P, y: P| P::select(m, x, y);
         Response {
-            fx: s(a.fx, b.fx),
-            fy: s(a.fy, b.fy),
-            radial_force: s(a.radial_force, b.radial_force),
-            tangential_force: s(a.tangential_force, b.tangential_force),
-            torque_inner: s(a.torque_inner, b.torque_inner),
-            torque_outer: s(a.torque_outer, b.torque_outer),
-            couette_torque: s(a.couette_torque, b.couette_torque),
-            eccentricity_ratio: s(a.eccentricity_ratio, b.eccentricity_ratio),
-            min_thickness: s(a.min_thickness, b.min_thickness),
-            penetration: s(a.penetration, b.penetration),
-            power_loss: s(a.power_loss, b.power_loss),
+            fx: P::select(m, a.fx, b.fx),
+            fy: P::select(m, a.fy, b.fy),
+            radial_force: P::select(m, a.radial_force, b.radial_force),
+            tangential_force: P::select(m, a.tangential_force, b.tangential_force),
+            torque_inner: P::select(m, a.torque_inner, b.torque_inner),
+            torque_outer: P::select(m, a.torque_outer, b.torque_outer),
+            couette_torque: P::select(m, a.couette_torque, b.couette_torque),
+            eccentricity_ratio: P::select(m, a.eccentricity_ratio, b.eccentricity_ratio),
+            min_thickness: P::select(m, a.min_thickness, b.min_thickness),
+            penetration: P::select(m, a.penetration, b.penetration),
+            power_loss: P::select(m, a.power_loss, b.power_loss),
             clamped: P::select_mask(m, a.clamped, b.clamped),
             in_contact: P::select_mask(m, a.in_contact, b.in_contact),
         }
@@ -399,13 +400,16 @@ fn assemble<P: Plain>(
         let vreg = opts.friction_regularisation_speed;
         let g = slip / (slip * slip + P::splat(vreg * vreg)).sqrt();
         let friction = P::splat(-opts.contact_friction) * normal * g;
-        let on = |with: P, without: P| P::select(in_contact, with, without);
-        fr = on(fr - normal, fr);
-        ft = on(ft + friction, ft);
+        fr = P::select(in_contact, fr - normal, fr);
+        ft = P::select(in_contact, ft + friction, ft);
         // Friction acts at the contact point: radius R from the inner centre, R + e from the outer.
-        torque_inner = on(torque_inner + r * friction, torque_inner);
-        torque_outer = on(torque_outer - (r + p.e) * friction, torque_outer);
-        power = on(power - friction * slip, power);
+        torque_inner = P::select(in_contact, torque_inner + r * friction, torque_inner);
+        torque_outer = P::select(
+            in_contact,
+            torque_outer - (r + p.e) * friction,
+            torque_outer,
+        );
+        power = P::select(in_contact, power - friction * slip, power);
     }
 
     Response {
@@ -473,19 +477,9 @@ fn respond_with_jacobian<P: Plain>(
     let deps_de = P::select(p.clamped, zero, inv_c);
     // Partials of (a, b): e -> (0, wbar deps/de); phi -> (vt/C, vr/C);
     // vx -> (cos/C, sin/C); vy -> (sin/C, -cos/C); each spin -> (0, eps_eff/2).
-    let half = P::splat(0.5);
-    let partials = |f_eps: P, f_a: P, f_b: P| -> [P; 6] {
-        [
-            (f_eps + f_b * wbar) * deps_de,
-            (f_a * p.vt + f_b * p.vr) * inv_c,
-            (f_a * p.cos + f_b * p.sin) * inv_c,
-            (f_a * p.sin - f_b * p.cos) * inv_c,
-            half * f_b * p.eps_eff,
-            half * f_b * p.eps_eff,
-        ]
-    };
-    let mut fr_d = partials(fr_eps, fr_a, fr_b);
-    let ft_film_d = partials(ft_eps, ft_a, ft_b);
+    let chain = (wbar, deps_de, inv_c);
+    let mut fr_d = polar_partials(&p, chain, fr_eps, fr_a, fr_b);
+    let ft_film_d = polar_partials(&p, chain, ft_eps, ft_a, ft_b);
     let mut ft_d = ft_film_d;
     let mut fr = fr_film;
     let mut ft = ft_film;
@@ -495,7 +489,6 @@ fn respond_with_jacobian<P: Plain>(
     let mut fric_d = [zero; 6];
     let in_contact = p.e.gt(c);
     if P::any(in_contact) {
-        let on = |with: P, without: P| P::select(in_contact, with, without);
         let delta = p.e - c;
         let kc = P::splat(opts.contact_stiffness);
         let mu = P::splat(opts.contact_friction);
@@ -504,7 +497,7 @@ fn respond_with_jacobian<P: Plain>(
         let h = (slip * slip + vreg * vreg).sqrt();
         let g = slip / h;
         let dg = vreg * vreg / (h * h * h);
-        fric = on(-mu * kc * delta * g, zero);
+        fric = P::select(in_contact, -mu * kc * delta * g, zero);
         // slip partials: e -> -omega_outer, phi -> -vr, vx -> -sin, vy -> cos,
         // omega_inner -> R, omega_outer -> -(R + e).
         let q = -mu * kc * delta * dg;
@@ -516,12 +509,12 @@ fn respond_with_jacobian<P: Plain>(
             q * r,
             -q * (r + p.e),
         ];
-        fr = on(fr - kc * delta, fr);
-        fr_d[0] = on(fr_d[0] - kc, fr_d[0]);
-        ft = on(ft + fric, ft);
+        fr = P::select(in_contact, fr - kc * delta, fr);
+        fr_d[0] = P::select(in_contact, fr_d[0] - kc, fr_d[0]);
+        ft = P::select(in_contact, ft + fric, ft);
         for i in 0..6 {
-            fric_d[i] = on(contact_d[i], zero);
-            ft_d[i] = on(ft_d[i] + fric_d[i], ft_d[i]);
+            fric_d[i] = P::select(in_contact, contact_d[i], zero);
+            ft_d[i] = P::select(in_contact, ft_d[i] + fric_d[i], ft_d[i]);
         }
     }
 
@@ -557,20 +550,53 @@ fn respond_with_jacobian<P: Plain>(
     // The rotation itself depends on phi.
     fx_d[1] = fx_d[1] - fy;
     fy_d[1] = fy_d[1] + fx;
-    let cart = |d: &[P; 6]| -> [P; 6] {
-        [
-            d[0] * cs - d[1] * sn * inv_e,
-            d[0] * sn + d[1] * cs * inv_e,
-            d[2],
-            d[3],
-            d[4],
-            d[5],
-        ]
-    };
     (
         response,
-        [cart(&fx_d), cart(&fy_d), cart(&ti_d), cart(&to_d)],
+        [
+            cartesian(&fx_d, cs, sn, inv_e),
+            cartesian(&fy_d, cs, sn, inv_e),
+            cartesian(&ti_d, cs, sn, inv_e),
+            cartesian(&to_d, cs, sn, inv_e),
+        ],
     )
+}
+
+// The kernel's helpers are functions, not closures: a closure the compiler does not inline is
+// compiled without the caller's AVX, and its vector operations would become calls.
+
+/// Polar partials [e, phi, vx, vy, omega_inner, omega_outer] of a film force component from
+/// its partials by eps, a and b: a and b move with e (b = eps wbar - vt / C), phi, the
+/// velocities and the spins; `chain` = (wbar, d eps_eff / d e, 1 / C).
+#[inline(always)]
+fn polar_partials<P: Plain>(
+    p: &Polar<P>,
+    (wbar, deps_de, inv_c): (P, P, P),
+    f_eps: P,
+    f_a: P,
+    f_b: P,
+) -> [P; 6] {
+    let half = P::splat(0.5);
+    [
+        (f_eps + f_b * wbar) * deps_de,
+        (f_a * p.vt + f_b * p.vr) * inv_c,
+        (f_a * p.cos + f_b * p.sin) * inv_c,
+        (f_a * p.sin - f_b * p.cos) * inv_c,
+        half * f_b * p.eps_eff,
+        half * f_b * p.eps_eff,
+    ]
+}
+
+/// Polar partials to Cartesian: d/dx = cos d/de - sin/e d/dphi, d/dy = sin d/de + cos/e d/dphi.
+#[inline(always)]
+fn cartesian<P: Plain>(d: &[P; 6], cs: P, sn: P, inv_e: P) -> [P; 6] {
+    [
+        d[0] * cs - d[1] * sn * inv_e,
+        d[0] * sn + d[1] * cs * inv_e,
+        d[2],
+        d[3],
+        d[4],
+        d[5],
+    ]
 }
 
 /// Lane i of a lane Jacobian.
@@ -585,26 +611,26 @@ pub(crate) fn jacobian_lane<P: Plain>(j: &[[P; 6]; 4], i: usize) -> [[f64; 6]; 4
     out
 }
 
-/// `Film::response` of N films at once, in SIMD lanes: lane i is bit for bit
-/// `films[i].response(&k[i], opts)` (`Response::lane`).
+/// `Film::response` of several films at once, one per lane of `P` (`Lanes<N>`, or `Avx4` in
+/// AVX code): lane i is bit for bit `films[i].response(&k[i], opts)` (`Response::lane`).
 #[inline(always)]
-pub(crate) fn responses<const N: usize>(
-    films: [&Film; N],
-    k: &[FilmKinematics; N],
+pub(crate) fn responses<P: Plain>(
+    films: &[&Film],
+    k: &[FilmKinematics],
     opts: &FilmOptions,
-) -> Response<Lanes<N>> {
-    respond(&Constants::gather(&films), &Kinematics::gather(k), opts)
+) -> Response<P> {
+    respond(&Constants::gather(films), &Kinematics::gather(k), opts)
 }
 
-/// `Film::response_with_jacobian` of N films at once, in SIMD lanes (bit for bit per lane;
-/// `jacobian_lane` takes one film's Jacobian out).
+/// `Film::response_with_jacobian` of several films at once, one per lane (bit for bit per
+/// lane; `jacobian_lane` takes one film's Jacobian out).
 #[inline(always)]
-pub(crate) fn responses_with_jacobians<const N: usize>(
-    films: [&Film; N],
-    k: &[FilmKinematics; N],
+pub(crate) fn responses_with_jacobians<P: Plain>(
+    films: &[&Film],
+    k: &[FilmKinematics],
     opts: &FilmOptions,
-) -> (Response<Lanes<N>>, [[Lanes<N>; 6]; 4]) {
-    respond_with_jacobian(&Constants::gather(&films), &Kinematics::gather(k), opts)
+) -> (Response<P>, [[P; 6]; 4]) {
+    respond_with_jacobian(&Constants::gather(films), &Kinematics::gather(k), opts)
 }
 
 impl Film {
@@ -767,6 +793,22 @@ mod fused_tests {
         }
     }
 
+    /// The four films evaluated in one AVX register per quantity (`Avx4`), as the floating
+    /// bushes' pair evaluation does.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn in_avx_registers(
+        films: &[&Film],
+        k: &[FilmKinematics],
+        opts: &FilmOptions,
+    ) -> Vec<(FilmResponse, [[f64; 6]; 4])> {
+        use super::super::lanes::Avx4;
+        let (res, jac) = responses_with_jacobians::<Avx4>(films, k, opts);
+        (0..4)
+            .map(|i| (res.lane(i), jacobian_lane(&jac, i)))
+            .collect()
+    }
+
     /// Films in lanes give, lane by lane, exactly the single-film evaluation, also when the
     /// lanes mix regular states with the rare cases (contact, centred, clamped, tiny e, no
     /// rates), and with different films in the lanes.
@@ -800,12 +842,21 @@ mod fused_tests {
                     let ks: [FilmKinematics; 4] =
                         std::array::from_fn(|i| kinematics(&films[i], states[picks[i]]));
                     let four = [&films[0], &films[1], &films[2], &films[3]];
-                    let (lanes, jac) = responses_with_jacobians(four, &ks, &opts);
-                    let plain = responses(four, &ks, &opts);
+                    let (lanes, jac) = responses_with_jacobians::<Lanes<4>>(&four, &ks, &opts);
+                    let plain = responses::<Lanes<4>>(&four, &ks, &opts);
+                    #[cfg(target_arch = "x86_64")]
+                    let avx = super::super::lanes::wide_lanes_available().then(|| {
+                        // SAFETY: AVX is available (checked just above).
+                        unsafe { in_avx_registers(&four, &ks, &opts) }
+                    });
                     for i in 0..4 {
                         let single = films[i].response_with_jacobian(&ks[i], &opts);
                         let lane = (lanes.lane(i), jacobian_lane(&jac, i));
                         assert_eq!(format!("{lane:?}"), format!("{single:?}"), "{:?}", ks[i]);
+                        #[cfg(target_arch = "x86_64")]
+                        if let Some(avx) = &avx {
+                            assert_eq!(format!("{:?}", avx[i]), format!("{single:?}"));
+                        }
                         assert_eq!(
                             format!("{:?}", plain.lane(i)),
                             format!("{:?}", films[i].response(&ks[i], &opts))

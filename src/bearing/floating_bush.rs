@@ -12,7 +12,7 @@
 use super::coefficients::{static_operating_point, StaticOperatingPoint};
 use super::error::{check, BearingError};
 use super::film::{self, Film, FilmKinematics, FilmOptions, FilmResponse};
-use super::lanes;
+use super::lanes::{self, Lanes, Plain};
 use crate::model::{FloatingBush, RingSpeed};
 
 /// Translational state of a body centre (journal node or ring) in the fixed frame.
@@ -217,7 +217,7 @@ impl FloatingBushBearing {
             return Self::seized_response(o);
         }
         let k = Self::film_kinematics(journal, ring, shaft_speed, ring_speed);
-        let res = film::responses([&self.inner, &self.outer], &k, opts);
+        let res = film::responses::<Lanes<2>>(&[&self.inner, &self.outer], &k, opts);
         Self::bush_response(res.lane(0), res.lane(1))
     }
 
@@ -238,7 +238,8 @@ impl FloatingBushBearing {
             return (Self::seized_response(o), Self::seized_jacobian(&jo));
         }
         let k = Self::film_kinematics(journal, ring, shaft_speed, ring_speed);
-        let (res, j) = film::responses_with_jacobians([&self.inner, &self.outer], &k, opts);
+        let (res, j) =
+            film::responses_with_jacobians::<Lanes<2>>(&[&self.inner, &self.outer], &k, opts);
         let mut out = [[0.0; 9]; 6];
         Self::bush_jacobian_into(
             &film::jacobian_lane(&j, 0),
@@ -266,7 +267,7 @@ impl FloatingBushBearing {
             // SAFETY: the CPU supports AVX (checked at run time just above).
             return unsafe { Self::response_pair_avx(bushes, states, opts) };
         }
-        Self::response_pair_lanes(bushes, states, opts)
+        Self::response_pair_lanes::<Lanes<4>>(bushes, states, opts)
     }
 
     /// `response_with_jacobian` of two bushes at once (four films in four SIMD lanes, each
@@ -301,7 +302,7 @@ impl FloatingBushBearing {
             // SAFETY: the CPU supports AVX (checked at run time just above).
             return unsafe { Self::response_with_jacobian_pair_avx(bushes, states, opts, jac) };
         }
-        Self::response_with_jacobian_pair_lanes(bushes, states, opts, jac)
+        Self::response_with_jacobian_pair_lanes::<Lanes<4>>(bushes, states, opts, jac)
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -311,7 +312,7 @@ impl FloatingBushBearing {
         states: [(&BodyState, &BodyState, f64, f64); 2],
         opts: &FilmOptions,
     ) -> [BushResponse; 2] {
-        Self::response_pair_lanes(bushes, states, opts)
+        Self::response_pair_lanes::<lanes::Avx4>(bushes, states, opts)
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -322,17 +323,17 @@ impl FloatingBushBearing {
         opts: &FilmOptions,
         jac: [&mut [[f64; 9]; 6]; 2],
     ) -> [BushResponse; 2] {
-        Self::response_with_jacobian_pair_lanes(bushes, states, opts, jac)
+        Self::response_with_jacobian_pair_lanes::<lanes::Avx4>(bushes, states, opts, jac)
     }
 
     #[inline(always)]
-    fn response_pair_lanes(
+    fn response_pair_lanes<P: Plain>(
         bushes: [&Self; 2],
         states: [(&BodyState, &BodyState, f64, f64); 2],
         opts: &FilmOptions,
     ) -> [BushResponse; 2] {
-        let res = film::responses(
-            Self::films_of_pair(bushes),
+        let res = film::responses::<P>(
+            &Self::films_of_pair(bushes),
             &Self::kinematics_of_pair(states),
             opts,
         );
@@ -343,14 +344,14 @@ impl FloatingBushBearing {
     }
 
     #[inline(always)]
-    fn response_with_jacobian_pair_lanes(
+    fn response_with_jacobian_pair_lanes<P: Plain>(
         bushes: [&Self; 2],
         states: [(&BodyState, &BodyState, f64, f64); 2],
         opts: &FilmOptions,
         jac: [&mut [[f64; 9]; 6]; 2],
     ) -> [BushResponse; 2] {
-        let (res, j) = film::responses_with_jacobians(
-            Self::films_of_pair(bushes),
+        let (res, j) = film::responses_with_jacobians::<P>(
+            &Self::films_of_pair(bushes),
             &Self::kinematics_of_pair(states),
             opts,
         );

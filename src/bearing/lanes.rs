@@ -1,6 +1,7 @@
 //! Plain arithmetic on one f64 or on N f64 lanes, so that the film's closed forms are written
-//! once and evaluated either for one film or for several films at once (the compiler turns the
-//! lane loops into SIMD instructions).
+//! once and evaluated either for one film or for several films at once: `Lanes<N>` is portable
+//! (the compiler vectorises its lane loops, not always well), `Avx4` holds four lanes in one AVX
+//! register by explicit intrinsics, for code compiled with AVX.
 //!
 //! Every lane operation applies the f64 operation lane by lane and nothing is fused, so lane i
 //! of an N-lane evaluation is bit for bit the scalar evaluation of lane i's inputs. Branches
@@ -220,6 +221,116 @@ impl<const N: usize> Plain for Lanes<N> {
 #[inline]
 pub(crate) fn wide_lanes_available() -> bool {
     std::arch::is_x86_feature_detected!("avx")
+}
+
+/// Four f64 lanes in one 256-bit AVX register, for code compiled with AVX enabled (the
+/// `#[target_feature(enable = "avx")]` callers of the films): the same operations as
+/// `Lanes<4>`, lane by lane, so the same bits, but in the registers the compiler would
+/// otherwise not always choose (left alone, it packed pairs of one film's x and y instead).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+pub(crate) struct Avx4(std::arch::x86_64::__m256d);
+
+#[cfg(target_arch = "x86_64")]
+mod avx4 {
+    use super::{Avx4, Plain};
+    use std::arch::x86_64::*;
+    use std::ops::{Add, Div, Mul, Neg, Sub};
+
+    // SAFETY (every block below): `Avx4` values exist only inside functions compiled with
+    // AVX enabled, which are called only after `wide_lanes_available()`.
+    macro_rules! avx_op {
+        ($tr:ident, $f:ident, $intr:ident) => {
+            impl $tr for Avx4 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    Avx4(unsafe { $intr(self.0, o.0) })
+                }
+            }
+        };
+    }
+    avx_op!(Add, add, _mm256_add_pd);
+    avx_op!(Sub, sub, _mm256_sub_pd);
+    avx_op!(Mul, mul, _mm256_mul_pd);
+    avx_op!(Div, div, _mm256_div_pd);
+
+    impl Neg for Avx4 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            Avx4(unsafe { _mm256_xor_pd(self.0, _mm256_set1_pd(-0.0)) })
+        }
+    }
+
+    impl Plain for Avx4 {
+        type Mask = __m256d;
+        #[inline(always)]
+        fn splat(v: f64) -> Self {
+            Avx4(unsafe { _mm256_set1_pd(v) })
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            Avx4(unsafe { _mm256_sqrt_pd(self.0) })
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            Avx4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+        }
+        #[inline(always)]
+        fn copysign(self, sign: Self) -> Self {
+            unsafe {
+                let s = _mm256_set1_pd(-0.0);
+                Avx4(_mm256_or_pd(
+                    _mm256_andnot_pd(s, self.0),
+                    _mm256_and_pd(s, sign.0),
+                ))
+            }
+        }
+        #[inline(always)]
+        fn gt(self, o: Self) -> __m256d {
+            unsafe { _mm256_cmp_pd::<_CMP_GT_OQ>(self.0, o.0) }
+        }
+        #[inline(always)]
+        fn lt(self, o: Self) -> __m256d {
+            unsafe { _mm256_cmp_pd::<_CMP_LT_OQ>(self.0, o.0) }
+        }
+        #[inline(always)]
+        fn eq(self, o: Self) -> __m256d {
+            unsafe { _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0, o.0) }
+        }
+        #[inline(always)]
+        fn select(m: __m256d, a: Self, b: Self) -> Self {
+            Avx4(unsafe { _mm256_blendv_pd(b.0, a.0, m) })
+        }
+        #[inline(always)]
+        fn and(a: __m256d, b: __m256d) -> __m256d {
+            unsafe { _mm256_and_pd(a, b) }
+        }
+        #[inline(always)]
+        fn select_mask(m: __m256d, a: __m256d, b: __m256d) -> __m256d {
+            unsafe { _mm256_blendv_pd(b, a, m) }
+        }
+        #[inline(always)]
+        fn any(m: __m256d) -> bool {
+            unsafe { _mm256_movemask_pd(m) != 0 }
+        }
+        #[inline(always)]
+        fn gather(mut f: impl FnMut(usize) -> f64) -> Self {
+            let v = [f(0), f(1), f(2), f(3)];
+            Avx4(unsafe { _mm256_loadu_pd(v.as_ptr()) })
+        }
+        #[inline(always)]
+        fn lane(self, i: usize) -> f64 {
+            let mut v = [0.0; 4];
+            unsafe { _mm256_storeu_pd(v.as_mut_ptr(), self.0) };
+            v[i]
+        }
+        #[inline(always)]
+        fn mask_lane(m: __m256d, i: usize) -> bool {
+            unsafe { (_mm256_movemask_pd(m) >> i) & 1 != 0 }
+        }
+    }
 }
 
 /// tan(pi / 8): above it the argument is reduced by atan z = pi/4 + atan((z - 1) / (z + 1)).
