@@ -282,8 +282,9 @@ fn reference_turbo_critical_speeds_and_energies() {
     // (shaft, compressor bearing, turbine bearing) in %.
     let expect_energy = [[15.0, 30.0, 54.0], [64.0, 19.0, 17.0], [81.0, 18.0, 1.0]];
     for (i, m) in cs.modes.iter().enumerate() {
+        // To half a unit in the last printed digit (the README prints whole rpm and percent).
         assert!(
-            rel(m.rpm, expect_rpm[i]) < 0.01,
+            (m.rpm - expect_rpm[i]).abs() <= 0.5,
             "mode {i}: {} rpm vs {}",
             m.rpm,
             expect_rpm[i]
@@ -296,7 +297,7 @@ fn reference_turbo_critical_speeds_and_energies() {
         ];
         for j in 0..3 {
             assert!(
-                (got[j] - expect_energy[i][j]).abs() < 3.0,
+                (got[j] - expect_energy[i][j]).abs() <= 0.5,
                 "mode {i}: energy {got:?} vs {:?}",
                 expect_energy[i]
             );

@@ -1564,30 +1564,58 @@ fn thermal_bush_fixed_point_energy_balance_and_limits() {
     let supply = 90.0;
     let th = thermal_model(0.5);
     let sol = th.solve(&bush, 10.0, 0.0, wj, supply, &opts).unwrap();
-    // The converged temperatures satisfy each film's energy balance.
+    // The converged temperatures satisfy each film's energy balance (physics.md E), written out
+    // here from the geometry: T = T_s + kappa P / (rho(T) c_p Q) with the Couette dissipation
+    // P = 2 pi mu R^3 L dOmega^2 / (C sqrt(1 - eps^2)) and Q the larger of the side leakage
+    // 2 eps C L R |wbar| and the groove feed 2 pi R C^3 p (1 + 1.5 eps^2) / (3 mu L).
     let eq = &sol.equilibrium;
-    let mut b = bush;
-    b.inner.viscosity = sol.inner_viscosity;
-    b.outer.viscosity = sol.outer_viscosity;
-    let ri = th.film_residual(
-        &b.inner,
+    let geometry = s6_bush(1.0);
+    let balance = |heat: &FilmHeat,
+                   radius: f64,
+                   length: f64,
+                   clearance: f64,
+                   eps: f64,
+                   w_in: f64,
+                   w_out: f64,
+                   t: f64| {
+        let mu = th.oil.dynamic_viscosity(t);
+        let power = 2.0 * PI * mu * radius.powi(3) * length * (w_in - w_out).powi(2)
+            / (clearance * (1.0 - eps * eps).sqrt());
+        let side = 2.0 * eps * clearance * length * radius * (0.5 * (w_in + w_out)).abs();
+        let feed =
+            2.0 * PI * radius * clearance.powi(3) * heat.feed_pressure * (1.0 + 1.5 * eps * eps)
+                / (3.0 * mu * length);
+        let rise =
+            heat.heat_fraction * power / (th.oil.density(t) * th.specific_heat * side.max(feed));
+        (t - supply - rise).abs() / rise
+    };
+    let ri = balance(
         &th.inner,
+        0.5 * geometry.journal_diameter,
+        geometry.inner_length,
+        geometry.inner_clearance,
         eq.inner.unwrap().eccentricity_ratio,
         wj,
         eq.ring_speed,
-        supply,
         sol.inner_temperature,
     );
-    let ro = th.film_residual(
-        &b.outer,
+    let ro = balance(
         &th.outer,
+        0.5 * geometry.ring_outer_diameter,
+        geometry.outer_length,
+        geometry.outer_clearance,
         eq.outer.eccentricity_ratio,
         eq.ring_speed,
         0.0,
-        supply,
         sol.outer_temperature,
     );
-    assert!(ri.abs() < 1e-8 && ro.abs() < 1e-8, "residuals {ri} {ro}");
+    assert!(
+        ri < 1e-9 && ro < 1e-9,
+        "relative energy-balance errors {ri} {ro}"
+    );
+    assert!(
+        (sol.inner_viscosity / th.oil.dynamic_viscosity(sol.inner_temperature) - 1.0).abs() < 1e-14
+    );
     // The expected qualitative result: hotter inner film, so mu_o/mu_i > 1 and a lower RSR than
     // the isothermal bush at the supply temperature.
     assert!(sol.inner_temperature > sol.outer_temperature && sol.outer_temperature > supply);
@@ -1607,4 +1635,57 @@ fn thermal_bush_fixed_point_energy_balance_and_limits() {
         iso_eq.ring_speed_ratio,
         1e-12,
     );
+}
+
+// ---------------------------------------------------------------- rub contact law
+
+use turborotor::system::rub::RubContact;
+
+/// The wheel-tip rub at a general contact state (off the axes, whirling and spinning), against
+/// the penalty law written out in polar form here: normal force -k d along the line of centres,
+/// Coulomb friction mu k d g(s) against the slip s = v.t + Omega R (g the smooth signum), and a
+/// dissipated power equal to the friction force's work on the slip, with nothing from the normal
+/// force.
+#[test]
+fn rub_penalty_law_and_power_at_a_contact_state() {
+    let c = RubContact {
+        clearance: 3.05e-4,
+        radius: 0.028,
+        stiffness: 2e8,
+        friction: 0.25,
+        regularisation_speed: 1e-3,
+    };
+    let (phi, r) = (2.3_f64, 3.3e-4);
+    let (x, y) = (r * phi.cos(), r * phi.sin());
+    let (vx, vy) = (-1.7, 0.9);
+    let omega = 9000.0;
+    let f = c.force(x, y, vx, vy, omega);
+    let d = r - c.clearance;
+    let (n, t) = ([phi.cos(), phi.sin()], [-phi.sin(), phi.cos()]);
+    let slip = vx * t[0] + vy * t[1] + omega * c.radius;
+    let g = slip / (slip * slip + c.regularisation_speed.powi(2)).sqrt();
+    let normal = -c.stiffness * d;
+    let friction = -c.friction * c.stiffness * d * g;
+    for a in 0..2 {
+        let expect = normal * n[a] + friction * t[a];
+        assert!(
+            (f.force[a] - expect).abs() < 1e-12 * c.stiffness * d,
+            "{a}: {f:?}"
+        );
+    }
+    assert!((f.penetration - d).abs() < 1e-18);
+    // Power: the friction force's work rate on the slip velocity s t (sign: dissipated).
+    let along_t = f.force[0] * t[0] + f.force[1] * t[1];
+    assert!((f.power + along_t * slip).abs() < 1e-12 * f.power, "{f:?}");
+    assert!(f.power > 0.0);
+    // Out of contact: nothing acts.
+    let inside = c.force(
+        0.9 * c.clearance * phi.cos(),
+        0.9 * c.clearance * phi.sin(),
+        vx,
+        vy,
+        omega,
+    );
+    assert_eq!(inside.force, [0.0, 0.0]);
+    assert_eq!(inside.power, 0.0);
 }

@@ -15,6 +15,7 @@ use turborotor::analysis::{
 use turborotor::bearing::coefficients::{
     lund_threshold, short_bearing_coefficients, static_operating_point,
 };
+use turborotor::bearing::floating_bush::BodyState;
 use turborotor::bearing::{Film, FloatingBushBearing};
 use turborotor::fe::Rotor;
 use turborotor::model::*;
@@ -191,8 +192,29 @@ fn floating_bush_rotor_reproduces_the_loaded_ring_speed_table() {
                     fo.eccentricity_ratio
                 );
             }
-            // Power of both films = shaft drag power (the ring is in torque balance).
-            assert!(b.friction_power > 0.0);
+            // Power of both films = shaft drag power: with the ring in torque balance the films'
+            // torques on it cancel, so all dissipated power is what the journal's drag torque
+            // takes from the shaft. The drag torque comes from a fresh film evaluation here.
+            let bush = FloatingBushBearing::from_model(&s6_bush()).unwrap();
+            let at = |p: [f64; 2]| BodyState {
+                x: p[0],
+                y: p[1],
+                ..BodyState::default()
+            };
+            let resp = bush.response(
+                &at(b.journal),
+                &at(b.ring.unwrap()),
+                speed,
+                b.ring_speed.unwrap(),
+                &opts.film,
+            );
+            let drag_power = -resp.journal_torque * speed;
+            assert!(
+                rel(b.friction_power, drag_power) < 1e-9,
+                "W {w}: film power {} vs shaft drag power {drag_power}",
+                b.friction_power
+            );
+            assert!(rel(resp.power_loss, drag_power) < 1e-9);
         }
         // The single-bush nested solve (closed-form film positions) agrees to solver precision.
         let single = FloatingBushBearing::from_model(&s6_bush())

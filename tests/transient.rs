@@ -388,12 +388,18 @@ fn speed_ramp_agrees_across_solvers_and_integrates_the_angle_exactly() {
                 "{solver:?} rtol {rtol}: probe off by {d} m (scale {scale} m)"
             );
         }
+        // The films' state along the ramp (the ring speed is prescribed, so its ratio would
+        // only repeat the model): friction power and inner-film eccentricity.
         for (a, b) in out.bearings.iter().zip(&reference.bearings) {
+            let friction = (a.friction_power / b.friction_power - 1.0).abs();
+            let eps = (a.inner_eccentricity - b.inner_eccentricity).abs();
             assert!(
-                (a.ring_speed_ratio - b.ring_speed_ratio).abs() < 0.01 * b.ring_speed_ratio,
-                "{solver:?}: ring speed ratio {} vs {}",
-                a.ring_speed_ratio,
-                b.ring_speed_ratio
+                friction < bound && eps < bound,
+                "{solver:?} rtol {rtol}: friction {} vs {} W, inner eps {} vs {}",
+                a.friction_power,
+                b.friction_power,
+                a.inner_eccentricity,
+                b.inner_eccentricity
             );
         }
     }

@@ -51,7 +51,6 @@ fn small_unbalance_deviation(model: &RotorModel, speeds: &[f64], scale: f64) -> 
             }
             for (n, l) in p.nonlinear.bearings.iter().zip(&lin.bearings) {
                 worst = worst.max(rel(n.transmitted_force, l.transmitted_force));
-                assert!((n.ring_speed_ratio.unwrap() - 0.2).abs() < 1e-12);
             }
             worst
         })
