@@ -280,9 +280,9 @@ fn reference_turbo_critical_speeds_and_energies() {
     assert_eq!(cs.bearings.len(), 2);
     let expect_rpm = [18_999.0, 23_866.0, 103_159.0];
     // (shaft, compressor bearing, turbine bearing) in %.
-    let expect_energy = [[15.0, 30.0, 54.0], [64.0, 19.0, 17.0], [81.0, 18.0, 1.0]];
+    let expect_energy = [[15.3, 30.4, 54.3], [63.9, 18.6, 17.5], [80.8, 18.4, 0.9]];
     for (i, m) in cs.modes.iter().enumerate() {
-        // To half a unit in the last printed digit (the README prints whole rpm and percent).
+        // To half a unit in the last printed digit (as `critical-speeds` prints them).
         assert!(
             (m.rpm - expect_rpm[i]).abs() <= 0.5,
             "mode {i}: {} rpm vs {}",
@@ -297,7 +297,7 @@ fn reference_turbo_critical_speeds_and_energies() {
         ];
         for j in 0..3 {
             assert!(
-                (got[j] - expect_energy[i][j]).abs() <= 0.5,
+                (got[j] - expect_energy[i][j]).abs() <= 0.05 + 1e-9,
                 "mode {i}: energy {got:?} vs {:?}",
                 expect_energy[i]
             );
