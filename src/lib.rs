@@ -16,6 +16,9 @@ pub mod fmi;
 pub mod linalg;
 pub mod matvec;
 pub mod model;
+// The figures live with the `turborotor` binary; the library reaches them there until the CLI
+// moves beside them.
+#[path = "bin/turborotor/plot/mod.rs"]
 pub mod plot;
 pub mod results;
 pub mod study;
