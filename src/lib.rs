@@ -5,21 +5,18 @@
 //! state-space), `analysis` (critical speeds, eigenvalues), `transient` (time integration), `results`
 //! (signal processing of sampled runs: start-up transient, orbit size, whirl spectra, limit
 //! cycles) and `study` (runs of the simulator summarised with `results`).
-//! `fmi` adapts the simulator to FMI 2.0 Co-Simulation and owns no physics.
+//! `fmi` adapts the simulator to FMI 2.0 Co-Simulation and owns no physics. The command-line tool
+//! and its SVG figures live with the `turborotor` binary (`src/bin/turborotor/`), so the FMU's
+//! cdylib carries neither.
 
 pub mod analysis;
 pub mod bearing;
-pub mod cli;
 pub mod elementary;
 pub mod fe;
 pub mod fmi;
 pub mod linalg;
 pub mod matvec;
 pub mod model;
-// The figures live with the `turborotor` binary; the library reaches them there until the CLI
-// moves beside them.
-#[path = "bin/turborotor/plot/mod.rs"]
-pub mod plot;
 pub mod results;
 pub mod study;
 pub mod system;

@@ -8,7 +8,7 @@ use super::figure::{
     Anchor, Annotation, Axis, Dash, Figure, LegendPosition, LineSeries, Marker, PlotError, Shape,
 };
 use super::svg::Colour;
-use crate::model::RotorModel;
+use turborotor::model::RotorModel;
 
 /// Unit of the axial-position axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

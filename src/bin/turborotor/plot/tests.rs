@@ -3,7 +3,7 @@
 
 use super::xml_check::check_well_formed;
 use super::*;
-use crate::model::{
+use turborotor::model::{
     Bearing, BearingKind, Disk, LinearBearing, LinearCoefficients, Material, RotorModel,
     ShaftSection,
 };

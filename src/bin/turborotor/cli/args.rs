@@ -2,7 +2,7 @@
 //! subcommand's option table, plus typed readers for quantities with units, counts and sweeps.
 
 use super::error::CliError;
-use crate::units::{parse_quantity, Quantity, UnitError};
+use turborotor::units::{parse_quantity, Quantity, UnitError};
 
 /// One option a subcommand accepts.
 #[derive(Debug, Clone, Copy)]

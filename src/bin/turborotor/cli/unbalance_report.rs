@@ -1,5 +1,5 @@
 //! `unbalance-response`: the nonlinear (harmonic balance) and linear synchronous unbalance response
-//! over a speed sweep from `crate::analysis`, reported as tables, JSON (docs/cli.md), CSV and SVG.
+//! over a speed sweep from `turborotor::analysis`, reported as tables, JSON (docs/cli.md), CSV and SVG.
 //! Option parsing, formatting and unit conversion only.
 
 use serde_json::{json, Value};
@@ -10,14 +10,14 @@ use super::error::CliError;
 use super::overrides::{self, INNER_CLEARANCE, OUTER_CLEARANCE, RING_SPEED, SEIZE};
 use super::report::{num, rpm};
 use super::table::{fixed, Align, Table};
-use crate::analysis::{
+use turborotor::analysis::{
     unbalance_response, BearingOrbit, LinearReference, ProbeOrbit, ShapeAt, SolveStatus,
     UnbalanceResponse, UnbalanceResponseOptions,
 };
-use crate::model::RotorModel;
+use turborotor::model::RotorModel;
 use crate::plot::{palette, panels_svg, Axis, Dash, Figure, LegendPosition, LineSeries, Marker};
-use crate::study::{Study, M_PER_MIL};
-use crate::units::Quantity;
+use turborotor::study::{Study, M_PER_MIL};
+use turborotor::units::Quantity;
 
 const SPEEDS_DEFAULT: &str = "10000rpm:150000rpm:29";
 const SPEEDS_MAX: usize = 1001;

@@ -3,8 +3,8 @@
 
 use super::args::{quantity, OptionSpec, ParsedArgs};
 use super::error::CliError;
-use crate::model::{BearingKind, RingSpeed, RotorModel};
-use crate::units::Quantity;
+use turborotor::model::{BearingKind, RingSpeed, RotorModel};
+use turborotor::units::Quantity;
 
 pub const INNER_CLEARANCE: OptionSpec = OptionSpec {
     name: "inner-clearance",

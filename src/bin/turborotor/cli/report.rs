@@ -6,7 +6,7 @@ use serde_json::{json, Map, Value};
 
 use super::commands::Report;
 use super::table::{fixed, percent, Align, Table};
-use crate::model::RotorModel;
+use turborotor::model::RotorModel;
 use crate::plot::{
     Annotation, Axis, Colour, ColourBar, ColourMap, ColourNorm, ColourScale, ColourScatter, Dash,
     Figure, LegendPosition, LineSeries, Marker, ModeShapePlot, RotorOutline,
@@ -538,7 +538,7 @@ fn campbell_figure(model: &RotorModel, rows: &[CampbellRow], crossings: &[Crossi
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Material, ShaftSection};
+    use turborotor::model::{Material, ShaftSection};
 
     fn model() -> RotorModel {
         let steel = Material {

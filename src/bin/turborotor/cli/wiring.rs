@@ -10,7 +10,7 @@ use super::report::{
     CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions, WheelMotion,
 };
 use super::stability_report::{equilibrium_report, stability_map_report};
-use crate::analysis::{
+use turborotor::analysis::{
     all_bearings_linear, campbell_with, critical_speed_map,
     critical_speeds as analysis_critical_speeds, damped_modes, linear_system_at_speed,
     linear_system_of_model, stability_map as analysis_stability_map, static_equilibrium,
@@ -18,8 +18,8 @@ use crate::analysis::{
     EigenOptions as AnalysisEigenOptions, EnergySplit, EquilibriumOptions, FilmSweepModel,
     LinearSystem, RotorEquilibrium, StabilityOptions, StationShape, WhirlDirection,
 };
-use crate::fe::Rotor;
-use crate::model::RotorModel;
+use turborotor::fe::Rotor;
+use turborotor::model::RotorModel;
 
 fn assemble(model: &RotorModel) -> Result<Rotor, CliError> {
     Rotor::assemble(model).map_err(|e| CliError::Model(e.to_string()))
@@ -125,7 +125,7 @@ fn eigen_row(m: &DampedMode) -> EigenRow {
 /// bearings linearised about the whole-rotor static equilibrium (rings as DOFs).
 /// Fixed-interface shaft modes of the speed sweeps on fluid films (Craig-Bampton with the journals
 /// physical); see `analysis::DEFAULT_SWEEP_MODES`.
-const FILM_SWEEP_MODES: usize = crate::analysis::DEFAULT_SWEEP_MODES;
+const FILM_SWEEP_MODES: usize = turborotor::analysis::DEFAULT_SWEEP_MODES;
 
 fn linear_system(
     rotor: &Rotor,
@@ -168,7 +168,7 @@ fn equilibrium_summary(eq: &RotorEquilibrium) -> (String, serde_json::Value) {
     let mut text = String::from("\nStatic equilibrium the films are linearised about:\n");
     let mut map = serde_json::Map::new();
     for b in &eq.bearings {
-        let ecc = |f: Option<crate::analysis::FilmState>| f.map(|f| f.eccentricity_ratio);
+        let ecc = |f: Option<turborotor::analysis::FilmState>| f.map(|f| f.eccentricity_ratio);
         text.push_str(&format!(
             "  {}: inner eccentricity {}, outer eccentricity {}, ring speed ratio {}\n",
             b.name,

@@ -1,4 +1,4 @@
-//! `transient` and `runup`: the nonlinear simulator run through `crate::study`, reported as a
+//! `transient` and `runup`: the nonlinear simulator run through `turborotor::study`, reported as a
 //! table, JSON (docs/cli.md) and SVG. No physics and no signal processing here.
 
 use serde_json::{json, Value};
@@ -7,15 +7,15 @@ use super::args::{quantity, sweep, OptionSpec, ParsedArgs, Spacing};
 use super::commands::{load_model, Report};
 use super::error::CliError;
 use super::table::{fixed, Align, Table};
-use crate::model::RotorModel;
+use turborotor::model::RotorModel;
 use crate::plot::{panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall};
-use crate::results::AnalysisOptions;
-use crate::study::{
+use turborotor::results::AnalysisOptions;
+use turborotor::study::{
     run_constant_speed, run_up, LineSummary, RunSettings, RunSummary, RunupResult, RunupSettings,
     SpeedProfile, StartPoint, Study, StudyError, TransientRun, MIN_REVOLUTIONS, M_PER_MIL,
 };
-use crate::transient::{SimSettings, MAX_SHAFT_SPEED};
-use crate::units::Quantity;
+use turborotor::transient::{SimSettings, MAX_SHAFT_SPEED};
+use turborotor::units::Quantity;
 
 const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
 const DURATION_RANGE: (f64, f64) = (1e-3, 5.0);
@@ -498,7 +498,7 @@ fn transient_plot(run: &TransientRun, study: Study) -> String {
     .legend(LegendPosition::TopLeft);
     for (i, p) in s.probes.iter().enumerate() {
         let from = run.analyses[i].settling.start_index;
-        if let Ok(sp) = crate::results::whirl_spectrum(
+        if let Ok(sp) = turborotor::results::whirl_spectrum(
             &ser.probe_x[i][from..],
             &ser.probe_y[i][from..],
             s.sample_s,
@@ -571,8 +571,8 @@ pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
     sample_vs_speed(parsed, sample, hi)?;
     let block = duration / speeds.len() as f64;
     let revs = block * 0.75 * lo / (2.0 * std::f64::consts::PI);
-    if revs < crate::study::MIN_BLOCK_REVOLUTIONS {
-        let need = crate::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo / 0.75
+    if revs < turborotor::study::MIN_BLOCK_REVOLUTIONS {
+        let need = turborotor::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo / 0.75
             * speeds.len() as f64;
         return Err(invalid(
             "duration",
@@ -580,7 +580,7 @@ pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
             &format!(
                 "{revs:.1} analysed revolutions per block at {:.0} rpm; at least {} are needed ({need:.3} s with {} blocks)",
                 lo / RAD_S_PER_RPM,
-                crate::study::MIN_BLOCK_REVOLUTIONS,
+                turborotor::study::MIN_BLOCK_REVOLUTIONS,
                 speeds.len()
             ),
         ));

@@ -1,12 +1,12 @@
 //! The subcommands: option tables, help text, and the runners that turn analysis results into a
-//! table, JSON and a plot. No physics here: every number comes from `crate::analysis`.
+//! table, JSON and a plot. No physics here: every number comes from `turborotor::analysis`.
 
 use super::args::{count, quantity, sweep, OptionSpec, ParsedArgs, Spacing};
 use super::error::CliError;
 use super::overrides::{self, INNER_CLEARANCE, OUTER_CLEARANCE, RING_SPEED, SEIZE};
 use super::wiring;
-use crate::model::{parse_model_str, ModelFormat, RotorModel, REFERENCE_TURBO_TOML};
-use crate::units::Quantity;
+use turborotor::model::{parse_model_str, ModelFormat, RotorModel, REFERENCE_TURBO_TOML};
+use turborotor::units::Quantity;
 
 /// What a subcommand produced.
 #[derive(Debug, Clone, PartialEq)]
