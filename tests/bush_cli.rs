@@ -160,3 +160,166 @@ fn bad_overrides_and_speeds_name_the_option_and_the_range() {
     );
     expect_usage_error(&["equilibrium", "--speed", "0rpm"], &["--speed"]);
 }
+
+/// The commands that build a bearing model, each with quick settings.
+const MODEL_COMMANDS: [(&str, &[&str]); 7] = [
+    ("eigen", &["--modes", "2"]),
+    (
+        "campbell",
+        &["--speeds", "60000rpm:100000rpm:2", "--modes", "2"],
+    ),
+    (
+        "stability-map",
+        &["--speeds", "60000rpm:100000rpm:2", "--modes", "2"],
+    ),
+    ("equilibrium", &[]),
+    ("transient", &["--duration", "0.015s"]),
+    (
+        "runup",
+        &["--speeds", "80000rpm:100000rpm:2", "--duration", "0.016s"],
+    ),
+    (
+        "unbalance-response",
+        &["--speeds", "60000rpm:100000rpm:2", "--linear", "off"],
+    ),
+];
+
+const OIL_MODEL: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/examples/models/reference-turbo-oil-temperature.toml"
+);
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs()
+}
+
+/// Every override reaches every command: the JSON's `simulated` model shows each one applied, the
+/// oil temperature through the model's Walther law.
+#[test]
+fn every_override_reaches_every_command() {
+    let given = turborotor::model::load_model_file(std::path::Path::new(OIL_MODEL)).unwrap();
+    let oil = given.oil.clone().unwrap();
+    // 110 degC supply = 20 K above the nominal 90 degC: every film keeps its rise over the supply.
+    let film = |bearing: &str, inner: bool| -> f64 {
+        let f = given
+            .film_temperatures
+            .iter()
+            .find(|f| f.bearing == bearing)
+            .unwrap();
+        let t = if inner { f.inner } else { f.outer }.unwrap();
+        oil.dynamic_viscosity(t + 20.0).unwrap()
+    };
+    let overrides = [
+        "--model",
+        OIL_MODEL,
+        "--ring-speed",
+        "torque-balance",
+        "--inner-clearance",
+        "3mil",
+        "--outer-clearance",
+        "turbine_bearing=6mil",
+        "--seize",
+        "compressor_bearing",
+        "--unbalance-scale",
+        "2",
+        "--alford-scale",
+        "0.5",
+        "--oil-temperature",
+        "110degC",
+        "--viscosity-scale",
+        "1.5",
+    ];
+    for (command, settings) in MODEL_COMMANDS {
+        let mut args = vec![command];
+        args.extend_from_slice(settings);
+        args.extend_from_slice(&overrides);
+        let v = json(&args);
+        let s = &v["simulated"];
+        let b = s["bearings"].as_array().unwrap();
+        assert_eq!(b.len(), 2, "{command}");
+        assert_eq!(b[0]["seized"], true, "{command}");
+        assert_eq!(b[1]["seized"], false, "{command}");
+        assert_eq!(b[1]["ring_speed"], "torque_balance", "{command}");
+        for (bearing, outer_mil) in [(&b[0], 4.0), (&b[1], 6.0)] {
+            let f = |k: &str| bearing[k].as_f64().unwrap();
+            assert!(close(f("inner_diametral_clearance_mil"), 3.0, 1e-9), "{command}");
+            assert!(close(f("outer_diametral_clearance_mil"), outer_mil, 1e-9), "{command}");
+            let name = bearing["name"].as_str().unwrap();
+            assert!(close(f("inner_viscosity_pa_s"), 1.5 * film(name, true), 1e-12), "{command}");
+            assert!(close(f("outer_viscosity_pa_s"), 1.5 * film(name, false), 1e-12), "{command}");
+        }
+        // The unbalance response applies (and reports) the unbalance scale itself.
+        let scale = if command == "unbalance-response" {
+            assert_eq!(v["unbalance_scale"].as_f64(), Some(2.0));
+            1.0
+        } else {
+            2.0
+        };
+        for (u, m) in s["unbalances"].as_array().unwrap().iter().zip(&given.unbalances) {
+            assert!(close(u["magnitude_kg_m"].as_f64().unwrap(), scale * m.magnitude, 1e-12));
+        }
+        for (a, m) in s["alford"].as_array().unwrap().iter().zip(&given.alford) {
+            assert!(close(a["k_n_per_m"].as_f64().unwrap(), 0.5 * m.k, 1e-12));
+        }
+    }
+}
+
+/// Without overrides every command analyses the model file as written.
+#[test]
+fn without_overrides_the_model_file_holds() {
+    let given = turborotor::model::load_model_file(std::path::Path::new(OIL_MODEL)).unwrap();
+    for (command, settings) in MODEL_COMMANDS {
+        if command == "runup" || command == "transient" {
+            continue; // the study tests cover these (study_cli.rs)
+        }
+        let mut args = vec![command, "--model", OIL_MODEL];
+        args.extend_from_slice(settings);
+        let v = json(&args);
+        let b = v["simulated"]["bearings"].as_array().unwrap();
+        for (j, m) in b.iter().zip(&given.bearings) {
+            let turborotor::model::BearingKind::FloatingBush(fb) = &m.kind else {
+                panic!()
+            };
+            assert_eq!(j["seized"], false);
+            assert_eq!(j["ring_speed"]["ratio"].as_f64(), Some(0.2));
+            assert_eq!(j["inner_clearance_m"].as_f64(), Some(fb.inner_clearance));
+            assert_eq!(j["outer_viscosity_pa_s"].as_f64(), Some(fb.outer_viscosity));
+        }
+    }
+}
+
+/// Bad override values give the same clear error on every command (exit 2, nothing on stdout).
+#[test]
+fn bad_overrides_are_refused_alike_on_every_command() {
+    let cases: [(&[&str], &[&str]); 11] = [
+        (&["--ring-speed", "1.5"], &["'1.5'", "--ring-speed", "0 < r <= 1"]),
+        (&["--ring-speed", "fast"], &["'fast'", "torque-balance"]),
+        (&["--inner-clearance", "3"], &["'3'", "--inner-clearance", "unit"]),
+        (&["--outer-clearance", "1in"], &["--outer-clearance", "below 10 mm"]),
+        (
+            &["--inner-clearance", "pump_bearing=3mil"],
+            &["pump_bearing", "compressor_bearing, turbine_bearing"],
+        ),
+        (&["--seize", "compressor"], &["--seize", "compressor_bearing"]),
+        (&["--unbalance-scale", "-1"], &["'-1'", "--unbalance-scale", "from 0 to 1000"]),
+        (&["--alford-scale", "2000"], &["'2000'", "--alford-scale", "from 0 to 1000"]),
+        (
+            &["--oil-temperature", "500degC"],
+            &["'500degC'", "--oil-temperature", "-50degC to 200degC"],
+        ),
+        (&["--oil-temperature", "90"], &["'90'", "--oil-temperature", "unit"]),
+        (&["--viscosity-scale", "0"], &["'0'", "--viscosity-scale", "from 0.01 to 100"]),
+    ];
+    for (command, _) in MODEL_COMMANDS {
+        for (args, fragments) in cases {
+            let mut all = vec![command];
+            all.extend_from_slice(args);
+            expect_usage_error(&all, fragments);
+        }
+        // The reference model has no [oil]: the supply temperature cannot act, and says so.
+        expect_usage_error(
+            &[command, "--oil-temperature", "100degC"],
+            &["--oil-temperature", "no [oil] section", "--viscosity-scale"],
+        );
+    }
+}

@@ -16,12 +16,25 @@ fn help_and_version_succeed() {
         assert!(
             help.contains(&format!("Usage: turborotor {name}"))
                 && help.contains("--json")
-                && help.contains("--plot FILE.svg")
+                && help.contains("--plot <FILE.svg>")
+                && help.contains("--quiet")
         );
     }
     let (code, help, _) = turborotor(&["help", "eigen"]);
     assert_eq!(code, 0);
-    assert!(help.contains("--speed SPEED") && help.contains("[default: 100000rpm]"));
+    assert!(help.contains("--speed <SPEED>") && help.contains("[default: 100000rpm]"));
+    for option in [
+        "--ring-speed",
+        "--inner-clearance",
+        "--outer-clearance",
+        "--seize",
+        "--unbalance-scale",
+        "--alford-scale",
+        "--oil-temperature",
+        "--viscosity-scale",
+    ] {
+        assert!(help.contains(option), "eigen help lacks {option}");
+    }
     let (code, out, _) = turborotor(&["--version"]);
     assert_eq!(code, 0);
     assert!(out.starts_with("turborotor "));
@@ -38,13 +51,14 @@ fn no_command_prints_usage_and_exits_2() {
 fn unknown_commands_and_options_are_named() {
     expect_usage_error(
         &["critical-speed"],
-        &["unknown command 'critical-speed'", "critical-speeds"],
+        &["unrecognized subcommand 'critical-speed'", "'critical-speeds'"],
     );
     expect_usage_error(
         &["eigen", "--sped", "1rpm"],
         &[
-            "unknown option '--sped' for 'eigen'",
-            "turborotor eigen --help",
+            "unexpected argument '--sped'",
+            "a similar argument exists: '--speed'",
+            "Usage: turborotor eigen",
         ],
     );
     expect_usage_error(
@@ -53,47 +67,71 @@ fn unknown_commands_and_options_are_named() {
     );
     expect_usage_error(
         &["eigen", "--speed"],
-        &["'--speed' needs a value", "--speed SPEED"],
+        &["a value is required for '--speed <SPEED>'"],
     );
     expect_usage_error(
         &["eigen", "--json", "--json"],
-        &["'--json' given more than once"],
+        &["the argument '--json' cannot be used multiple times"],
     );
+    expect_usage_error(
+        &["transient", "--duratoin", "1s"],
+        &["unexpected argument '--duratoin'", "'--duration'"],
+    );
+}
+
+#[test]
+fn completion_scripts_and_the_manual_page() {
+    for (shell, mark) in [
+        ("bash", "complete -F"),
+        ("zsh", "#compdef turborotor"),
+        ("fish", "complete -c turborotor"),
+    ] {
+        let (code, out, err) = turborotor(&["completions", shell]);
+        assert_eq!(code, 0, "{shell}: {err}");
+        assert!(
+            out.contains(mark) && out.contains("unbalance-response") && out.contains("duration"),
+            "{shell}"
+        );
+    }
+    expect_usage_error(&["completions", "cmd"], &["invalid value 'cmd'", "bash"]);
+    let (code, out, _) = turborotor(&["man"]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with(".ie") || out.contains(".TH turborotor"), "{out}");
 }
 
 #[test]
 fn quantities_need_units_of_the_right_dimension() {
     expect_usage_error(
         &["eigen", "--speed", "100000"],
-        &["invalid value '100000' for '--speed'", "no unit", "rpm"],
+        &["invalid value '100000' for '--speed <SPEED>'", "no unit", "rpm"],
     );
     expect_usage_error(
         &["eigen", "--speed", "100000in"],
         &[
-            "invalid value '100000in' for '--speed'",
+            "invalid value '100000in' for '--speed <SPEED>'",
             "length",
             "rotational speed",
         ],
     );
     expect_usage_error(
         &["eigen", "--speed=-5rpm"],
-        &["invalid value '-5rpm' for '--speed'", "at least 0"],
+        &["invalid value '-5rpm' for '--speed <SPEED>'", "at least 0"],
     );
     expect_usage_error(
         &["eigen", "--speed", "fast"],
-        &["invalid value 'fast' for '--speed'", "such as 100000rpm"],
+        &["invalid value 'fast' for '--speed <SPEED>'", "such as 100000rpm"],
     );
     expect_usage_error(
         &["critical-speeds", "--bearing-stiffness", "25000lbf"],
         &[
-            "invalid value '25000lbf' for '--bearing-stiffness'",
+            "invalid value '25000lbf' for '--bearing-stiffness <STIFFNESS>'",
             "force",
             "stiffness",
         ],
     );
     expect_usage_error(
         &["critical-speeds", "--bearing-stiffness", "0lbf/in"],
-        &["'--bearing-stiffness'", "greater than 0"],
+        &["'--bearing-stiffness <STIFFNESS>'", "greater than 0"],
     );
 }
 
@@ -101,19 +139,19 @@ fn quantities_need_units_of_the_right_dimension() {
 fn counts_and_sweeps_are_checked() {
     expect_usage_error(
         &["eigen", "--modes", "0"],
-        &["invalid value '0' for '--modes'", "from 1 to 40"],
+        &["invalid value '0' for '--modes <N>'", "from 1 to 40"],
     );
     expect_usage_error(
         &["campbell", "--modes", "many"],
-        &["invalid value 'many' for '--modes'"],
+        &["invalid value 'many' for '--modes <N>'"],
     );
     expect_usage_error(
         &["campbell", "--speeds", "0rpm:150000rpm"],
-        &["'--speeds'", "start:stop:count", "10000rpm:150000rpm:29"],
+        &["'--speeds <START:STOP:COUNT>'", "start:stop:count", "10000rpm:150000rpm:29"],
     );
     expect_usage_error(
         &["campbell", "--speeds", "150000rpm:0rpm:11"],
-        &["'--speeds'", "greater than the start"],
+        &["'--speeds <START:STOP:COUNT>'", "greater than the start"],
     );
     expect_usage_error(
         &["campbell", "--speeds", "0rpm:150000rpm:100000"],
@@ -121,11 +159,11 @@ fn counts_and_sweeps_are_checked() {
     );
     expect_usage_error(
         &["csmap", "--stiffness-range", "0lbf/in:1e7lbf/in:31"],
-        &["'--stiffness-range'", "must be positive"],
+        &["'--stiffness-range <START:STOP:COUNT>'", "must be positive"],
     );
     expect_usage_error(
         &["csmap", "--stiffness-range", "1e4lbf/in:1e7in:31"],
-        &["'--stiffness-range'", "length"],
+        &["'--stiffness-range <START:STOP:COUNT>'", "length"],
     );
 }
 
@@ -133,7 +171,7 @@ fn counts_and_sweeps_are_checked() {
 fn model_and_plot_files_are_checked() {
     expect_usage_error(
         &["eigen", "--model", "rotor.yaml"],
-        &["'--model'", ".toml or .json"],
+        &["'--model <FILE>'", ".toml or .json"],
     );
     expect_usage_error(
         &["eigen", "--model", "no/such/rotor.toml"],
@@ -141,7 +179,7 @@ fn model_and_plot_files_are_checked() {
     );
     expect_usage_error(
         &["campbell", "--plot", "campbell.png"],
-        &["'--plot'", "ending in .svg"],
+        &["'--plot <FILE.svg>'", "ending in .svg"],
     );
     let dir = std::env::temp_dir().join(format!("turborotor-cli-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

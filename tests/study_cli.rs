@@ -128,7 +128,15 @@ fn transient_cli_json_matches_the_table_and_writes_csv_and_plot() {
     let dir = std::env::temp_dir().join(format!("turborotor-study-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (svg, csv) = (dir.join("t.svg"), dir.join("t.csv"));
-    let args = ["transient", "--duration", "0.03s", "--speed", "100000rpm"];
+    let args = [
+        "transient",
+        "--duration",
+        "0.03s",
+        "--speed",
+        "100000rpm",
+        "--study",
+        "baseline",
+    ];
     let mut with_json: Vec<&str> = args.to_vec();
     let (svg_s, csv_s) = (svg.to_str().unwrap(), csv.to_str().unwrap());
     with_json.extend(["--json", "--plot", svg_s, "--csv", csv_s]);
@@ -250,7 +258,7 @@ fn runup_on_a_ramp_tracks_1x_at_the_block_mean_speed() {
     }
     expect_usage_error(
         &["runup", "--profile", "jump"],
-        &["'--profile'", "'jump'", "stepped or ramp"],
+        &["'--profile <PROFILE>'", "'jump'", "stepped or ramp"],
     );
 }
 
@@ -258,56 +266,59 @@ fn runup_on_a_ramp_tracks_1x_at_the_block_mean_speed() {
 fn bad_transient_and_runup_input_names_option_value_and_range() {
     expect_usage_error(
         &["transient", "--duration", "10s"],
-        &["'--duration'", "'10s'", "from 1 ms to 5 s"],
+        &["'--duration <TIME>'", "'10s'", "from 1 ms to 5 s"],
     );
     expect_usage_error(
         &["transient", "--duration", "0.1"],
-        &["'--duration'", "unit"],
+        &["'--duration <TIME>'", "unit"],
     );
     expect_usage_error(
         &["transient", "--duration", "2ms"],
-        &["'--duration'", "'2ms'", "at least 24"],
+        &["'--duration <TIME>'", "'2ms'", "at least 24"],
     );
     expect_usage_error(
         &["transient", "--speed", "0rpm"],
-        &["'--speed'", "'0rpm'", "greater than 0"],
+        &["'--speed <SPEED>'", "'0rpm'", "greater than 0"],
     );
     expect_usage_error(
         &["transient", "--speed", "600000rpm"],
-        &["'--speed'", "at most 477465 rpm"],
+        &["'--speed <SPEED>'", "at most 477465 rpm"],
     );
     expect_usage_error(
         &["transient", "--sample", "100us"],
-        &["'--sample'", "'100us'", "8 samples per revolution"],
+        &["'--sample <TIME>'", "'100us'", "8 samples per revolution"],
     );
     expect_usage_error(
         &["transient", "--sample", "0.01us"],
-        &["'--sample'", "from 0.1 us to 1 ms"],
+        &["'--sample <TIME>'", "from 0.1 us to 1 ms"],
     );
     expect_usage_error(
         &["transient", "--study", "frozen"],
-        &["'--study'", "'frozen'", "baseline, clearance-3-6"],
+        &["'--study <NAME>'", "'frozen'", "baseline, clearance-3-6"],
     );
-    expect_usage_error(&["transient", "--csv"], &["'--csv' needs a value"]);
+    expect_usage_error(
+        &["transient", "--csv"],
+        &["a value is required for '--csv <FILE>'"],
+    );
     expect_usage_error(
         &["transient", "--start", "spinning"],
-        &["'--start'", "'spinning'", "centred or equilibrium"],
+        &["'--start <POINT>'", "'spinning'", "centred or equilibrium"],
     );
     expect_usage_error(
         &["runup", "--speeds", "100000rpm:50000rpm:3"],
-        &["'--speeds'", "greater than the start"],
+        &["'--speeds <START:STOP:BLOCKS>'", "greater than the start"],
     );
     expect_usage_error(
         &["runup", "--speeds", "0rpm:50000rpm:3"],
-        &["'--speeds'", "above 0"],
+        &["'--speeds <START:STOP:BLOCKS>'", "above 0"],
     );
     expect_usage_error(
         &["runup", "--speeds", "10000rpm:50000rpm:500"],
-        &["'--speeds'", "2 to 200"],
+        &["'--speeds <START:STOP:BLOCKS>'", "2 to 200"],
     );
     expect_usage_error(
         &["runup", "--duration", "20ms"],
-        &["'--duration'", "'20ms'", "analysed revolutions per block"],
+        &["'--duration <TIME>'", "'20ms'", "analysed revolutions per block"],
     );
     // A model that does not suit the paper's studies is a model error (exit 2), named.
     let dir = std::env::temp_dir().join(format!("turborotor-study-model-{}", std::process::id()));
@@ -325,7 +336,13 @@ fn bad_transient_and_runup_input_names_option_value_and_range() {
     let path = dir.join("one.toml");
     std::fs::write(&path, one_bearing).unwrap();
     expect_usage_error(
-        &["transient", "--model", path.to_str().unwrap()],
+        &[
+            "transient",
+            "--model",
+            path.to_str().unwrap(),
+            "--study",
+            "baseline",
+        ],
         &["study 'baseline'", "two floating-bush"],
     );
     let _ = std::fs::remove_dir_all(&dir);

@@ -243,6 +243,16 @@ pub fn run_constant_speed(
     model: &RotorModel,
     settings: &RunSettings,
 ) -> Result<TransientRun, StudyError> {
+    run_constant_speed_with_progress(model, settings, &mut |_| {})
+}
+
+/// [`run_constant_speed`], telling `progress` the fraction of the simulated time done (0 to 1,
+/// about a thousand times per run) so that a front end can show it; the library prints nothing.
+pub fn run_constant_speed_with_progress(
+    model: &RotorModel,
+    settings: &RunSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<TransientRun, StudyError> {
     let n = check_run(settings.speed, settings.duration, settings.sample)?;
     let revolutions = settings.duration * settings.speed / (2.0 * PI);
     if revolutions < MIN_REVOLUTIONS {
@@ -272,11 +282,15 @@ pub fn run_constant_speed(
         n + 1,
     );
     series.push(0.0, settings.speed, sim.outputs());
+    let report_every = (n / 1000).max(1);
     for k in 1..=n {
         // Times from the index, not by accumulation, so the grid stays uniform.
         let t = k as f64 * settings.sample;
         sim.advance_to(t)?;
         series.push(t, settings.speed, sim.outputs());
+        if k % report_every == 0 {
+            progress(k as f64 / n as f64);
+        }
     }
     let analyses = model
         .probes

@@ -82,6 +82,16 @@ fn invalid(field: &str, value: f64, expected: String) -> StudyError {
 }
 
 pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, StudyError> {
+    run_up_with_progress(model, s, &mut |_| {})
+}
+
+/// [`run_up`], telling `progress` the fraction of the run done (0 to 1, about a thousand times
+/// per run) so that a front end can show it; the library prints nothing.
+pub fn run_up_with_progress(
+    model: &RotorModel,
+    s: &RunupSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<RunupResult, StudyError> {
     if !(2..=200).contains(&s.blocks) {
         return Err(invalid("blocks", s.blocks as f64, "2 to 200 blocks".into()));
     }
@@ -125,6 +135,8 @@ pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, Stud
         .ok_or_else(|| StudyError::Model(format!("model '{}' has no probes", model.name)))?;
     let per_block = (block_time / s.sample).round() as usize;
     let skip = (per_block as f64 * s.skip_fraction).round() as usize;
+    let samples = per_block * s.blocks;
+    let report_every = (samples / 1000).max(1);
     let mut sim = Simulator::new(model, &s.sim, 0.0)?;
     let mut blocks = Vec::with_capacity(s.blocks);
     let mut frequency_hz = Vec::new();
@@ -158,6 +170,9 @@ pub fn run_up(model: &RotorModel, s: &RunupSettings) -> Result<RunupResult, Stud
                 let p = sim.outputs().probes[probe];
                 x.push(p.x);
                 y.push(p.y);
+            }
+            if (k_total + k) % report_every == 0 {
+                progress((k_total + k) as f64 / samples as f64);
             }
         }
         k_total += per_block;

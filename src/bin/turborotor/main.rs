@@ -2,6 +2,9 @@
 //! its SVG figures live here, with the binary, so the FMU's cdylib carries neither.
 
 mod cli;
+// The figure toolkit keeps its whole API (log axes, heat maps, saving to files) for its own tests
+// and for the figures to come, although the commands use only part of it today.
+#[allow(dead_code, unused_imports)]
 mod plot;
 
 fn main() {

@@ -1,39 +1,137 @@
-//! Bearing overrides shared by the linear-analysis commands: the clearance studies of the source
-//! paper (diametral inner / outer clearances), seized bushes, and the ring-speed mode.
+//! One set of model overrides for every command that builds a model: ring speed, diametral
+//! clearances, seized bushes, unbalance and Alford scales, oil supply temperature and viscosity
+//! scale. The same names, units and checks on every command (docs/cli.md, "Model overrides").
 
-use super::args::{quantity, OptionSpec, ParsedArgs};
+use clap::Args;
+
+use super::args::{factor_parser, quantity, quantity_parser, Given};
 use super::error::CliError;
 use turborotor::model::{BearingKind, RingSpeed, RotorModel};
 use turborotor::units::Quantity;
 
-pub const INNER_CLEARANCE: OptionSpec = OptionSpec {
-    name: "inner-clearance",
-    value: Some("CLEARANCE|NAME=CLEARANCE,.."),
-    default: "model value",
-    help: "DIAMETRAL inner-film clearance of every floating bush (or of the named ones), e.g. 3mil",
-};
-pub const OUTER_CLEARANCE: OptionSpec = OptionSpec {
-    name: "outer-clearance",
-    value: Some("CLEARANCE|NAME=CLEARANCE,.."),
-    default: "model value",
-    help: "DIAMETRAL outer-film clearance of every floating bush (or of the named ones), e.g. 6mil",
-};
-pub const RING_SPEED: OptionSpec = OptionSpec {
-    name: "ring-speed",
-    value: Some("RATIO|torque-balance"),
-    default: "model value",
-    help: "ring speed of every floating bush: a ratio of shaft speed in (0, 1], or torque-balance",
-};
-pub const SEIZE: OptionSpec = OptionSpec {
-    name: "seize",
-    value: Some("NAME,..|all|none"),
-    default: "model value",
-    help: "floating bushes whose ring is seized to the shaft (plain bearings on the outer film)",
-};
+/// Largest unbalance or Alford scale (the FMU's `unbalance_scale` / `alford_scale` range).
+const SCALE_MAX: f64 = 1e3;
+/// Range of the viscosity scale (the FMU's `oil.viscosity_scale`).
+const VISCOSITY_SCALE_RANGE: (f64, f64) = (0.01, 100.0);
+/// Range of the oil supply temperature [K] (the FMU's `oil.supply_temperature`: -50 to 200 degC).
+const SUPPLY_TEMPERATURE_RANGE: (f64, f64) = (223.15, 473.15);
+/// Supply temperature at which a model's film temperatures and viscosities hold [K] (90 degC, the
+/// FMU's nominal supply).
+pub const NOMINAL_SUPPLY_TEMPERATURE: f64 = 363.15;
+/// Largest diametral clearance accepted [m].
+const CLEARANCE_MAX: f64 = 0.01;
+
+/// A diametral clearance for every floating bush or per named bush.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clearances {
+    /// (bearing name, or None for every bush; diametral clearance [m]).
+    pub values: Vec<(Option<String>, f64)>,
+    pub text: String,
+}
+
+fn clearance_value(text: &str) -> Result<f64, String> {
+    let d = quantity(text, Quantity::Length, 0.0, true, "3mil")?;
+    if d > CLEARANCE_MAX {
+        return Err(format!(
+            "'{text}': expected a diametral clearance below 10 mm (typical: 1 to 10 mil)"
+        ));
+    }
+    Ok(d)
+}
+
+fn parse_clearances(text: &str) -> Result<Clearances, String> {
+    let values = if text.contains('=') {
+        text.split(',')
+            .map(|part| {
+                let (name, value) = part
+                    .split_once('=')
+                    .ok_or_else(|| "expected VALUE or NAME=VALUE,NAME=VALUE".to_string())?;
+                Ok((Some(name.trim().to_string()), clearance_value(value.trim())?))
+            })
+            .collect::<Result<Vec<_>, String>>()?
+    } else {
+        vec![(None, clearance_value(text.trim())?)]
+    };
+    Ok(Clearances {
+        values,
+        text: text.to_string(),
+    })
+}
+
+fn parse_ring_speed(text: &str) -> Result<RingSpeed, String> {
+    let t = text.trim();
+    if t == "torque-balance" {
+        return Ok(RingSpeed::TorqueBalance);
+    }
+    match t.parse::<f64>() {
+        Ok(r) if r > 0.0 && r <= 1.0 => Ok(RingSpeed::Ratio(r)),
+        _ => Err("expected a ratio 0 < r <= 1 such as 0.2, or torque-balance".into()),
+    }
+}
+
+fn supply_temperature(text: &str) -> Result<Given, String> {
+    let g = quantity_parser(Quantity::Temperature, 0.0, true, "90degC")(text)?;
+    let (lo, hi) = SUPPLY_TEMPERATURE_RANGE;
+    if !(lo..=hi).contains(&g.si) {
+        return Err("expected a temperature from -50degC to 200degC such as 90degC".into());
+    }
+    Ok(g)
+}
+
+/// Model overrides, applied in this order after any `--study` preset.
+#[derive(Args, Debug, Clone, Default, PartialEq)]
+#[command(next_help_heading = "Model overrides (default: the model file's values)")]
+pub struct ModelOverrides {
+    /// Ring speed of every floating bush: a ratio of shaft speed in (0, 1], or torque-balance
+    /// (FMU: *.ring_speed_ratio, *.ring_torque_balance)
+    #[arg(long, allow_hyphen_values = true, value_name = "RATIO|torque-balance", value_parser = parse_ring_speed)]
+    pub ring_speed: Option<RingSpeed>,
+    /// DIAMETRAL inner-film clearance of every floating bush (or of the named ones), e.g. 3mil
+    /// (FMU: *.inner_clearance, radial)
+    #[arg(long, allow_hyphen_values = true, value_name = "CLEARANCE|NAME=CLEARANCE,..", value_parser = parse_clearances)]
+    pub inner_clearance: Option<Clearances>,
+    /// DIAMETRAL outer-film clearance of every floating bush (or of the named ones), e.g. 6mil
+    /// (FMU: *.outer_clearance, radial)
+    #[arg(long, allow_hyphen_values = true, value_name = "CLEARANCE|NAME=CLEARANCE,..", value_parser = parse_clearances)]
+    pub outer_clearance: Option<Clearances>,
+    /// Floating bushes whose ring is seized to the shaft (plain bearings on the outer film)
+    /// (FMU: *.seized)
+    #[arg(long, value_name = "NAME,..|all|none")]
+    pub seize: Option<String>,
+    /// Factor on every unbalance of the model, 0 to 1000 (FMU: unbalance_scale)
+    #[arg(long, allow_hyphen_values = true, value_name = "K", value_parser = factor_parser(0.0, SCALE_MAX, "factor on every unbalance of the model"))]
+    pub unbalance_scale: Option<f64>,
+    /// Factor on every Alford cross-coupling stiffness of the model, 0 to 1000 (FMU: alford_scale)
+    #[arg(long, allow_hyphen_values = true, value_name = "K", value_parser = factor_parser(0.0, SCALE_MAX, "factor on every Alford stiffness of the model"))]
+    pub alford_scale: Option<f64>,
+    /// Oil supply temperature, -50 to 200 degC; needs an [oil] in the model: films given by a
+    /// temperature keep their rise over the 90 degC nominal supply and take the oil's Walther
+    /// viscosity there, films given by a viscosity scale by mu(supply) / mu(90 degC)
+    /// (FMU: oil.supply_temperature)
+    #[arg(long, allow_hyphen_values = true, value_name = "TEMPERATURE", value_parser = supply_temperature)]
+    pub oil_temperature: Option<Given>,
+    /// Factor on every film viscosity (after the oil temperature), 0.01 to 100
+    /// (FMU: oil.viscosity_scale)
+    #[arg(long, allow_hyphen_values = true, value_name = "K", value_parser = factor_parser(VISCOSITY_SCALE_RANGE.0, VISCOSITY_SCALE_RANGE.1, "factor on every film viscosity"))]
+    pub viscosity_scale: Option<f64>,
+}
+
+/// The option as clap shows it in its own messages, with its value name.
+fn shown(option: &str) -> String {
+    let value = match option {
+        "inner-clearance" | "outer-clearance" => "CLEARANCE|NAME=CLEARANCE,..",
+        "ring-speed" => "RATIO|torque-balance",
+        "seize" => "NAME,..|all|none",
+        "oil-temperature" => "TEMPERATURE",
+        _ => "K",
+    };
+    format!("--{option} <{value}>")
+}
 
 fn usage(option: &str, value: &str, expected: &str) -> CliError {
     CliError::Usage(format!(
-        "invalid value '{value}' for '--{option}': {expected}"
+        "invalid value '{value}' for '{}': {expected}",
+        shown(option)
     ))
 }
 
@@ -44,40 +142,6 @@ fn bush_names(model: &RotorModel) -> Vec<String> {
         .filter(|b| matches!(b.kind, BearingKind::FloatingBush(_)))
         .map(|b| b.name.clone())
         .collect()
-}
-
-/// `VALUE` (every bush) or `NAME=VALUE,NAME=VALUE` -> (bearing name, text) pairs.
-fn per_bush<'a>(
-    option: &str,
-    text: &'a str,
-    names: &[String],
-) -> Result<Vec<(String, &'a str)>, CliError> {
-    if !text.contains('=') {
-        return Ok(names.iter().map(|n| (n.clone(), text)).collect());
-    }
-    let mut out = vec![];
-    for part in text.split(',') {
-        let Some((name, value)) = part.split_once('=') else {
-            return Err(usage(
-                option,
-                text,
-                "expected VALUE or NAME=VALUE,NAME=VALUE",
-            ));
-        };
-        let name = name.trim();
-        if !names.iter().any(|n| n == name) {
-            return Err(usage(
-                option,
-                text,
-                &format!(
-                    "no floating bush named '{name}' (floating bushes: {})",
-                    names.join(", ")
-                ),
-            ));
-        }
-        out.push((name.to_string(), value.trim()));
-    }
-    Ok(out)
 }
 
 fn bushes_required(option: &str, text: &str, names: &[String]) -> Result<(), CliError> {
@@ -92,27 +156,32 @@ fn bushes_required(option: &str, text: &str, names: &[String]) -> Result<(), Cli
     }
 }
 
-fn set_clearance(
+fn set_clearances(
     model: &mut RotorModel,
-    parsed: &ParsedArgs,
     option: &str,
+    given: &Clearances,
     inner: bool,
 ) -> Result<(), CliError> {
-    let Some(text) = parsed.value(option) else {
-        return Ok(());
-    };
     let names = bush_names(model);
-    bushes_required(option, text, &names)?;
-    for (name, value) in per_bush(option, text, &names)? {
-        let diametral = quantity(option, value, Quantity::Length, 0.0, true, "3mil")?;
-        if diametral > 0.01 {
-            return Err(usage(
-                option,
-                value,
-                "expected a diametral clearance below 10 mm (typical: 1 to 10 mil)",
-            ));
+    bushes_required(option, &given.text, &names)?;
+    for (name, diametral) in &given.values {
+        if let Some(n) = name {
+            if !names.contains(n) {
+                return Err(usage(
+                    option,
+                    &given.text,
+                    &format!(
+                        "no floating bush named '{n}' (floating bushes: {})",
+                        names.join(", ")
+                    ),
+                ));
+            }
         }
-        for b in model.bearings.iter_mut().filter(|b| b.name == name) {
+        for b in model
+            .bearings
+            .iter_mut()
+            .filter(|b| name.as_ref().is_none_or(|n| *n == b.name))
+        {
             if let BearingKind::FloatingBush(fb) = &mut b.kind {
                 if inner {
                     fb.inner_clearance = 0.5 * diametral;
@@ -125,55 +194,150 @@ fn set_clearance(
     Ok(())
 }
 
-/// The model with `--inner-clearance`, `--outer-clearance`, `--ring-speed` and `--seize` applied.
-pub fn apply(mut model: RotorModel, parsed: &ParsedArgs) -> Result<RotorModel, CliError> {
-    set_clearance(&mut model, parsed, "inner-clearance", true)?;
-    set_clearance(&mut model, parsed, "outer-clearance", false)?;
-    let names = bush_names(&model);
-    if let Some(text) = parsed.value("ring-speed") {
-        bushes_required("ring-speed", text, &names)?;
-        let mode = if text.trim() == "torque-balance" {
-            RingSpeed::TorqueBalance
+fn seize(model: &mut RotorModel, text: &str) -> Result<(), CliError> {
+    let names = bush_names(model);
+    bushes_required("seize", text, &names)?;
+    let list: Vec<String> = match text.trim() {
+        "all" => names.clone(),
+        "none" => vec![],
+        t => t.split(',').map(|s| s.trim().to_string()).collect(),
+    };
+    if let Some(bad) = list.iter().find(|n| !names.contains(n)) {
+        return Err(usage(
+            "seize",
+            text,
+            &format!(
+                "no floating bush named '{bad}' (floating bushes: {}; or all, none)",
+                names.join(", ")
+            ),
+        ));
+    }
+    for b in &mut model.bearings {
+        if let BearingKind::FloatingBush(fb) = &mut b.kind {
+            fb.seized = list.contains(&b.name);
+        }
+    }
+    Ok(())
+}
+
+/// The film viscosities at oil supply temperature `supply` [K] with the model's Walther law
+/// (`Oil::dynamic_viscosity`, the law the FMU's `oil.supply_temperature` input follows).
+fn set_oil_temperature(model: &mut RotorModel, given: &Given) -> Result<(), CliError> {
+    let Some(oil) = model.oil.clone() else {
+        return Err(usage(
+            "oil-temperature",
+            &given.text,
+            &format!(
+                "model '{}' has no [oil] section, so its film viscosities do not depend on the supply temperature (use --viscosity-scale)",
+                model.name
+            ),
+        ));
+    };
+    let mu = |t: f64| {
+        oil.dynamic_viscosity(t).map_err(|e| {
+            usage(
+                "oil-temperature",
+                &given.text,
+                &format!("oil '{}': {e}", oil.name),
+            )
+        })
+    };
+    let rise = given.si - NOMINAL_SUPPLY_TEMPERATURE;
+    let direct = mu(given.si)? / mu(NOMINAL_SUPPLY_TEMPERATURE)?;
+    let ratio = |t: Option<f64>| -> Result<f64, CliError> {
+        let r = match t {
+            Some(t) => mu(t + rise)? / mu(t)?,
+            None => direct,
+        };
+        if r.is_finite() && r > 0.0 {
+            Ok(r)
         } else {
-            match text.trim().parse::<f64>() {
-                Ok(r) if r > 0.0 && r <= 1.0 => RingSpeed::Ratio(r),
-                _ => {
-                    return Err(usage(
-                        "ring-speed",
-                        text,
-                        "expected a ratio 0 < r <= 1 such as 0.2, or torque-balance",
-                    ))
+            Err(usage(
+                "oil-temperature",
+                &given.text,
+                &format!("the oil '{}' gives no finite viscosity there", oil.name),
+            ))
+        }
+    };
+    let temperatures = model.film_temperatures.clone();
+    for b in &mut model.bearings {
+        let films = temperatures.iter().find(|f| f.bearing == b.name);
+        let (inner, outer) = (films.and_then(|f| f.inner), films.and_then(|f| f.outer));
+        match &mut b.kind {
+            BearingKind::FloatingBush(fb) => {
+                fb.inner_viscosity *= ratio(inner)?;
+                fb.outer_viscosity *= ratio(outer)?;
+            }
+            BearingKind::PlainJournal(pj) => pj.viscosity *= ratio(inner)?,
+            BearingKind::Linear(_) => {}
+        }
+    }
+    for f in &mut model.film_temperatures {
+        f.inner = f.inner.map(|t| t + rise);
+        f.outer = f.outer.map(|t| t + rise);
+    }
+    Ok(())
+}
+
+fn scale_viscosities(model: &mut RotorModel, k: f64) {
+    for b in &mut model.bearings {
+        match &mut b.kind {
+            BearingKind::FloatingBush(fb) => {
+                fb.inner_viscosity *= k;
+                fb.outer_viscosity *= k;
+            }
+            BearingKind::PlainJournal(pj) => pj.viscosity *= k,
+            BearingKind::Linear(_) => {}
+        }
+    }
+}
+
+impl ModelOverrides {
+    /// The model with every given override applied. `unbalance_scale_in_analysis` leaves the
+    /// unbalance scale to the caller (the unbalance response takes it as an analysis option).
+    pub fn apply(
+        &self,
+        mut model: RotorModel,
+        unbalance_scale_in_analysis: bool,
+    ) -> Result<RotorModel, CliError> {
+        if let Some(c) = &self.inner_clearance {
+            set_clearances(&mut model, "inner-clearance", c, true)?;
+        }
+        if let Some(c) = &self.outer_clearance {
+            set_clearances(&mut model, "outer-clearance", c, false)?;
+        }
+        if let Some(mode) = &self.ring_speed {
+            let names = bush_names(&model);
+            let text = match mode {
+                RingSpeed::Ratio(r) => r.to_string(),
+                RingSpeed::TorqueBalance => "torque-balance".into(),
+            };
+            bushes_required("ring-speed", &text, &names)?;
+            for b in &mut model.bearings {
+                if let BearingKind::FloatingBush(fb) = &mut b.kind {
+                    fb.ring_speed = mode.clone();
                 }
             }
-        };
-        for b in &mut model.bearings {
-            if let BearingKind::FloatingBush(fb) = &mut b.kind {
-                fb.ring_speed = mode.clone();
+        }
+        if let Some(text) = &self.seize {
+            seize(&mut model, text)?;
+        }
+        if let (Some(k), false) = (self.unbalance_scale, unbalance_scale_in_analysis) {
+            for u in &mut model.unbalances {
+                u.magnitude *= k;
             }
         }
-    }
-    if let Some(text) = parsed.value("seize") {
-        bushes_required("seize", text, &names)?;
-        let list: Vec<String> = match text.trim() {
-            "all" => names.clone(),
-            "none" => vec![],
-            t => t.split(',').map(|s| s.trim().to_string()).collect(),
-        };
-        if let Some(bad) = list.iter().find(|n| !names.contains(n)) {
-            return Err(usage(
-                "seize",
-                text,
-                &format!(
-                    "no floating bush named '{bad}' (floating bushes: {}; or all, none)",
-                    names.join(", ")
-                ),
-            ));
-        }
-        for b in &mut model.bearings {
-            if let BearingKind::FloatingBush(fb) = &mut b.kind {
-                fb.seized = list.contains(&b.name);
+        if let Some(k) = self.alford_scale {
+            for a in &mut model.alford {
+                a.k *= k;
             }
         }
+        if let Some(t) = &self.oil_temperature {
+            set_oil_temperature(&mut model, t)?;
+        }
+        if let Some(k) = self.viscosity_scale {
+            scale_viscosities(&mut model, k);
+        }
+        Ok(model)
     }
-    Ok(model)
 }

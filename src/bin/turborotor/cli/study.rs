@@ -1,18 +1,23 @@
 //! `transient` and `runup`: the nonlinear simulator run through `turborotor::study`, reported as a
 //! table, JSON (docs/cli.md) and SVG. No physics and no signal processing here.
 
+use clap::Args;
 use serde_json::{json, Value};
 
-use super::args::{quantity, sweep, OptionSpec, ParsedArgs, Spacing};
-use super::commands::{load_model, Report};
+use super::args::{quantity_parser, sweep_parser, Given, Spacing, Sweep};
+use super::commands::{load_model, CommonArgs, Report};
 use super::error::CliError;
+use super::overrides::ModelOverrides;
+use super::progress::Progress;
+use super::simulated;
 use super::table::{fixed, Align, Table};
-use turborotor::model::RotorModel;
 use crate::plot::{panels_svg, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Waterfall};
+use turborotor::model::RotorModel;
 use turborotor::results::AnalysisOptions;
 use turborotor::study::{
-    run_constant_speed, run_up, LineSummary, RunSettings, RunSummary, RunupResult, RunupSettings,
-    SpeedProfile, StartPoint, Study, StudyError, TransientRun, MIN_REVOLUTIONS, M_PER_MIL,
+    run_constant_speed_with_progress, run_up_with_progress, LineSummary, RunSettings, RunSummary,
+    RunupResult, RunupSettings, SpeedProfile, StartPoint, Study, StudyError, TransientRun,
+    MIN_REVOLUTIONS, M_PER_MIL,
 };
 use turborotor::transient::{SimSettings, MAX_SHAFT_SPEED};
 use turborotor::units::Quantity;
@@ -22,103 +27,126 @@ const DURATION_RANGE: (f64, f64) = (1e-3, 5.0);
 const SAMPLE_RANGE: (f64, f64) = (1e-7, 1e-3);
 /// Fewest samples per revolution at the (top) speed.
 const SAMPLES_PER_REV: f64 = 8.0;
+/// Runs shorter than this many simulated seconds show no progress bar (they end in moments).
+const PROGRESS_FROM_DURATION: f64 = 0.2;
 
-pub const TRANSIENT_OPTIONS: [OptionSpec; 6] = [
-    OptionSpec {
-        name: "speed",
-        value: Some("SPEED"),
-        default: "100000rpm",
-        help: "constant shaft speed, above 0 and at most 477465 rpm (50000 rad/s)",
-    },
-    OptionSpec {
-        name: "duration",
-        value: Some("TIME"),
-        default: "0.1s",
-        help: "simulated time from the start point, 1 ms to 5 s (at least 24 revolutions)",
-    },
-    OptionSpec {
-        name: "start",
-        value: Some("POINT"),
-        default: "centred",
-        help: "initial state: centred (straight shaft, centred journals and rings) or equilibrium (the static equilibrium on the films at the speed)",
-    },
-    OptionSpec {
-        name: "sample",
-        value: Some("TIME"),
-        default: "10us",
-        help: "sampling interval, 0.1 us to 1 ms and at least 8 samples per revolution",
-    },
-    OptionSpec {
-        name: "study",
-        value: Some("NAME"),
-        default: "baseline",
-        help: "paper study applied to the model: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
-    },
-    OptionSpec {
-        name: "csv",
-        value: Some("FILE"),
-        default: "",
-        help: "also write the sampled time series (probes and bearings, SI units) to FILE",
-    },
-];
+fn time(text: &str) -> Result<Given, String> {
+    let g = quantity_parser(Quantity::Time, 0.0, true, "0.1s")(text)?;
+    if !(DURATION_RANGE.0..=DURATION_RANGE.1).contains(&g.si) {
+        return Err(format!(
+            "expected a time from {} to {}",
+            seconds(DURATION_RANGE.0),
+            seconds(DURATION_RANGE.1)
+        ));
+    }
+    Ok(g)
+}
 
-pub const RUNUP_OPTIONS: [OptionSpec; 5] = [
-    OptionSpec {
-        name: "speeds",
-        value: Some("START:STOP:BLOCKS"),
-        default: "10000rpm:130000rpm:13",
-        help: "speed steps, one constant-speed block each (BLOCKS 2 to 200)",
-    },
-    OptionSpec {
-        name: "duration",
-        value: Some("TIME"),
-        default: "0.5s",
-        help: "total simulated time, split evenly over the blocks, 1 ms to 5 s",
-    },
-    OptionSpec {
-        name: "sample",
-        value: Some("TIME"),
-        default: "10us",
-        help: "sampling interval, 0.1 us to 1 ms and at least 8 samples per revolution at the top speed",
-    },
-    OptionSpec {
-        name: "study",
-        value: Some("NAME"),
-        default: "baseline",
-        help: "paper study applied to the model: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
-    },
-    OptionSpec {
-        name: "profile",
-        value: Some("PROFILE"),
-        default: "stepped",
-        help: "stepped (constant speed per block, a step between blocks) or ramp (one linear ramp over the duration, blocks labelled with their mean speed)",
-    },
-];
+fn sample_time(text: &str) -> Result<Given, String> {
+    let g = quantity_parser(Quantity::Time, 0.0, true, "10us")(text)?;
+    if !(SAMPLE_RANGE.0..=SAMPLE_RANGE.1).contains(&g.si) {
+        return Err(format!(
+            "expected a time from {} to {}",
+            seconds(SAMPLE_RANGE.0),
+            seconds(SAMPLE_RANGE.1)
+        ));
+    }
+    Ok(g)
+}
+
+/// `--study NAME`: a preset of the source paper, or `none` (the model as given, the default).
+pub fn study_name(text: &str) -> Result<StudyChoice, String> {
+    if text == "none" {
+        return Ok(StudyChoice(None));
+    }
+    Study::from_name(text)
+        .map(|s| StudyChoice(Some(s)))
+        .ok_or_else(|| format!("expected none or one of {}", Study::names()))
+}
+
+/// The preset chosen with `--study` (None: the model as given).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StudyChoice(pub Option<Study>);
+
+fn start_point(text: &str) -> Result<StartPoint, String> {
+    match text {
+        "centred" | "centered" => Ok(StartPoint::Centred),
+        "equilibrium" => Ok(StartPoint::StaticEquilibrium),
+        _ => Err("expected centred or equilibrium".into()),
+    }
+}
+
+fn profile(text: &str) -> Result<SpeedProfile, String> {
+    match text {
+        "stepped" => Ok(SpeedProfile::Stepped),
+        "ramp" => Ok(SpeedProfile::Ramp),
+        _ => Err("expected stepped or ramp".into()),
+    }
+}
+
+fn file_name(text: &str) -> Result<String, String> {
+    if text.is_empty() {
+        Err("expected a file name".into())
+    } else {
+        Ok(text.to_string())
+    }
+}
+
+pub const STUDY_HELP: &str = "source-paper preset applied to the model before the overrides: none (the model as given), baseline, clearance-3-6, seized-compressor, seized-turbine, balanced (what each changes: docs/cli.md)";
+
+#[derive(Args, Debug, Clone)]
+pub struct TransientArgs {
+    /// constant shaft speed, above 0 and at most 477465 rpm (50000 rad/s)
+    #[arg(long, allow_hyphen_values = true, value_name = "SPEED", default_value = "100000rpm",
+          value_parser = quantity_parser(Quantity::AngularSpeed, 0.0, true, "100000rpm"))]
+    pub speed: Given,
+    /// simulated time from the start point, 1 ms to 5 s (at least 24 revolutions)
+    #[arg(long, allow_hyphen_values = true, value_name = "TIME", default_value = "0.1s", value_parser = time)]
+    pub duration: Given,
+    /// initial state: centred (straight shaft, centred journals and rings) or equilibrium (the static equilibrium on the films at the speed)
+    #[arg(long, value_name = "POINT", default_value = "centred", value_parser = start_point)]
+    pub start: StartPoint,
+    /// sampling interval, 0.1 us to 1 ms and at least 8 samples per revolution
+    #[arg(long, allow_hyphen_values = true, value_name = "TIME", default_value = "10us", value_parser = sample_time)]
+    pub sample: Given,
+    #[arg(long, value_name = "NAME", default_value = "none", value_parser = study_name, help = STUDY_HELP)]
+    pub study: StudyChoice,
+    /// also write the sampled time series (probes and bearings, SI units) to FILE
+    #[arg(long, value_name = "FILE", value_parser = file_name)]
+    pub csv: Option<String>,
+    #[command(flatten)]
+    pub overrides: ModelOverrides,
+    #[command(flatten)]
+    pub common: CommonArgs,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct RunupArgs {
+    /// speed steps, one constant-speed block each (BLOCKS 2 to 200)
+    #[arg(long, allow_hyphen_values = true, value_name = "START:STOP:BLOCKS", default_value = "10000rpm:130000rpm:13",
+          value_parser = sweep_parser(Quantity::AngularSpeed, Spacing::Linear, "10000rpm:130000rpm:13", 200))]
+    pub speeds: Sweep,
+    /// total simulated time, split evenly over the blocks, 1 ms to 5 s
+    #[arg(long, allow_hyphen_values = true, value_name = "TIME", default_value = "0.5s", value_parser = time)]
+    pub duration: Given,
+    /// sampling interval, 0.1 us to 1 ms and at least 8 samples per revolution at the top speed
+    #[arg(long, allow_hyphen_values = true, value_name = "TIME", default_value = "10us", value_parser = sample_time)]
+    pub sample: Given,
+    #[arg(long, value_name = "NAME", default_value = "none", value_parser = study_name, help = STUDY_HELP)]
+    pub study: StudyChoice,
+    /// stepped (constant speed per block, a step between blocks) or ramp (one linear ramp over the duration, blocks labelled with their mean speed)
+    #[arg(long, value_name = "PROFILE", default_value = "stepped", value_parser = profile)]
+    pub profile: SpeedProfile,
+    #[command(flatten)]
+    pub overrides: ModelOverrides,
+    #[command(flatten)]
+    pub common: CommonArgs,
+}
 
 fn invalid(option: &str, value: &str, expected: &str) -> CliError {
     CliError::Usage(format!(
         "invalid value '{value}' for '--{option}': {expected}"
     ))
-}
-
-/// A time within [lo, hi] seconds.
-fn time_option(
-    parsed: &ParsedArgs,
-    option: &str,
-    default: &str,
-    lo: f64,
-    hi: f64,
-) -> Result<f64, CliError> {
-    let text = parsed.value(option).unwrap_or(default);
-    let v = quantity(option, text, Quantity::Time, 0.0, true, default)?;
-    if !(lo..=hi).contains(&v) {
-        return Err(invalid(
-            option,
-            text,
-            &format!("expected a time from {} to {}", seconds(lo), seconds(hi)),
-        ));
-    }
-    Ok(v)
 }
 
 fn seconds(v: f64) -> String {
@@ -133,31 +161,25 @@ fn seconds(v: f64) -> String {
     }
 }
 
-fn study_option(parsed: &ParsedArgs) -> Result<Study, CliError> {
-    let name = parsed.value("study").unwrap_or("baseline");
-    Study::from_name(name).ok_or_else(|| {
-        invalid(
-            "study",
-            name,
-            &format!("expected one of {}", Study::names()),
-        )
-    })
+/// The model as given, or with the preset, then the overrides.
+fn simulated_model(
+    common: &CommonArgs,
+    study: StudyChoice,
+    overrides: &ModelOverrides,
+) -> Result<RotorModel, CliError> {
+    let mut model = load_model(common)?;
+    if let Some(s) = study.0 {
+        model = s.apply(&model).map_err(|e| CliError::Model(e.to_string()))?;
+    }
+    overrides.apply(model, false)
 }
 
-/// The study's model, or a model error naming the study.
-fn study_model(parsed: &ParsedArgs, study: Study) -> Result<RotorModel, CliError> {
-    let model = load_model(parsed)?;
-    study
-        .apply(&model)
-        .map_err(|e| CliError::Model(e.to_string()))
-}
-
-fn sample_vs_speed(parsed: &ParsedArgs, sample: f64, top_speed: f64) -> Result<(), CliError> {
+fn sample_vs_speed(sample: &Given, top_speed: f64) -> Result<(), CliError> {
     let longest = 2.0 * std::f64::consts::PI / top_speed / SAMPLES_PER_REV;
-    if sample > longest {
+    if sample.si > longest {
         return Err(invalid(
-            "sample",
-            parsed.value("sample").unwrap_or("10us"),
+            "sample <TIME>",
+            &sample.text,
             &format!(
                 "expected at most {} ({SAMPLES_PER_REV} samples per revolution at {:.0} rpm)",
                 seconds(longest),
@@ -181,52 +203,29 @@ pub struct TransientOptions {
     pub speed: f64,
     pub duration: f64,
     pub sample: f64,
-    pub study: Study,
+    pub study: Option<Study>,
     pub csv: Option<String>,
     pub start: StartPoint,
 }
 
-fn start_option(parsed: &ParsedArgs) -> Result<StartPoint, CliError> {
-    match parsed.value("start").unwrap_or("centred") {
-        "centred" | "centered" => Ok(StartPoint::Centred),
-        "equilibrium" => Ok(StartPoint::StaticEquilibrium),
-        other => Err(invalid("start", other, "expected centred or equilibrium")),
-    }
-}
-
-pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliError> {
-    let speed_text = parsed.value("speed").unwrap_or("100000rpm");
-    let speed = quantity(
-        "speed",
-        speed_text,
-        Quantity::AngularSpeed,
-        0.0,
-        true,
-        "100000rpm",
-    )?;
+pub fn transient_options(a: &TransientArgs) -> Result<TransientOptions, CliError> {
+    let speed = a.speed.si;
     if speed > MAX_SHAFT_SPEED {
         return Err(invalid(
-            "speed",
-            speed_text,
+            "speed <SPEED>",
+            &a.speed.text,
             &format!(
                 "expected a speed above 0 and at most {:.0} rpm",
                 MAX_SHAFT_SPEED / RAD_S_PER_RPM
             ),
         ));
     }
-    let duration = time_option(
-        parsed,
-        "duration",
-        "0.1s",
-        DURATION_RANGE.0,
-        DURATION_RANGE.1,
-    )?;
-    let sample = time_option(parsed, "sample", "10us", SAMPLE_RANGE.0, SAMPLE_RANGE.1)?;
+    let duration = a.duration.si;
     let revs = duration * speed / (2.0 * std::f64::consts::PI);
     if revs < MIN_REVOLUTIONS {
         return Err(invalid(
-            "duration",
-            parsed.value("duration").unwrap_or("0.1s"),
+            "duration <TIME>",
+            &a.duration.text,
             &format!(
                 "{revs:.1} revolutions at {:.0} rpm; the start-up analysis needs at least {MIN_REVOLUTIONS} ({:.4} s)",
                 speed / RAD_S_PER_RPM,
@@ -234,25 +233,25 @@ pub fn transient_options(parsed: &ParsedArgs) -> Result<TransientOptions, CliErr
             ),
         ));
     }
-    sample_vs_speed(parsed, sample, speed)?;
-    let csv = match parsed.value("csv") {
-        Some("") => return Err(invalid("csv", "", "expected a file name")),
-        other => other.map(str::to_string),
-    };
+    sample_vs_speed(&a.sample, speed)?;
     Ok(TransientOptions {
         speed,
         duration,
-        sample,
-        study: study_option(parsed)?,
-        csv,
-        start: start_option(parsed)?,
+        sample: a.sample.si,
+        study: a.study.0,
+        csv: a.csv.clone(),
+        start: a.start,
     })
 }
 
-pub fn run_transient(parsed: &ParsedArgs) -> Result<Report, CliError> {
-    let o = transient_options(parsed)?;
-    let model = study_model(parsed, o.study)?;
-    let run = run_constant_speed(
+pub fn run_transient(a: &TransientArgs) -> Result<Report, CliError> {
+    let o = transient_options(a)?;
+    let model = simulated_model(&a.common, a.study, &a.overrides)?;
+    let progress = Progress::new(
+        a.common.progress() && o.duration >= PROGRESS_FROM_DURATION,
+        "transient",
+    );
+    let run = run_constant_speed_with_progress(
         &model,
         &RunSettings {
             speed: o.speed,
@@ -264,14 +263,16 @@ pub fn run_transient(parsed: &ParsedArgs) -> Result<Report, CliError> {
             analysis: AnalysisOptions::default(),
             start: o.start,
         },
+        &mut |f: f64| progress.set(f),
     )
     .map_err(study_error)?;
+    drop(progress);
     if let Some(path) = &o.csv {
         std::fs::write(path, run.series.to_csv()).map_err(|e| {
             CliError::Output(format!("cannot write the time series to '{path}': {e}"))
         })?;
     }
-    Ok(transient_report(&run, o.study))
+    Ok(transient_report(&run, &model, o.study))
 }
 
 fn line_cell(l: &LineSummary) -> String {
@@ -283,13 +284,24 @@ fn line_cell(l: &LineSummary) -> String {
     )
 }
 
-pub fn transient_report(run: &TransientRun, study: Study) -> Report {
+/// "study 'NAME' (what it is)" or "the model as given".
+fn study_label(study: Option<Study>) -> String {
+    match study {
+        Some(s) => format!("study '{}' ({})", s.name(), s.description()),
+        None => "the model as given".into(),
+    }
+}
+
+fn study_short(study: Option<Study>) -> String {
+    study.map_or("model as given".into(), |s| format!("study {}", s.name()))
+}
+
+pub fn transient_report(run: &TransientRun, model: &RotorModel, study: Option<Study>) -> Report {
     let s: &RunSummary = &run.summary;
     let mut text = format!(
-        "Transient of '{}', study '{}' ({}), {:.0} rpm from the {}: {} s simulated ({:.1} revolutions), sampled every {}\n\n",
+        "Transient of '{}', {}, {:.0} rpm from the {}: {} s simulated ({:.1} revolutions), sampled every {}\n\n",
         s.model,
-        study.name(),
-        study.description(),
+        study_label(study),
         s.speed_rpm,
         match s.start {
             StartPoint::Centred => "centred rotor",
@@ -299,6 +311,8 @@ pub fn transient_report(run: &TransientRun, study: Study) -> Report {
         s.revolutions,
         seconds(s.sample_s)
     );
+    text.push_str(&simulated::text(model));
+    text.push('\n');
     text.push_str("Probes after the start-up transient (pp = maximum orbit diameter, the widest peak-to-peak):\n");
     let mut t = Table::new(&[
         ("probe", Align::Left),
@@ -419,8 +433,12 @@ pub fn transient_report(run: &TransientRun, study: Study) -> Report {
 
     let mut json = serde_json::to_value(s).unwrap_or(Value::Null);
     if let Some(map) = json.as_object_mut() {
-        map.insert("study".into(), json!(study.name()));
-        map.insert("study_description".into(), json!(study.description()));
+        map.insert("study".into(), json!(study.map(Study::name)));
+        map.insert(
+            "study_description".into(),
+            json!(study.map(Study::description)),
+        );
+        map.insert("simulated".into(), simulated::json(model));
     }
     Report {
         text,
@@ -439,7 +457,7 @@ fn decimate(x: &[f64], y: &[f64], max: usize) -> (Vec<f64>, Vec<f64>) {
     )
 }
 
-fn transient_plot(run: &TransientRun, study: Study) -> String {
+fn transient_plot(run: &TransientRun, study: Option<Study>) -> String {
     let s = &run.summary;
     let ser = &run.series;
     let mut figures = Vec::new();
@@ -518,9 +536,9 @@ fn transient_plot(run: &TransientRun, study: Study) -> String {
     figures.push(spec);
     panels_svg(
         &format!(
-            "{}: study {}, {:.0} rpm, {} s",
+            "{}: {}, {:.0} rpm, {} s",
             s.model,
-            study.name(),
+            study_short(study),
             s.speed_rpm,
             s.duration_s
         ),
@@ -535,48 +553,34 @@ pub struct RunupOptions {
     pub speeds: Vec<f64>,
     pub duration: f64,
     pub sample: f64,
-    pub study: Study,
+    pub study: Option<Study>,
     pub profile: SpeedProfile,
 }
 
-pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
-    let text = parsed.value("speeds").unwrap_or("10000rpm:130000rpm:13");
-    let speeds = sweep(
-        "speeds",
-        text,
-        Quantity::AngularSpeed,
-        Spacing::Linear,
-        "10000rpm:130000rpm:13",
-        200,
-    )?;
+pub fn runup_options(a: &RunupArgs) -> Result<RunupOptions, CliError> {
+    let speeds = a.speeds.values.clone();
     let (lo, hi) = (speeds[0], speeds[speeds.len() - 1]);
     if lo <= 0.0 || hi > MAX_SHAFT_SPEED {
         return Err(invalid(
-            "speeds",
-            text,
+            "speeds <START:STOP:BLOCKS>",
+            &a.speeds.text,
             &format!(
                 "expected speeds above 0 and at most {:.0} rpm",
                 MAX_SHAFT_SPEED / RAD_S_PER_RPM
             ),
         ));
     }
-    let duration = time_option(
-        parsed,
-        "duration",
-        "0.5s",
-        DURATION_RANGE.0,
-        DURATION_RANGE.1,
-    )?;
-    let sample = time_option(parsed, "sample", "10us", SAMPLE_RANGE.0, SAMPLE_RANGE.1)?;
-    sample_vs_speed(parsed, sample, hi)?;
+    let duration = a.duration.si;
+    sample_vs_speed(&a.sample, hi)?;
     let block = duration / speeds.len() as f64;
     let revs = block * 0.75 * lo / (2.0 * std::f64::consts::PI);
     if revs < turborotor::study::MIN_BLOCK_REVOLUTIONS {
-        let need = turborotor::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo / 0.75
+        let need = turborotor::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo
+            / 0.75
             * speeds.len() as f64;
         return Err(invalid(
-            "duration",
-            parsed.value("duration").unwrap_or("0.5s"),
+            "duration <TIME>",
+            &a.duration.text,
             &format!(
                 "{revs:.1} analysed revolutions per block at {:.0} rpm; at least {} are needed ({need:.3} s with {} blocks)",
                 lo / RAD_S_PER_RPM,
@@ -585,24 +589,20 @@ pub fn runup_options(parsed: &ParsedArgs) -> Result<RunupOptions, CliError> {
             ),
         ));
     }
-    let profile = match parsed.value("profile").unwrap_or("stepped") {
-        "stepped" => SpeedProfile::Stepped,
-        "ramp" => SpeedProfile::Ramp,
-        other => return Err(invalid("profile", other, "expected stepped or ramp")),
-    };
     Ok(RunupOptions {
         speeds,
         duration,
-        sample,
-        study: study_option(parsed)?,
-        profile,
+        sample: a.sample.si,
+        study: a.study.0,
+        profile: a.profile,
     })
 }
 
-pub fn run_runup(parsed: &ParsedArgs) -> Result<Report, CliError> {
-    let o = runup_options(parsed)?;
-    let model = study_model(parsed, o.study)?;
-    let result = run_up(
+pub fn run_runup(a: &RunupArgs) -> Result<Report, CliError> {
+    let o = runup_options(a)?;
+    let model = simulated_model(&a.common, a.study, &a.overrides)?;
+    let progress = Progress::new(a.common.progress(), "runup");
+    let result = run_up_with_progress(
         &model,
         &RunupSettings {
             start_speed: o.speeds[0],
@@ -617,16 +617,18 @@ pub fn run_runup(parsed: &ParsedArgs) -> Result<Report, CliError> {
             lines: Default::default(),
             profile: o.profile,
         },
+        &mut |f: f64| progress.set(f),
     )
     .map_err(study_error)?;
-    Ok(runup_report(&result, o.study))
+    drop(progress);
+    Ok(runup_report(&result, &model, o.study))
 }
 
-pub fn runup_report(r: &RunupResult, study: Study) -> Report {
+pub fn runup_report(r: &RunupResult, model: &RotorModel, study: Option<Study>) -> Report {
     let mut text = format!(
-        "Run-up of '{}', study '{}': {} {} over {} s, spectra at {} (last 75 % of each block)\n\n",
+        "Run-up of '{}', {}: {} {} over {} s, spectra at {} (last 75 % of each block)\n\n",
         r.model,
-        study.name(),
+        study_label(study),
         r.blocks.len(),
         match r.profile {
             SpeedProfile::Stepped => "constant-speed blocks",
@@ -635,6 +637,8 @@ pub fn runup_report(r: &RunupResult, study: Study) -> Report {
         r.duration_s,
         r.probe
     );
+    text.push_str(&simulated::text(model));
+    text.push('\n');
     let mut t = Table::new(&[
         ("speed rpm", Align::Right),
         ("1x mil", Align::Right),
@@ -668,7 +672,8 @@ pub fn runup_report(r: &RunupResult, study: Study) -> Report {
     text.push_str(&t.render());
     let mut json = serde_json::to_value(r).unwrap_or(Value::Null);
     if let Some(map) = json.as_object_mut() {
-        map.insert("study".into(), json!(study.name()));
+        map.insert("study".into(), json!(study.map(Study::name)));
+        map.insert("simulated".into(), simulated::json(model));
     }
     Report {
         text,
@@ -677,7 +682,7 @@ pub fn runup_report(r: &RunupResult, study: Study) -> Report {
     }
 }
 
-fn runup_plot(r: &RunupResult, study: Study) -> String {
+fn runup_plot(r: &RunupResult, study: Option<Study>) -> String {
     let top_hz =
         r.blocks.iter().map(|b| b.speed_rad_s).fold(0.0, f64::max) / (2.0 * std::f64::consts::PI);
     let f_max = 1.3 * top_hz;
@@ -706,9 +711,9 @@ fn runup_plot(r: &RunupResult, study: Study) -> String {
         ),
     )
     .subtitle(&format!(
-        "{}, study {}; dashed: 1x and 0.5x",
+        "{}, {}; dashed: 1x and 0.5x",
         r.model,
-        study.name()
+        study_short(study)
     ))
     .legend(LegendPosition::TopLeft);
     fig.waterfall(Waterfall::new(x, rows, 2.5));

@@ -1,83 +1,70 @@
 //! `unbalance-response`: the nonlinear (harmonic balance) and linear synchronous unbalance response
-//! over a speed sweep from `turborotor::analysis`, reported as tables, JSON (docs/cli.md), CSV and SVG.
-//! Option parsing, formatting and unit conversion only.
+//! over a speed sweep from `turborotor::analysis`, reported as tables, JSON (docs/cli.md), CSV and
+//! SVG. Option parsing, formatting and unit conversion only.
 
+use clap::Args;
 use serde_json::{json, Value};
 
-use super::args::{quantity, sweep, OptionSpec, ParsedArgs, Spacing};
-use super::commands::{load_model, Report};
+use super::args::{quantity_parser, sweep_parser, Given, Spacing, Sweep};
+use super::commands::{load_model, CommonArgs, Report};
 use super::error::CliError;
-use super::overrides::{self, INNER_CLEARANCE, OUTER_CLEARANCE, RING_SPEED, SEIZE};
+use super::overrides::ModelOverrides;
 use super::report::{num, rpm};
+use super::simulated;
+use super::study::{StudyChoice, STUDY_HELP};
 use super::table::{fixed, Align, Table};
+use crate::plot::{palette, panels_svg, Axis, Dash, Figure, LegendPosition, LineSeries, Marker};
 use turborotor::analysis::{
     unbalance_response, BearingOrbit, LinearReference, ProbeOrbit, ShapeAt, SolveStatus,
     UnbalanceResponse, UnbalanceResponseOptions,
 };
 use turborotor::model::RotorModel;
-use crate::plot::{palette, panels_svg, Axis, Dash, Figure, LegendPosition, LineSeries, Marker};
 use turborotor::study::{Study, M_PER_MIL};
 use turborotor::units::Quantity;
 
-const SPEEDS_DEFAULT: &str = "10000rpm:150000rpm:29";
-const SPEEDS_MAX: usize = 1001;
-/// Largest unbalance scale accepted (a thousand times the model's unbalance is far beyond any
-/// film's range already).
-const SCALE_MAX: f64 = 1e3;
+fn linear_reference(text: &str) -> Result<LinearReference, String> {
+    match text {
+        "equilibrium" => Ok(LinearReference::StaticEquilibrium),
+        "centred" | "centered" => Ok(LinearReference::Centred),
+        "off" => Ok(LinearReference::Off),
+        _ => Err("expected equilibrium, centred or off".into()),
+    }
+}
 
-pub const UNBALANCE_RESPONSE_OPTIONS: [OptionSpec; 11] = [
-    OptionSpec {
-        name: "speeds",
-        value: Some("START:STOP:COUNT"),
-        default: SPEEDS_DEFAULT,
-        help: "linear speed sweep (START > 0, COUNT 2 to 1001); the nonlinear solution is continued along it",
-    },
-    OptionSpec {
-        name: "study",
-        value: Some("NAME"),
-        default: "none (the model as given)",
-        help: "paper study applied to the model first: baseline, clearance-3-6, seized-compressor, seized-turbine, balanced",
-    },
-    OptionSpec {
-        name: "unbalance-scale",
-        value: Some("K"),
-        default: "1",
-        help: "factor on every unbalance of the model, 0 to 1000 (large values show the film nonlinearity)",
-    },
-    OptionSpec {
-        name: "shape-speed",
-        value: Some("SPEED"),
-        default: "speed of the largest nonlinear response",
-        help: "speed of the deflected shape (orbit radius and phase along the shaft)",
-    },
-    OptionSpec {
-        name: "linear",
-        value: Some("equilibrium|centred|off"),
-        default: "equilibrium",
-        help: "linear response beside the nonlinear one: films linearised at the static equilibrium under gravity, about the centred films without gravity, or none",
-    },
-    OptionSpec {
-        name: "csv",
-        value: Some("FILE"),
-        default: "",
-        help: "also write the per-speed results (SI units) to FILE",
-    },
-    INNER_CLEARANCE,
-    OUTER_CLEARANCE,
-    RING_SPEED,
-    SEIZE,
-    OptionSpec {
-        name: "gravity",
-        value: Some("ACCELERATION"),
-        default: "9.80665m/s^2",
-        help: "gravity of the linear model's static equilibrium (the nonlinear model has none)",
-    },
-];
+fn file_name(text: &str) -> Result<String, String> {
+    if text.is_empty() {
+        Err("expected a file name".into())
+    } else {
+        Ok(text.to_string())
+    }
+}
 
-fn invalid(option: &str, value: &str, expected: &str) -> CliError {
-    CliError::Usage(format!(
-        "invalid value '{value}' for '--{option}': {expected}"
-    ))
+#[derive(Args, Debug, Clone)]
+pub struct UnbalanceArgs {
+    /// linear speed sweep (START > 0, COUNT 2 to 1001); the nonlinear solution is continued along it
+    #[arg(long, allow_hyphen_values = true, value_name = "START:STOP:COUNT", default_value = "10000rpm:150000rpm:29",
+          value_parser = sweep_parser(Quantity::AngularSpeed, Spacing::Linear, "10000rpm:150000rpm:29", 1001))]
+    pub speeds: Sweep,
+    #[arg(long, value_name = "NAME", default_value = "none", value_parser = super::study::study_name, help = STUDY_HELP)]
+    pub study: StudyChoice,
+    /// speed of the deflected shape (orbit radius and phase along the shaft) [default: speed of the largest nonlinear response]
+    #[arg(long, allow_hyphen_values = true, value_name = "SPEED",
+          value_parser = quantity_parser(Quantity::AngularSpeed, 0.0, true, "100000rpm"))]
+    pub shape_speed: Option<Given>,
+    /// linear response beside the nonlinear one: films linearised at the static equilibrium under gravity, about the centred films without gravity, or none
+    #[arg(long, value_name = "equilibrium|centred|off", default_value = "equilibrium", value_parser = linear_reference)]
+    pub linear: LinearReference,
+    /// also write the per-speed results (SI units) to FILE
+    #[arg(long, value_name = "FILE", value_parser = file_name)]
+    pub csv: Option<String>,
+    /// gravity of the linear model's static equilibrium (the nonlinear model has none)
+    #[arg(long, allow_hyphen_values = true, value_name = "ACCELERATION", default_value = "9.80665m/s^2",
+          value_parser = quantity_parser(Quantity::Acceleration, 0.0, false, "9.81m/s^2"))]
+    pub gravity: Given,
+    #[command(flatten)]
+    pub overrides: ModelOverrides,
+    #[command(flatten)]
+    pub common: CommonArgs,
 }
 
 /// Options of `unbalance-response`, in SI.
@@ -92,104 +79,37 @@ pub struct UnbalanceCliOptions {
     pub gravity: f64,
 }
 
-pub fn unbalance_options(parsed: &ParsedArgs) -> Result<UnbalanceCliOptions, CliError> {
-    let speeds = sweep(
-        "speeds",
-        parsed.value("speeds").unwrap_or(SPEEDS_DEFAULT),
-        Quantity::AngularSpeed,
-        Spacing::Linear,
-        SPEEDS_DEFAULT,
-        SPEEDS_MAX,
-    )?;
-    if speeds[0] <= 0.0 {
-        return Err(invalid(
-            "speeds",
-            parsed.value("speeds").unwrap_or(SPEEDS_DEFAULT),
-            "the start must be greater than 0 (a film has no load capacity at rest), e.g. 10000rpm:150000rpm:29",
-        ));
+pub fn unbalance_options(a: &UnbalanceArgs) -> Result<UnbalanceCliOptions, CliError> {
+    if a.speeds.values[0] <= 0.0 {
+        return Err(CliError::Usage(format!(
+            "invalid value '{}' for '--speeds <START:STOP:COUNT>': the start must be greater than 0 (a film has no load capacity at rest), e.g. 10000rpm:150000rpm:29",
+            a.speeds.text
+        )));
     }
-    let study = match parsed.value("study") {
-        None => None,
-        Some(name) => Some(Study::from_name(name).ok_or_else(|| {
-            invalid(
-                "study",
-                name,
-                &format!("expected one of {}", Study::names()),
-            )
-        })?),
-    };
-    let unbalance_scale = match parsed.value("unbalance-scale") {
-        None => 1.0,
-        Some(text) => match text.trim().parse::<f64>() {
-            Ok(k) if k.is_finite() && (0.0..=SCALE_MAX).contains(&k) => k,
-            _ => {
-                return Err(invalid(
-                    "unbalance-scale",
-                    text,
-                    &format!("expected a number from 0 to {SCALE_MAX} (factor on every unbalance of the model)"),
-                ))
-            }
-        },
-    };
-    let shape = match parsed.value("shape-speed") {
-        None => ShapeAt::LargestResponse,
-        Some(text) => ShapeAt::Speed(quantity(
-            "shape-speed",
-            text,
-            Quantity::AngularSpeed,
-            0.0,
-            true,
-            "100000rpm",
-        )?),
-    };
-    let linear = match parsed.value("linear").unwrap_or("equilibrium") {
-        "equilibrium" => LinearReference::StaticEquilibrium,
-        "centred" | "centered" => LinearReference::Centred,
-        "off" => LinearReference::Off,
-        other => {
-            return Err(invalid(
-                "linear",
-                other,
-                "expected equilibrium, centred or off",
-            ))
-        }
-    };
-    let csv = match parsed.value("csv") {
-        Some("") => return Err(invalid("csv", "", "expected a file name")),
-        Some(p) => Some(p.to_string()),
-        None => None,
-    };
-    let gravity = match parsed.value("gravity") {
-        None => 9.80665,
-        Some(text) => quantity(
-            "gravity",
-            text,
-            Quantity::Acceleration,
-            0.0,
-            false,
-            "9.81m/s^2",
-        )?,
-    };
     Ok(UnbalanceCliOptions {
-        speeds,
-        study,
-        unbalance_scale,
-        shape,
-        linear,
-        csv,
-        gravity,
+        speeds: a.speeds.values.clone(),
+        study: a.study.0,
+        unbalance_scale: a.overrides.unbalance_scale.unwrap_or(1.0),
+        shape: a
+            .shape_speed
+            .as_ref()
+            .map_or(ShapeAt::LargestResponse, |g| ShapeAt::Speed(g.si)),
+        linear: a.linear,
+        csv: a.csv.clone(),
+        gravity: a.gravity.si,
     })
 }
 
-pub fn run_unbalance_response(parsed: &ParsedArgs) -> Result<Report, CliError> {
-    let o = unbalance_options(parsed)?;
-    let mut model = load_model(parsed)?;
+pub fn run_unbalance_response(a: &UnbalanceArgs) -> Result<Report, CliError> {
+    let o = unbalance_options(a)?;
+    let mut model = load_model(&a.common)?;
     if let Some(study) = o.study {
         model = study
             .apply(&model)
             .map_err(|e| CliError::Model(e.to_string()))?;
     }
-    let model = overrides::apply(model, parsed)?;
+    // The unbalance scale is the analysis's own option (it reports it).
+    let model = a.overrides.apply(model, true)?;
     if model.unbalances.is_empty() {
         return Err(CliError::Model(format!(
             "model '{}' has no unbalance: add [[unbalance]] entries or use --study baseline",
@@ -276,6 +196,8 @@ pub fn unbalance_report(model: &RotorModel, r: &UnbalanceResponse, study: Option
         r.unbalance_scale,
         linear_name(r.linear_reference),
     );
+    text.push_str(&simulated::text(model));
+    text.push('\n');
     let probes: Vec<String> = model.probes.iter().map(|p| p.name.clone()).collect();
     let headers: Vec<String> = probes.iter().map(|n| format!("{n} pp")).collect();
     let mut columns = vec![("speed rpm", Align::Right), ("nonlinear", Align::Left)];
@@ -396,6 +318,7 @@ pub fn unbalance_report(model: &RotorModel, r: &UnbalanceResponse, study: Option
     let json = json!({
         "model": model.name,
         "study": study.map(|s| s.name()),
+        "simulated": simulated::json(model),
         "unbalance_scale": num(r.unbalance_scale),
         "nonlinear_model": "harmonic balance, circular synchronous forward orbit",
         "nonlinear_gravity": num(r.nonlinear_gravity),

@@ -5,6 +5,7 @@ use super::commands::{
     Report, StabilityMapOptions,
 };
 use super::error::CliError;
+use super::progress::Progress;
 use super::report::{
     campbell_report, critical_speeds_report, csmap_report, eigen_report, CampbellRow,
     CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions, WheelMotion,
@@ -190,7 +191,7 @@ fn equilibrium_summary(eq: &RotorEquilibrium) -> (String, serde_json::Value) {
 }
 
 pub fn eigen(model: &RotorModel, options: &EigenOptions) -> Result<Report, CliError> {
-    check_film_speed(model, "speed", options.speed)?;
+    check_film_speed(model, "speed <SPEED>", options.speed)?;
     let rotor = assemble(model)?;
     let (sys, eq) = linear_system(&rotor, model, options.speed)?;
     let wheels = wheel_stations(&rotor);
@@ -222,7 +223,11 @@ pub fn eigen(model: &RotorModel, options: &EigenOptions) -> Result<Report, CliEr
     Ok(report)
 }
 
-pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report, CliError> {
+pub fn campbell(
+    model: &RotorModel,
+    options: &CampbellOptions,
+    show_progress: bool,
+) -> Result<Report, CliError> {
     let rotor = assemble(model)?;
     let analysis_options = AnalysisCampbellOptions {
         n_modes: options.modes,
@@ -230,10 +235,16 @@ pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report,
         directions: true,
         orders: vec![1.0],
     };
-    check_film_speed(model, "speeds", options.speeds[0])?;
+    check_film_speed(model, "speeds <START:STOP:COUNT>", options.speeds[0])?;
     let result = if all_bearings_linear(model) {
+        let progress = Progress::new(show_progress && options.speeds.len() >= 50, "campbell");
+        let mut done = 0usize;
         campbell_with(
-            |w| linear_system_at_speed(&rotor, model, w, &[]),
+            |w| {
+                done += 1;
+                progress.set(done as f64 / options.speeds.len() as f64);
+                linear_system_at_speed(&rotor, model, w, &[])
+            },
             &options.speeds,
             &analysis_options,
         )
@@ -287,7 +298,7 @@ pub fn equilibrium(
     model: &RotorModel,
     options: &EquilibriumCliOptions,
 ) -> Result<Report, CliError> {
-    check_film_speed(model, "speed", options.speed)?;
+    check_film_speed(model, "speed <SPEED>", options.speed)?;
     if options.speed <= 0.0 {
         return Err(CliError::Usage(format!(
             "invalid value for '--speed': {} rad/s; expected a speed greater than 0",
@@ -304,7 +315,7 @@ pub fn stability_map(
     model: &RotorModel,
     options: &StabilityMapOptions,
 ) -> Result<Report, CliError> {
-    check_film_speed(model, "speeds", options.speeds[0])?;
+    check_film_speed(model, "speeds <START:STOP:COUNT>", options.speeds[0])?;
     let rotor = assemble(model)?;
     let map = analysis_stability_map(
         &rotor,
