@@ -242,11 +242,23 @@ fn every_override_reaches_every_command() {
         assert_eq!(b[1]["ring_speed"], "torque_balance", "{command}");
         for (bearing, outer_mil) in [(&b[0], 4.0), (&b[1], 6.0)] {
             let f = |k: &str| bearing[k].as_f64().unwrap();
-            assert!(close(f("inner_diametral_clearance_mil"), 3.0, 1e-9), "{command}");
-            assert!(close(f("outer_diametral_clearance_mil"), outer_mil, 1e-9), "{command}");
+            assert!(
+                close(f("inner_diametral_clearance_mil"), 3.0, 1e-9),
+                "{command}"
+            );
+            assert!(
+                close(f("outer_diametral_clearance_mil"), outer_mil, 1e-9),
+                "{command}"
+            );
             let name = bearing["name"].as_str().unwrap();
-            assert!(close(f("inner_viscosity_pa_s"), 1.5 * film(name, true), 1e-12), "{command}");
-            assert!(close(f("outer_viscosity_pa_s"), 1.5 * film(name, false), 1e-12), "{command}");
+            assert!(
+                close(f("inner_viscosity_pa_s"), 1.5 * film(name, true), 1e-12),
+                "{command}"
+            );
+            assert!(
+                close(f("outer_viscosity_pa_s"), 1.5 * film(name, false), 1e-12),
+                "{command}"
+            );
         }
         // The unbalance response applies (and reports) the unbalance scale itself.
         let scale = if command == "unbalance-response" {
@@ -255,8 +267,17 @@ fn every_override_reaches_every_command() {
         } else {
             2.0
         };
-        for (u, m) in s["unbalances"].as_array().unwrap().iter().zip(&given.unbalances) {
-            assert!(close(u["magnitude_kg_m"].as_f64().unwrap(), scale * m.magnitude, 1e-12));
+        for (u, m) in s["unbalances"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(&given.unbalances)
+        {
+            assert!(close(
+                u["magnitude_kg_m"].as_f64().unwrap(),
+                scale * m.magnitude,
+                1e-12
+            ));
         }
         for (a, m) in s["alford"].as_array().unwrap().iter().zip(&given.alford) {
             assert!(close(a["k_n_per_m"].as_f64().unwrap(), 0.5 * m.k, 1e-12));
@@ -292,23 +313,47 @@ fn without_overrides_the_model_file_holds() {
 #[test]
 fn bad_overrides_are_refused_alike_on_every_command() {
     let cases: [(&[&str], &[&str]); 11] = [
-        (&["--ring-speed", "1.5"], &["'1.5'", "--ring-speed", "0 < r <= 1"]),
+        (
+            &["--ring-speed", "1.5"],
+            &["'1.5'", "--ring-speed", "0 < r <= 1"],
+        ),
         (&["--ring-speed", "fast"], &["'fast'", "torque-balance"]),
-        (&["--inner-clearance", "3"], &["'3'", "--inner-clearance", "unit"]),
-        (&["--outer-clearance", "1in"], &["--outer-clearance", "below 10 mm"]),
+        (
+            &["--inner-clearance", "3"],
+            &["'3'", "--inner-clearance", "unit"],
+        ),
+        (
+            &["--outer-clearance", "1in"],
+            &["--outer-clearance", "below 10 mm"],
+        ),
         (
             &["--inner-clearance", "pump_bearing=3mil"],
             &["pump_bearing", "compressor_bearing, turbine_bearing"],
         ),
-        (&["--seize", "compressor"], &["--seize", "compressor_bearing"]),
-        (&["--unbalance-scale", "-1"], &["'-1'", "--unbalance-scale", "from 0 to 1000"]),
-        (&["--alford-scale", "2000"], &["'2000'", "--alford-scale", "from 0 to 1000"]),
+        (
+            &["--seize", "compressor"],
+            &["--seize", "compressor_bearing"],
+        ),
+        (
+            &["--unbalance-scale", "-1"],
+            &["'-1'", "--unbalance-scale", "from 0 to 1000"],
+        ),
+        (
+            &["--alford-scale", "2000"],
+            &["'2000'", "--alford-scale", "from 0 to 1000"],
+        ),
         (
             &["--oil-temperature", "500degC"],
             &["'500degC'", "--oil-temperature", "-50degC to 200degC"],
         ),
-        (&["--oil-temperature", "90"], &["'90'", "--oil-temperature", "unit"]),
-        (&["--viscosity-scale", "0"], &["'0'", "--viscosity-scale", "from 0.01 to 100"]),
+        (
+            &["--oil-temperature", "90"],
+            &["'90'", "--oil-temperature", "unit"],
+        ),
+        (
+            &["--viscosity-scale", "0"],
+            &["'0'", "--viscosity-scale", "from 0.01 to 100"],
+        ),
     ];
     for (command, _) in MODEL_COMMANDS {
         for (args, fragments) in cases {

@@ -51,7 +51,10 @@ fn no_command_prints_usage_and_exits_2() {
 fn unknown_commands_and_options_are_named() {
     expect_usage_error(
         &["critical-speed"],
-        &["unrecognized subcommand 'critical-speed'", "'critical-speeds'"],
+        &[
+            "unrecognized subcommand 'critical-speed'",
+            "'critical-speeds'",
+        ],
     );
     expect_usage_error(
         &["eigen", "--sped", "1rpm"],
@@ -96,14 +99,21 @@ fn completion_scripts_and_the_manual_page() {
     expect_usage_error(&["completions", "cmd"], &["invalid value 'cmd'", "bash"]);
     let (code, out, _) = turborotor(&["man"]);
     assert_eq!(code, 0);
-    assert!(out.starts_with(".ie") || out.contains(".TH turborotor"), "{out}");
+    assert!(
+        out.starts_with(".ie") || out.contains(".TH turborotor"),
+        "{out}"
+    );
 }
 
 #[test]
 fn quantities_need_units_of_the_right_dimension() {
     expect_usage_error(
         &["eigen", "--speed", "100000"],
-        &["invalid value '100000' for '--speed <SPEED>'", "no unit", "rpm"],
+        &[
+            "invalid value '100000' for '--speed <SPEED>'",
+            "no unit",
+            "rpm",
+        ],
     );
     expect_usage_error(
         &["eigen", "--speed", "100000in"],
@@ -119,7 +129,10 @@ fn quantities_need_units_of_the_right_dimension() {
     );
     expect_usage_error(
         &["eigen", "--speed", "fast"],
-        &["invalid value 'fast' for '--speed <SPEED>'", "such as 100000rpm"],
+        &[
+            "invalid value 'fast' for '--speed <SPEED>'",
+            "such as 100000rpm",
+        ],
     );
     expect_usage_error(
         &["critical-speeds", "--bearing-stiffness", "25000lbf"],
@@ -147,7 +160,11 @@ fn counts_and_sweeps_are_checked() {
     );
     expect_usage_error(
         &["campbell", "--speeds", "0rpm:150000rpm"],
-        &["'--speeds <START:STOP:COUNT>'", "start:stop:count", "10000rpm:150000rpm:29"],
+        &[
+            "'--speeds <START:STOP:COUNT>'",
+            "start:stop:count",
+            "10000rpm:150000rpm:29",
+        ],
     );
     expect_usage_error(
         &["campbell", "--speeds", "150000rpm:0rpm:11"],

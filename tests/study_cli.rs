@@ -318,7 +318,11 @@ fn bad_transient_and_runup_input_names_option_value_and_range() {
     );
     expect_usage_error(
         &["runup", "--duration", "20ms"],
-        &["'--duration <TIME>'", "'20ms'", "analysed revolutions per block"],
+        &[
+            "'--duration <TIME>'",
+            "'20ms'",
+            "analysed revolutions per block",
+        ],
     );
     // A model that does not suit the paper's studies is a model error (exit 2), named.
     let dir = std::env::temp_dir().join(format!("turborotor-study-model-{}", std::process::id()));
@@ -417,4 +421,60 @@ fn seized_compressor_whirl_is_bounded_by_the_wheel_rub() {
         r.max_penetration_m
     );
     assert!(r.max_penetration_m < 0.05 * clearance, "{r:?}");
+}
+
+/// Without --study the model file runs as written: its own clearances and unbalances are
+/// simulated and named in the JSON; --study baseline swaps in the preset's.
+#[test]
+fn transient_runs_the_model_file_as_written_unless_a_preset_is_asked_for() {
+    let dir = std::env::temp_dir().join(format!("turborotor-as-given-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/resources/reference-turbo.toml"
+    ))
+    .unwrap()
+    .replace(
+        "inner_clearance_diametral = \"2.0 mil\"",
+        "inner_clearance_diametral = \"2.5 mil\"",
+    )
+    .replace("magnitude = \"0.005 oz*in\"", "magnitude = \"0.003 oz*in\"");
+    let path = dir.join("own.toml");
+    std::fs::write(&path, text).unwrap();
+    let model = path.to_str().unwrap();
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec![
+            "transient",
+            "--model",
+            model,
+            "--duration",
+            "0.015s",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let (code, out, err) = turborotor(&args);
+        assert_eq!(code, 0, "{err}");
+        assert!(err.is_empty(), "no progress bar without a terminal: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let as_given = run(&[]);
+    assert!(as_given["study"].is_null());
+    let preset = run(&["--study", "baseline"]);
+    assert_eq!(preset["study"], "baseline");
+    for (j, inner_mil, oz_in) in [(&as_given, 2.5, 0.003), (&preset, 2.0, 0.005)] {
+        let s = &j["simulated"];
+        for b in s["bearings"].as_array().unwrap() {
+            let d = b["inner_diametral_clearance_mil"].as_f64().unwrap();
+            assert!((d - inner_mil).abs() < 1e-9, "{b}");
+        }
+        let u = s["unbalances"].as_array().unwrap();
+        assert_eq!(u.len(), 2);
+        for u in u {
+            assert!(
+                (u["magnitude_oz_in"].as_f64().unwrap() / oz_in - 1.0).abs() < 1e-6,
+                "{u}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

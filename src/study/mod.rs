@@ -9,11 +9,12 @@ mod series;
 
 pub use presets::{Study, PAPER_UNBALANCE};
 pub use run::{
-    run_constant_speed, run_constant_speed_with_progress, BearingSummary, LineSummary, ProbeSummary, RubSummary, RunSettings,
-    RunSummary, StartPoint, TransientRun, MIN_REVOLUTIONS,
+    run_constant_speed, run_constant_speed_with_progress, BearingSummary, LineSummary,
+    ProbeSummary, RubSummary, RunSettings, RunSummary, StartPoint, TransientRun, MIN_REVOLUTIONS,
 };
 pub use runup::{
-    run_up, run_up_with_progress, RunupBlock, RunupResult, RunupSettings, SpeedProfile, MIN_BLOCK_REVOLUTIONS,
+    run_up, run_up_with_progress, RunupBlock, RunupResult, RunupSettings, SpeedProfile,
+    MIN_BLOCK_REVOLUTIONS,
 };
 pub use series::{BearingSeries, RubSeries, TimeSeries};
 

@@ -193,7 +193,10 @@ mod tests {
         let e = quantity("25000lbf", Quantity::Stiffness, 0.0, true, "25000lbf/in").unwrap_err();
         assert!(e.contains("lbf/in") && e.contains("stiffness"), "{e}");
         let e = quantity("1e5rpmm", Quantity::AngularSpeed, 0.0, false, "100000rpm").unwrap_err();
-        assert!(e.contains("'rpmm'") && e.contains("such as 100000rpm"), "{e}");
+        assert!(
+            e.contains("'rpmm'") && e.contains("such as 100000rpm"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -26,7 +26,8 @@ pub struct Report {
 
 const MODES_MAX: usize = 40;
 
-const GENERAL_NOTES: &str = "Quantities carry units, e.g. --speed 100000rpm, --bearing-stiffness 25000lbf/in.\n\
+const GENERAL_NOTES: &str =
+    "Quantities carry units, e.g. --speed 100000rpm, --bearing-stiffness 25000lbf/in.\n\
 Exit codes: 0 success, 2 bad arguments or model file, 1 failure while running.";
 
 /// The command line.
@@ -47,57 +48,75 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 pub enum CommandArgs {
     /// undamped critical speeds, strain-energy distribution and mode shapes
-    #[command(long_about = "undamped critical speeds, strain-energy distribution and mode shapes\n\n\
+    #[command(
+        long_about = "undamped critical speeds, strain-energy distribution and mode shapes\n\n\
         Synchronous forward critical speeds of the rotor with every bearing replaced by an isotropic,\n\
         undamped spring of the given stiffness; for each mode the potential-energy split between\n\
-        shaft (and its regions) and bearings, and the mode shape.")]
+        shaft (and its regions) and bearings, and the mode shape."
+    )]
     CriticalSpeeds(CriticalSpeedsArgs),
     /// critical speed map: critical speeds against bearing stiffness
-    #[command(long_about = "critical speed map: critical speeds against bearing stiffness\n\n\
-        Undamped critical speeds for a logarithmic sweep of the (isotropic) bearing stiffness.")]
+    #[command(
+        long_about = "critical speed map: critical speeds against bearing stiffness\n\n\
+        Undamped critical speeds for a logarithmic sweep of the (isotropic) bearing stiffness."
+    )]
     Csmap(CsmapArgs),
     /// damped eigenvalues at one speed: whirl frequency, log decrement, whirl direction
-    #[command(long_about = "damped eigenvalues at one speed: whirl frequency, log decrement, whirl direction\n\n\
+    #[command(
+        long_about = "damped eigenvalues at one speed: whirl frequency, log decrement, whirl direction\n\n\
         Complex eigenvalues of the rotor-bearing system linearised at one speed, with the\n\
-        floating-bush rings as degrees of freedom. Log dec < 0 means unstable.")]
+        floating-bush rings as degrees of freedom. Log dec < 0 means unstable."
+    )]
     Eigen(EigenArgs),
     /// Campbell diagram: whirl frequencies and log decrements over a speed sweep, 1x crossings
-    #[command(long_about = "Campbell diagram: whirl frequencies and log decrements over a speed sweep, 1x crossings\n\n\
+    #[command(
+        long_about = "Campbell diagram: whirl frequencies and log decrements over a speed sweep, 1x crossings\n\n\
         Damped eigenvalues over a speed sweep; the plot colours each mode by its log decrement\n\
-        (red = unstable) and marks where modes cross the synchronous 1x line.")]
+        (red = unstable) and marks where modes cross the synchronous 1x line."
+    )]
     Campbell(CampbellArgs),
     /// log decrements of the lowest modes against speed, and the onset speed of instability
-    #[command(long_about = "log decrements of the lowest modes against speed, and the onset speed of instability\n\n\
+    #[command(
+        long_about = "log decrements of the lowest modes against speed, and the onset speed of instability\n\n\
         At each speed of the sweep: static equilibrium on the bearings, films linearised there\n\
         (floating-bush rings as DOFs), damped modes; the least stable mode and where the rotor\n\
-        loses or regains linear stability. Clearance and seized-bush studies via the options.")]
+        loses or regains linear stability. Clearance and seized-bush studies via the options."
+    )]
     StabilityMap(StabilityMapArgs),
     /// static equilibrium on the bearings at a speed: eccentricities, ring speeds, loads, film coefficients
-    #[command(long_about = "static equilibrium on the bearings at a speed: eccentricities, ring speeds, loads, film coefficients\n\n\
+    #[command(
+        long_about = "static equilibrium on the bearings at a speed: eccentricities, ring speeds, loads, film coefficients\n\n\
         Whole-rotor static equilibrium under gravity: shaft deflection, journal and ring positions\n\
         in their films (eccentricity ratio, attitude angle, minimum film), ring speed ratio,\n\
-        bearing loads, friction power per film, and each film's linearised K and C.")]
+        bearing loads, friction power per film, and each film's linearised K and C."
+    )]
     Equilibrium(EquilibriumArgs),
     /// nonlinear transient at constant speed: orbits, whirl spectra, bearing loads, limit cycle
-    #[command(long_about = "nonlinear transient at constant speed: orbits, whirl spectra, bearing loads, limit cycle\n\n\
+    #[command(
+        long_about = "nonlinear transient at constant speed: orbits, whirl spectra, bearing loads, limit cycle\n\n\
         Time integration of the rotor in its floating-bush bearings from the centred position (or\n\
         the static equilibrium, --start equilibrium) at a constant speed, for the model as given\n\
         (or one of the source paper's studies, --study). The start-up transient is detected\n\
         and excluded; pp is the maximum orbit diameter (widest peak-to-peak over all probe angles).\n\
-        Whirl frequencies are signed: + forward, - backward. Seized studies run much slower.")]
+        Whirl frequencies are signed: + forward, - backward. Seized studies run much slower."
+    )]
     Transient(TransientArgs),
     /// stepped run-up: short-time whirl spectra over speed (waterfall), 1x and sub-synchronous lines
-    #[command(long_about = "stepped run-up: short-time whirl spectra over speed (waterfall), 1x and sub-synchronous lines\n\n\
+    #[command(
+        long_about = "stepped run-up: short-time whirl spectra over speed (waterfall), 1x and sub-synchronous lines\n\n\
         The shaft speed is stepped through constant-speed blocks; each block's last 75 % gives a\n\
-        whirl spectrum of the probe nearest the compressor end. The plot is a waterfall.")]
+        whirl spectrum of the probe nearest the compressor end. The plot is a waterfall."
+    )]
     Runup(RunupArgs),
     /// nonlinear and linear synchronous unbalance response against speed: orbits, film eccentricities, transmitted forces
-    #[command(long_about = "nonlinear and linear synchronous unbalance response against speed: orbits, film eccentricities, transmitted forces\n\n\
+    #[command(
+        long_about = "nonlinear and linear synchronous unbalance response against speed: orbits, film eccentricities, transmitted forces\n\n\
         Nonlinear: every station, journal and ring on a synchronous circular forward orbit (harmonic\n\
         balance, exact without gravity), films evaluated on the whirling orbit, ring speeds\n\
         prescribed or from the torque balance, damped Newton continued along the speed sweep;\n\
         speeds where it fails or a film leaves its range are flagged. Linear: films linearised at\n\
-        the static equilibrium (or centred), complex solve. pp is the maximum orbit diameter.")]
+        the static equilibrium (or centred), complex solve. pp is the maximum orbit diameter."
+    )]
     UnbalanceResponse(UnbalanceArgs),
     /// write a shell completion script for turborotor to stdout
     Completions {

@@ -46,7 +46,10 @@ fn parse_clearances(text: &str) -> Result<Clearances, String> {
                 let (name, value) = part
                     .split_once('=')
                     .ok_or_else(|| "expected VALUE or NAME=VALUE,NAME=VALUE".to_string())?;
-                Ok((Some(name.trim().to_string()), clearance_value(value.trim())?))
+                Ok((
+                    Some(name.trim().to_string()),
+                    clearance_value(value.trim())?,
+                ))
             })
             .collect::<Result<Vec<_>, String>>()?
     } else {

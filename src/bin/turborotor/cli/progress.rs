@@ -17,9 +17,9 @@ impl Progress {
     pub fn new(enabled: bool, what: &str) -> Progress {
         let bar = if enabled && std::io::stderr().is_terminal() {
             let bar = ProgressBar::new(STEPS);
-            if let Ok(style) =
-                ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3} % {elapsed} (eta {eta})")
-            {
+            if let Ok(style) = ProgressStyle::with_template(
+                "{msg} [{bar:40}] {percent:>3} % {elapsed} (eta {eta})",
+            ) {
                 bar.set_style(style.progress_chars("=> "));
             }
             bar.set_message(what.to_string());

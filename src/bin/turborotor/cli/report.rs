@@ -6,11 +6,11 @@ use serde_json::{json, Map, Value};
 
 use super::commands::Report;
 use super::table::{fixed, percent, Align, Table};
-use turborotor::model::RotorModel;
 use crate::plot::{
     Annotation, Axis, Colour, ColourBar, ColourMap, ColourNorm, ColourScale, ColourScatter, Dash,
     Figure, LegendPosition, LineSeries, Marker, ModeShapePlot, RotorOutline,
 };
+use turborotor::model::RotorModel;
 
 const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
 /// N/m in one lbf/in (lbf = 4.4482216152605 N, in = 0.0254 m).

@@ -6,9 +6,9 @@ use serde_json::{json, Value};
 use super::commands::Report;
 use super::report::{num, rpm, small, Direction};
 use super::table::{fixed, Align, Table};
+use crate::plot::{palette, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Marker};
 use turborotor::analysis::{FilmState, RotorEquilibrium, StabilityMap, SupportKind};
 use turborotor::model::RotorModel;
-use crate::plot::{palette, Axis, Colour, Dash, Figure, LegendPosition, LineSeries, Marker};
 
 const MICRO: f64 = 1e6;
 

@@ -169,7 +169,9 @@ fn simulated_model(
 ) -> Result<RotorModel, CliError> {
     let mut model = load_model(common)?;
     if let Some(s) = study.0 {
-        model = s.apply(&model).map_err(|e| CliError::Model(e.to_string()))?;
+        model = s
+            .apply(&model)
+            .map_err(|e| CliError::Model(e.to_string()))?;
     }
     overrides.apply(model, false)
 }
@@ -575,9 +577,9 @@ pub fn runup_options(a: &RunupArgs) -> Result<RunupOptions, CliError> {
     let block = duration / speeds.len() as f64;
     let revs = block * 0.75 * lo / (2.0 * std::f64::consts::PI);
     if revs < turborotor::study::MIN_BLOCK_REVOLUTIONS {
-        let need = turborotor::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo
-            / 0.75
-            * speeds.len() as f64;
+        let need =
+            turborotor::study::MIN_BLOCK_REVOLUTIONS * 2.0 * std::f64::consts::PI / lo / 0.75
+                * speeds.len() as f64;
         return Err(invalid(
             "duration <TIME>",
             &a.duration.text,
