@@ -5,12 +5,13 @@ use super::commands::{
     Report, StabilityMapOptions,
 };
 use super::error::CliError;
+use super::progress::Progress;
 use super::report::{
     campbell_report, critical_speeds_report, csmap_report, eigen_report, CampbellRow,
     CriticalSpeedRow, CrossingRow, Direction, EigenRow, EnergyFractions, WheelMotion,
 };
 use super::stability_report::{equilibrium_report, stability_map_report};
-use crate::analysis::{
+use turborotor::analysis::{
     all_bearings_linear, campbell_with, critical_speed_map,
     critical_speeds as analysis_critical_speeds, damped_modes, linear_system_at_speed,
     linear_system_of_model, stability_map as analysis_stability_map, static_equilibrium,
@@ -18,8 +19,8 @@ use crate::analysis::{
     EigenOptions as AnalysisEigenOptions, EnergySplit, EquilibriumOptions, FilmSweepModel,
     LinearSystem, RotorEquilibrium, StabilityOptions, StationShape, WhirlDirection,
 };
-use crate::fe::Rotor;
-use crate::model::RotorModel;
+use turborotor::fe::Rotor;
+use turborotor::model::RotorModel;
 
 fn assemble(model: &RotorModel) -> Result<Rotor, CliError> {
     Rotor::assemble(model).map_err(|e| CliError::Model(e.to_string()))
@@ -125,7 +126,7 @@ fn eigen_row(m: &DampedMode) -> EigenRow {
 /// bearings linearised about the whole-rotor static equilibrium (rings as DOFs).
 /// Fixed-interface shaft modes of the speed sweeps on fluid films (Craig-Bampton with the journals
 /// physical); see `analysis::DEFAULT_SWEEP_MODES`.
-const FILM_SWEEP_MODES: usize = crate::analysis::DEFAULT_SWEEP_MODES;
+const FILM_SWEEP_MODES: usize = turborotor::analysis::DEFAULT_SWEEP_MODES;
 
 fn linear_system(
     rotor: &Rotor,
@@ -168,7 +169,7 @@ fn equilibrium_summary(eq: &RotorEquilibrium) -> (String, serde_json::Value) {
     let mut text = String::from("\nStatic equilibrium the films are linearised about:\n");
     let mut map = serde_json::Map::new();
     for b in &eq.bearings {
-        let ecc = |f: Option<crate::analysis::FilmState>| f.map(|f| f.eccentricity_ratio);
+        let ecc = |f: Option<turborotor::analysis::FilmState>| f.map(|f| f.eccentricity_ratio);
         text.push_str(&format!(
             "  {}: inner eccentricity {}, outer eccentricity {}, ring speed ratio {}\n",
             b.name,
@@ -190,7 +191,7 @@ fn equilibrium_summary(eq: &RotorEquilibrium) -> (String, serde_json::Value) {
 }
 
 pub fn eigen(model: &RotorModel, options: &EigenOptions) -> Result<Report, CliError> {
-    check_film_speed(model, "speed", options.speed)?;
+    check_film_speed(model, "speed <SPEED>", options.speed)?;
     let rotor = assemble(model)?;
     let (sys, eq) = linear_system(&rotor, model, options.speed)?;
     let wheels = wheel_stations(&rotor);
@@ -222,7 +223,11 @@ pub fn eigen(model: &RotorModel, options: &EigenOptions) -> Result<Report, CliEr
     Ok(report)
 }
 
-pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report, CliError> {
+pub fn campbell(
+    model: &RotorModel,
+    options: &CampbellOptions,
+    show_progress: bool,
+) -> Result<Report, CliError> {
     let rotor = assemble(model)?;
     let analysis_options = AnalysisCampbellOptions {
         n_modes: options.modes,
@@ -230,10 +235,16 @@ pub fn campbell(model: &RotorModel, options: &CampbellOptions) -> Result<Report,
         directions: true,
         orders: vec![1.0],
     };
-    check_film_speed(model, "speeds", options.speeds[0])?;
+    check_film_speed(model, "speeds <START:STOP:COUNT>", options.speeds[0])?;
     let result = if all_bearings_linear(model) {
+        let progress = Progress::new(show_progress && options.speeds.len() >= 50, "campbell");
+        let mut done = 0usize;
         campbell_with(
-            |w| linear_system_at_speed(&rotor, model, w, &[]),
+            |w| {
+                done += 1;
+                progress.set(done as f64 / options.speeds.len() as f64);
+                linear_system_at_speed(&rotor, model, w, &[])
+            },
             &options.speeds,
             &analysis_options,
         )
@@ -287,7 +298,7 @@ pub fn equilibrium(
     model: &RotorModel,
     options: &EquilibriumCliOptions,
 ) -> Result<Report, CliError> {
-    check_film_speed(model, "speed", options.speed)?;
+    check_film_speed(model, "speed <SPEED>", options.speed)?;
     if options.speed <= 0.0 {
         return Err(CliError::Usage(format!(
             "invalid value for '--speed': {} rad/s; expected a speed greater than 0",
@@ -304,7 +315,7 @@ pub fn stability_map(
     model: &RotorModel,
     options: &StabilityMapOptions,
 ) -> Result<Report, CliError> {
-    check_film_speed(model, "speeds", options.speeds[0])?;
+    check_film_speed(model, "speeds <START:STOP:COUNT>", options.speeds[0])?;
     let rotor = assemble(model)?;
     let map = analysis_stability_map(
         &rotor,
