@@ -9,15 +9,15 @@ use faer::Mat;
 use super::campbell::{crossings, summarise, Campbell, CampbellOptions};
 use super::eigen::{DampedModes, EigenOptions, ReducedSystem};
 use super::equilibrium::{
-    static_equilibrium_condensed, EquilibriumOptions, RotorEquilibrium, StaticCondensation,
-    SupportKind,
+    static_equilibrium_of, EquilibriumOptions, RotorEquilibrium, StaticCondensation, SupportKind,
 };
 use super::linear::LinearSystem;
-use super::linearise::linear_system_at_equilibrium;
+use super::linearise::linear_system_of_assembly;
 use super::AnalysisError;
 use crate::fe::{Dof, Rotor};
-use crate::model::{BearingKind, RotorModel};
+use crate::model::RotorModel;
 use crate::system::reduction::craig_bampton;
+use crate::system::Assembly;
 
 /// Fixed-interface shaft modes of the speed sweeps on fluid films used by the CLI. On the
 /// reference turbo 12 modes match the full-order lowest six modes as closely as 16 or 24 do
@@ -29,7 +29,7 @@ pub const DEFAULT_SWEEP_MODES: usize = 12;
 #[derive(Debug, Clone)]
 pub struct FilmSweepModel<'a> {
     rotor: &'a Rotor,
-    model: &'a RotorModel,
+    assembly: Assembly,
     /// FE DOFs x reduced coordinates.
     t: Mat<f64>,
     /// T^T M T (with seized rings on their journals), T^T (K + K_alford) T, T^T G T.
@@ -48,29 +48,28 @@ impl<'a> FilmSweepModel<'a> {
     /// Basis of the journal translations (constraint modes) and `modes` fixed-interface modes.
     pub fn new(
         rotor: &'a Rotor,
-        model: &'a RotorModel,
+        model: &RotorModel,
+        modes: usize,
+    ) -> Result<FilmSweepModel<'a>, AnalysisError> {
+        Self::from_assembly(rotor, Assembly::new(model, rotor)?, modes)
+    }
+
+    /// As [`FilmSweepModel::new`] for the machine `assembly` on `rotor`.
+    pub fn from_assembly(
+        rotor: &'a Rotor,
+        assembly: Assembly,
         modes: usize,
     ) -> Result<FilmSweepModel<'a>, AnalysisError> {
         let n = rotor.n_dof();
-        let mut boundary = Vec::with_capacity(2 * rotor.bearings.len());
-        let mut ring_mass = Vec::with_capacity(rotor.bearings.len());
-        let mut mass = rotor.mass.clone();
-        for sb in &rotor.bearings {
-            boundary.push(rotor.dof(sb.station, Dof::X));
-            boundary.push(rotor.dof(sb.station, Dof::Y));
-            let (m, seized) = match model.bearings.get(sb.model_index).map(|b| &b.kind) {
-                Some(BearingKind::FloatingBush(fb)) => (fb.ring_mass, fb.seized),
-                _ => (0.0, false),
-            };
-            ring_mass.push(if seized { 0.0 } else { m });
-            if seized {
-                // The linear system puts the seized ring on the journal: so does the basis.
-                for d in [Dof::X, Dof::Y] {
-                    let i = rotor.dof(sb.station, d);
-                    mass[(i, i)] += m;
-                }
-            }
+        let mut boundary = Vec::with_capacity(2 * assembly.supports.len());
+        for s in &assembly.supports {
+            boundary.push(rotor.dof(s.station, Dof::X));
+            boundary.push(rotor.dof(s.station, Dof::Y));
         }
+        let ring_mass = assembly.supports.iter().map(|s| s.ring_mass()).collect();
+        // The linear system puts a seized ring on its journal: so does the basis.
+        let mut mass = rotor.mass.clone();
+        assembly.add_journal_masses(&mut mass);
         let translational: Vec<bool> = (0..n).map(|i| i % 4 < 2).collect();
         let red = craig_bampton(
             &mass,
@@ -81,27 +80,24 @@ impl<'a> FilmSweepModel<'a> {
             &translational,
         )
         .map_err(|e| AnalysisError::new(e.to_string()))?;
-        let mut alford = Mat::<f64>::zeros(n, n);
-        for a in &rotor.alford {
-            let (ix, iy) = (rotor.dof(a.station, Dof::X), rotor.dof(a.station, Dof::Y));
-            alford[(ix, iy)] += a.k;
-            alford[(iy, ix)] -= a.k;
-        }
+        // A constant coupling: the speed does not enter.
+        let alford = assembly.alford_matrix(n, 0.0);
         let t = red.t;
         let stiffness = &red.stiffness + t.transpose() * (&alford * &t);
-        let journal = (0..rotor.bearings.len())
+        let journal = (0..assembly.supports.len())
             .map(|i| red.boundary[2 * i])
             .collect();
+        let condensation = StaticCondensation::new(rotor, &assembly);
         Ok(FilmSweepModel {
             rotor,
-            model,
+            assembly,
             mass: red.mass,
             stiffness,
             gyroscopic: red.gyroscopic,
             t,
             journal,
             ring_mass,
-            condensation: StaticCondensation::new(rotor),
+            condensation,
         })
     }
 
@@ -115,7 +111,7 @@ impl<'a> FilmSweepModel<'a> {
         &self,
         eq: &RotorEquilibrium,
     ) -> Result<(LinearSystem, ReducedSystem), AnalysisError> {
-        let sys = linear_system_at_equilibrium(self.rotor, self.model, eq)?;
+        let sys = linear_system_of_assembly(self.rotor, &self.assembly, eq)?;
         let n_fe = self.t.nrows();
         let nr_fe = self.t.ncols();
         let n_rings = sys.n_dof() - n_fe;
@@ -227,9 +223,9 @@ impl<'a> FilmSweepModel<'a> {
         opts: EigenOptions,
         start: Option<&RotorEquilibrium>,
     ) -> Result<(DampedModes, RotorEquilibrium), AnalysisError> {
-        let eq = static_equilibrium_condensed(
+        let eq = static_equilibrium_of(
             self.rotor,
-            self.model,
+            &self.assembly,
             speed,
             equilibrium,
             start,

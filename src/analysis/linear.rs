@@ -292,8 +292,7 @@ impl LinearSystemBuilder {
     pub fn add_cross_coupling(&mut self, station: usize, k: f64) -> Result<(), AnalysisError> {
         let x = 4 * station;
         self.check(&[x, x + 1])?;
-        self.sys.extra_stiffness[(x, x + 1)] += k;
-        self.sys.extra_stiffness[(x + 1, x)] -= k;
+        crate::system::assembly::stamp_cross_coupling(&mut self.sys.extra_stiffness, x, k);
         Ok(())
     }
 

@@ -10,6 +10,7 @@ use super::linear::{
 use super::AnalysisError;
 use crate::fe::{Dof, Rotor};
 use crate::model::{BearingKind, RotorModel};
+use crate::system::Assembly;
 
 /// Body name of the ring of bearing `bearing` in DOF labels and mode shapes.
 pub fn ring_body(bearing: &str) -> String {
@@ -31,53 +32,58 @@ pub fn linear_system_at_equilibrium(
     model: &RotorModel,
     eq: &RotorEquilibrium,
 ) -> Result<LinearSystem, AnalysisError> {
+    linear_system_of_assembly(rotor, &Assembly::new(model, rotor)?, eq)
+}
+
+/// The linear system of the machine `assembly` at its static point `eq`.
+pub fn linear_system_of_assembly(
+    rotor: &Rotor,
+    assembly: &Assembly,
+    eq: &RotorEquilibrium,
+) -> Result<LinearSystem, AnalysisError> {
     let mut b = LinearSystemBuilder::new(rotor);
-    if eq.bearings.len() != rotor.bearings.len() {
+    if eq.bearings.len() != assembly.supports.len() {
         return Err(AnalysisError::new(format!(
             "equilibrium has {} bearings, the rotor {}",
             eq.bearings.len(),
-            rotor.bearings.len()
+            assembly.supports.len()
         )));
     }
     // All ring DOFs in one go (each addition regrows every matrix), in bearing order.
-    let ring_labels: Vec<DofLabel> = rotor
-        .bearings
+    let ring_labels: Vec<DofLabel> = assembly
+        .supports
         .iter()
         .zip(&eq.bearings)
         .filter(|(_, be)| be.kind == SupportKind::FloatingBush)
-        .flat_map(|(sb, _)| {
+        .flat_map(|(s, _)| {
             [Dof::X, Dof::Y].map(|dof| DofLabel {
-                body: ring_body(&sb.name),
-                station: Some(sb.station),
+                body: ring_body(&s.name),
+                station: Some(s.station),
                 dof,
             })
         })
         .collect();
     let mut ring_dofs = b.add_dofs(ring_labels).into_iter();
-    for (sb, be) in rotor.bearings.iter().zip(&eq.bearings) {
-        let journal = [rotor.dof(sb.station, Dof::X), rotor.dof(sb.station, Dof::Y)];
-        let ring_mass = match model.bearings.get(sb.model_index).map(|m| &m.kind) {
-            Some(BearingKind::FloatingBush(fb)) => fb.ring_mass,
-            _ => 0.0,
-        };
+    for (s, be) in assembly.supports.iter().zip(&eq.bearings) {
+        let journal = [rotor.dof(s.station, Dof::X), rotor.dof(s.station, Dof::Y)];
         let missing = |what: &str| {
             AnalysisError::new(format!(
                 "bearing '{}': the equilibrium has no {what}",
-                sb.name
+                s.name
             ))
         };
         match be.kind {
             SupportKind::Linear => {
                 let k = be.linear_stiffness.ok_or_else(|| missing("stiffness"))?;
                 let c = be.linear_damping.ok_or_else(|| missing("damping"))?;
-                b.add_bearing(&sb.name, journal, k, c)?;
+                b.add_bearing(&s.name, journal, k, c)?;
             }
             SupportKind::PlainJournal | SupportKind::SeizedBush => {
                 let f = be.inner.ok_or_else(|| missing("film"))?;
                 if be.kind == SupportKind::SeizedBush {
-                    b.add_mass(&journal, ring_mass)?;
+                    b.add_mass(&journal, s.journal_mass)?;
                 }
-                b.add_bearing(&sb.name, journal, f.stiffness, f.damping)?;
+                b.add_bearing(&s.name, journal, f.stiffness, f.damping)?;
             }
             SupportKind::FloatingBush => {
                 let inner = be.inner.ok_or_else(|| missing("inner film"))?;
@@ -86,10 +92,10 @@ pub fn linear_system_at_equilibrium(
                     (Some(x), Some(y)) => [x, y],
                     _ => return Err(missing("ring DOFs")),
                 };
-                b.add_mass(&ring, ring_mass)?;
+                b.add_mass(&ring, s.ring_mass())?;
                 b.add_coupling(
                     EnergyGroup::Bearing {
-                        name: format!("{} inner film", sb.name),
+                        name: format!("{} inner film", s.name),
                     },
                     journal,
                     Some(ring),
@@ -98,7 +104,7 @@ pub fn linear_system_at_equilibrium(
                 )?;
                 b.add_coupling(
                     EnergyGroup::Bearing {
-                        name: format!("{} outer film", sb.name),
+                        name: format!("{} outer film", s.name),
                     },
                     ring,
                     None,
@@ -108,8 +114,8 @@ pub fn linear_system_at_equilibrium(
             }
         }
     }
-    for a in &rotor.alford {
-        b.add_cross_coupling(a.station, a.k)?;
+    for a in &assembly.alford {
+        b.add_cross_coupling(a.station, a.stiffness(eq.speed_rad_s))?;
     }
     Ok(b.build())
 }

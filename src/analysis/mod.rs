@@ -27,8 +27,9 @@ pub use eigen::{
 };
 pub use energy::{energy_split, EnergySplit};
 pub use equilibrium::{
-    static_equilibrium, static_equilibrium_condensed, static_equilibrium_from, BearingEquilibrium,
-    EquilibriumOptions, FilmState, RotorEquilibrium, StaticCondensation, SupportKind,
+    static_equilibrium, static_equilibrium_condensed, static_equilibrium_from,
+    static_equilibrium_of, BearingEquilibrium, EquilibriumOptions, FilmState, RotorEquilibrium,
+    StaticCondensation, SupportKind,
 };
 pub use film_sweep::{FilmSweepModel, DEFAULT_SWEEP_MODES};
 pub use linear::{
@@ -36,7 +37,8 @@ pub use linear::{
     BearingCoefficients, DofLabel, EnergyGroup, EnergyTerm, LinearSystem, LinearSystemBuilder,
 };
 pub use linearise::{
-    all_bearings_linear, linear_system_at_equilibrium, linear_system_of_model, ring_body,
+    all_bearings_linear, linear_system_at_equilibrium, linear_system_of_assembly,
+    linear_system_of_model, ring_body,
 };
 pub use stability::{
     stability_map, stability_transitions, StabilityMap, StabilityOptions, StabilityPoint,
@@ -74,5 +76,11 @@ impl From<crate::fe::FeError> for AnalysisError {
         AnalysisError {
             message: e.to_string(),
         }
+    }
+}
+
+impl From<crate::system::SystemError> for AnalysisError {
+    fn from(e: crate::system::SystemError) -> Self {
+        AnalysisError { message: e.0 }
     }
 }

@@ -50,6 +50,11 @@ impl LinearTable {
         Ok(LinearTable { speeds, rows })
     }
 
+    /// The table's speeds [rad/s], increasing.
+    pub fn speeds(&self) -> &[f64] {
+        &self.speeds
+    }
+
     /// Coefficients at `speed`: linear interpolation, held constant outside the table.
     pub fn coefficients_at(&self, speed: f64) -> Coefficients {
         let n = self.speeds.len();

@@ -27,7 +27,8 @@
 //! Not covered (`structured_jacobian` returns false and the integrator factors the dense J):
 //! the quasi-static ring and a rub in contact (and `SystemOptions::dense_iteration_matrix`).
 
-use super::{BearingElement, RingSpin, RotorBearingSystem};
+use super::assembly::SupportElement;
+use super::{RingSpin, RotorBearingSystem};
 use crate::linalg::{
     lu_factor_in_place, lu_inverse_diagonal, lu_solve_in_place, lu_solve_in_place_recip,
 };
@@ -147,12 +148,12 @@ impl IterationMatrix {
                 jy: b.jy,
                 ..Block::default()
             };
-            if let BearingElement::FloatingBush { bush, ring, spin } = &b.element {
+            if let SupportElement::FloatingBush { bush, ring, .. } = &b.element {
                 block.ring = Some(*ring);
                 block.inv_mass = 1.0 / bush.ring_mass;
                 block.nring = 2;
-                if let RingSpin::State(i) = spin {
-                    block.spin = Some(*i);
+                if let RingSpin::State(i) = b.spin {
+                    block.spin = Some(i);
                     block.inv_inertia = 1.0 / bush.ring_polar_inertia;
                     block.nring = 3;
                 }
@@ -568,7 +569,7 @@ impl RotorBearingSystem {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{BearingElement, RotorBearingSystem, SystemOptions};
+    use super::super::{RotorBearingSystem, SupportElement, SystemOptions};
     use super::quantised_step;
     use crate::model::{
         reference_model, BearingKind, LinearBearing, LinearCoefficients, RingSpeed,
@@ -584,7 +585,7 @@ mod tests {
             y[b.jy] = -12e-6;
             y[nr + b.jx] = 0.02;
             y[nr + b.jy] = -0.03;
-            if let BearingElement::FloatingBush { ring, .. } = &b.element {
+            if let SupportElement::FloatingBush { ring, .. } = &b.element {
                 y[*ring] = 15e-6;
                 y[ring + 1] = -20e-6;
                 y[ring + 2] = 0.01;

@@ -6,7 +6,8 @@
 //! quasi-static ring the ring velocity is an implicit function v_r(z) of the other states, and its
 //! derivative -(dR/dv_r)^-1 dR/dz (R = the ring force balance) is folded in by the chain rule.
 
-use super::{BearingElement, BearingSlot, RingSpin, RotorBearingSystem};
+use super::assembly::SupportElement;
+use super::{BearingSlot, RingSpin, RotorBearingSystem};
 use crate::bearing::film::FilmKinematics;
 
 impl RotorBearingSystem {
@@ -96,7 +97,7 @@ impl RotorBearingSystem {
         let (journal, mut ring_body, wr) = self.bush_state(b, y, omega);
         let out;
         match &b.element {
-            BearingElement::FloatingBush { bush, .. } => {
+            SupportElement::FloatingBush { bush, .. } => {
                 if self.quasi_static_ring {
                     let (v, _) = self.quasi_static_ring_velocity(
                         bush,
@@ -110,7 +111,7 @@ impl RotorBearingSystem {
                 }
                 out = bush.full_jacobian(&journal, &ring_body, omega, wr, &self.film_options);
             }
-            BearingElement::Plain { film } => {
+            SupportElement::Film(film) => {
                 let j = film.full_jacobian(
                     &FilmKinematics {
                         x: journal.x,
@@ -122,9 +123,11 @@ impl RotorBearingSystem {
                     },
                     &self.film_options,
                 );
-                out = super::plain_local_jacobian(&j);
+                out = super::rhs::plain_local_jacobian(&j);
             }
-            BearingElement::Linear { k, c, .. } => out = super::linear_local_jacobian(k, c),
+            SupportElement::Linear(_) => {
+                out = super::rhs::linear_local_jacobian(&b.linear_k, &b.linear_c)
+            }
         }
         Ok(out)
     }
@@ -141,10 +144,10 @@ impl RotorBearingSystem {
         let journal_cols = [b.jx, b.jy, nr + b.jx, nr + b.jy];
         let j = self.bearing_local_jacobian(ib, b, y, omega)?;
         match &b.element {
-            BearingElement::FloatingBush { bush, ring, spin } => {
+            SupportElement::FloatingBush { bush, ring, .. } => {
                 let r = *ring;
-                let spin_col = match spin {
-                    RingSpin::State(i) => Some(*i),
+                let spin_col = match b.spin {
+                    RingSpin::State(i) => Some(i),
                     RingSpin::Ratio(_) => None,
                 };
                 // Jacobian columns [x_j, y_j, vx_j, vy_j, x_r, y_r, (vx_r, vy_r,) Omega_r] -> states.
@@ -193,7 +196,7 @@ impl RotorBearingSystem {
                     }
                 }
             }
-            BearingElement::Plain { .. } | BearingElement::Linear { .. } => {
+            SupportElement::Film(_) | SupportElement::Linear(_) => {
                 for (k, &col) in journal_cols.iter().enumerate() {
                     self.scatter_journal(ib, jac, col, j[0][k], j[1][k]);
                 }
@@ -250,7 +253,7 @@ mod tests {
                 y[b.jy] = -12e-6;
                 y[nr + b.jx] = 0.02;
                 y[nr + b.jy] = -0.03;
-                if let super::BearingElement::FloatingBush { ring, .. } = &b.element {
+                if let super::SupportElement::FloatingBush { ring, .. } = &b.element {
                     y[*ring] = 15e-6;
                     y[ring + 1] = -20e-6;
                     if !quasi_static {
