@@ -337,7 +337,7 @@ mod tests {
         assert_eq!((s[0].ring(), s[0].spin()), (Some(0), Some(4)));
         assert_eq!((s[1].ring(), s[1].spin()), (Some(2), Some(5)));
         assert_eq!(end, 6);
-        assert_eq!(s[0].ring_mass() > 0.0, true);
+        assert!(s[0].ring_mass() > 0.0);
     }
 
     #[test]
