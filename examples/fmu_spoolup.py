@@ -13,7 +13,7 @@ compressor-nut running p-p, ring speed ratios, friction power, sub-synchronous w
 
     .venv/bin/python examples/fmu_spoolup.py [--stop 1.0] [--step 1e-4] [--out target/spoolup]
 
-Needs target/fmu/TurboRotor.fmu (cargo run --release --bin package-fmu) or $TURBOROTOR_FMU.
+Needs target/fmu/TurboRotor.fmu (cargo run --release --features packager --bin package-fmu) or $TURBOROTOR_FMU.
 """
 
 import argparse
@@ -156,7 +156,7 @@ def main():
                     help="output path without extension (.csv and .svg are written)")
     args = ap.parse_args()
     if not FMU.exists():
-        sys.exit(f"{FMU} is missing: run `cargo run --release --bin package-fmu` first")
+        sys.exit(f"{FMU} is missing: run `cargo run --release --features packager --bin package-fmu` first")
     rows = simulate(args)
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

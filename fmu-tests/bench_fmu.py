@@ -8,7 +8,7 @@ Each case runs twice; the faster is kept.
 
     .venv/bin/python fmu-tests/bench_fmu.py [simulated_seconds]
 
-Needs target/fmu/TurboRotor.fmu (cargo run --release --bin package-fmu) or $TURBOROTOR_FMU.
+Needs target/fmu/TurboRotor.fmu (cargo run --release --features packager --bin package-fmu) or $TURBOROTOR_FMU.
 """
 
 import math
@@ -72,7 +72,7 @@ def run_library(t_end):
 def main():
     t_end = float(sys.argv[1]) if len(sys.argv) > 1 else 0.1
     if not FMU.exists():
-        sys.exit(f"{FMU} is missing: run `cargo run --release --bin package-fmu` first")
+        sys.exit(f"{FMU} is missing: run `cargo run --release --features packager --bin package-fmu` first")
     md = read_model_description(str(FMU))
     tmp = tempfile.mkdtemp(prefix="turborotor-bench-")
     try:

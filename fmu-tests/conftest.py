@@ -1,7 +1,7 @@
 """Shared helpers for the fmpy-based FMU tests.
 
 The FMU under test is target/fmu/TurboRotor.fmu (or $TURBOROTOR_FMU); build it with
-`cargo run --release --bin package-fmu`. Low-level tests drive fmpy's FMU2Slave with our own
+`cargo run --release --features packager --bin package-fmu`. Low-level tests drive fmpy's FMU2Slave with our own
 callbacks: the logger goes through fmpy's native proxy (it formats the printf-style message) into
 a Python list, so every test can assert that an error was logged.
 """
@@ -76,7 +76,7 @@ def clear_log():
 @pytest.fixture(scope="session")
 def fmu_path():
     if not FMU.exists():
-        pytest.fail(f"{FMU} is missing: run `cargo run --release --bin package-fmu` first")
+        pytest.fail(f"{FMU} is missing: run `cargo run --release --features packager --bin package-fmu` first")
     return FMU
 
 

@@ -127,9 +127,8 @@ def test_glibc_floor_and_no_foreign_libraries(unzipdir):
                        if (m := re.search(r"@GLIBC_([\d.]+)", s))})
     floor = versions[-1] if versions else (0,)
     print("glibc floor:", ".".join(map(str, floor)))
-    # 2.34 comes from Rust std (pthread, dlsym); the physics avoids f64::hypot (GLIBC_2.35).
-    # Older systems need an old-glibc build (CHECKLIST.md).
-    assert floor <= (2, 34), f"requires glibc {floor}"
+    # package-fmu links with zig against glibc 2.17; test_portability.py reads the version sections.
+    assert floor <= (2, 17), f"requires glibc {floor}"
     if shutil.which("readelf"):
         dyn = subprocess.run(["readelf", "-d", so], capture_output=True, text=True, check=True).stdout
         assert "RPATH" not in dyn and "RUNPATH" not in dyn, "no build-machine RPATH"

@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cargo run --release --quiet --bin package-fmu
-cargo run --release --quiet --bin turborotor -- critical-speeds
+cargo run --release --quiet --features packager --bin package-fmu
+# The packager's feature here too: the library compiled for package-fmu serves the CLI as well.
+cargo run --release --quiet --features packager --bin turborotor -- critical-speeds
 .venv/bin/python scripts/simulate_fmu.py

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# One-time set-up on a fresh machine: libclang for bindgen, a Python venv with fmpy and pytest.
-# Idempotent: a second run only checks.
+# One-time set-up on a fresh machine: libclang for bindgen, qemu-user for the baseline-CPU test,
+# a Python venv with fmpy and pytest, and zig with cargo-zigbuild (from the Python package index)
+# for the portable FMU build against glibc 2.17. Idempotent: a second run only checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,6 +9,10 @@ need_apt=()
 # bindgen loads libclang at build time.
 if ! ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1 && ! ls /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1; then
   need_apt+=(libclang-dev)
+fi
+# fmu-tests/test_portability.py loads and steps the FMU on an emulated baseline x86_64 CPU.
+if ! command -v qemu-x86_64 >/dev/null 2>&1; then
+  need_apt+=(qemu-user)
 fi
 if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
   need_apt+=(python3-venv)
@@ -27,4 +32,14 @@ fi
 if ! .venv/bin/python -c 'import fmpy, pytest' >/dev/null 2>&1; then
   echo "setup: installing Python test requirements into .venv"
   .venv/bin/python -m pip install -q --disable-pip-version-check -r fmu-tests/requirements.txt
+fi
+
+# The FMU's cdylib is linked by zig against glibc 2.17 (src/bin/package-fmu.rs).
+ZIGLANG_VERSION=0.15.2
+CARGO_ZIGBUILD_VERSION=0.24.1
+if [ "$(.venv/bin/python -m ziglang version 2>/dev/null)" != "$ZIGLANG_VERSION" ] \
+  || [ "$(.venv/bin/cargo-zigbuild --version 2>/dev/null)" != "cargo-zigbuild $CARGO_ZIGBUILD_VERSION" ]; then
+  echo "setup: installing zig $ZIGLANG_VERSION and cargo-zigbuild $CARGO_ZIGBUILD_VERSION into .venv"
+  .venv/bin/python -m pip install -q --disable-pip-version-check \
+    "ziglang==$ZIGLANG_VERSION" "cargo-zigbuild==$CARGO_ZIGBUILD_VERSION"
 fi

@@ -1,6 +1,6 @@
 //! Loads the packaged FMU with an independent importer, the `fmi` crate (FMI 2.0 import side),
 //! and runs a short co-simulation: instantiate as Co-Simulation, initialize, step, read outputs.
-//! Run `cargo run --release --bin package-fmu` first (scripts/test.sh does).
+//! Run `cargo run --release --features packager --bin package-fmu` first (scripts/test.sh does).
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -17,7 +17,7 @@ fn fmi_crate_imports_and_steps_the_fmu() {
     let path = fmu_path();
     assert!(
         path.exists(),
-        "{} is missing: run `cargo run --release --bin package-fmu` first (scripts/test.sh does it before cargo test)",
+        "{} is missing: run `cargo run --release --features packager --bin package-fmu` first (scripts/test.sh does it before cargo test)",
         path.display()
     );
     let import: Fmi2Import = fmi::import::from_path(&path).expect("the fmi crate reads the FMU");

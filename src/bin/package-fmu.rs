@@ -1,14 +1,21 @@
 //! Packages the FMI 2.0 Co-Simulation FMU `target/fmu/TurboRotor.fmu`.
 //!
-//! Usage:
-//!   cargo run --release --bin package-fmu                 build the cdylib and write the FMU
-//!   cargo run --bin package-fmu -- --debug                 package a debug build (quick checks)
-//!   cargo run --bin package-fmu -- --write-model-description
+//! Usage (the packager is behind the `packager` feature, which brings its `zip` dependency):
+//!   cargo run --release --features packager --bin package-fmu
+//!       build the portable cdylib (glibc 2.17, baseline x86_64) and write the FMU
+//!   cargo run --features packager --bin package-fmu -- --debug
+//!       package a debug build (quick checks)
+//!   cargo run --features packager --bin package-fmu -- --host
+//!       build with the host's linker and glibc instead (no zig; the FMU then needs the host's glibc)
+//!   cargo run --features packager --bin package-fmu -- --write-model-description
 //!       regenerate the committed modelDescription/modelDescription.xml and docs/fmu.md
 //!
-//! A binary target does not build the crate's cdylib, so package-fmu runs
-//! `cargo build --release --lib` itself (with the cargo that runs it, `$CARGO`) and takes the
-//! library path from cargo's JSON messages; that also honours CARGO_TARGET_DIR.
+//! A binary target does not build the crate's cdylib, so package-fmu builds it itself and takes
+//! the library path from cargo's JSON messages (that also honours CARGO_TARGET_DIR). The portable
+//! build is `cargo-zigbuild zigbuild --lib --target x86_64-unknown-linux-gnu.2.17`: zig links
+//! against glibc 2.17 symbol versions (the manylinux2014 baseline), so the FMU loads on older Linux
+//! systems (RHEL 7 and 8, Ubuntu 18.04 and 20.04) as well. scripts/setup.sh installs zig and
+//! cargo-zigbuild into the project's `.venv`.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -40,25 +47,107 @@ fn write_committed_files() -> Result<(), String> {
     Ok(())
 }
 
+/// The glibc the portable build links against: the manylinux2014 baseline.
+const PORTABLE_GLIBC: (u32, u32) = (2, 17);
+/// cargo-zigbuild's target: the host triple with the glibc version appended.
+const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+
+/// How the cdylib is compiled and linked.
+enum Toolchain {
+    /// cargo-zigbuild with zig as the linker, against glibc 2.17 (the default).
+    Portable { cargo_zigbuild: PathBuf },
+    /// The cargo that runs the packager, with the host's linker and glibc (`--host`).
+    Host,
+}
+
+/// Rust flags that select CPU features; the FMU must run on any x86_64 (AVX is chosen at run time).
+const CPU_FLAG_WORDS: [&str; 2] = ["target-cpu", "target-feature"];
+/// The environment variables through which cargo takes Rust flags.
+const RUSTFLAGS_VARIABLES: [&str; 4] = [
+    "CARGO_ENCODED_RUSTFLAGS",
+    "RUSTFLAGS",
+    "CARGO_BUILD_RUSTFLAGS",
+    "CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS",
+];
+
+fn find_on_path(program: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|dir| dir.join(program))
+        .find(|candidate| candidate.is_file())
+}
+
+/// cargo-zigbuild: $TURBOROTOR_CARGO_ZIGBUILD, else the project's .venv (scripts/setup.sh), else PATH.
+fn find_cargo_zigbuild() -> Result<PathBuf, String> {
+    if let Some(explicit) = std::env::var_os("TURBOROTOR_CARGO_ZIGBUILD") {
+        return Ok(PathBuf::from(explicit));
+    }
+    let venv = repo_root().join(".venv/bin/cargo-zigbuild");
+    if venv.is_file() {
+        return Ok(venv);
+    }
+    find_on_path("cargo-zigbuild").ok_or_else(|| {
+        "cargo-zigbuild not found (neither $TURBOROTOR_CARGO_ZIGBUILD, .venv/bin/cargo-zigbuild nor PATH): \
+         run `bash scripts/setup.sh`, which installs zig and cargo-zigbuild into .venv, \
+         or pass --host for a build that needs the host's glibc"
+            .to_string()
+    })
+}
+
 /// Build the cdylib (release or debug) and return its path (from cargo's artifact messages).
-fn build_cdylib(release: bool) -> Result<PathBuf, String> {
+///
+/// The build runs with no Rust flags at all (CARGO_ENCODED_RUSTFLAGS set empty overrides RUSTFLAGS
+/// and every config file): a `target-cpu` or `target-feature` flag would let the compiler use AVX
+/// outside the run-time dispatch and the FMU would crash on CPUs without it.
+fn build_cdylib(release: bool, toolchain: &Toolchain) -> Result<PathBuf, String> {
+    let root = repo_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    let mut cmd = Command::new(&cargo);
-    cmd.current_dir(repo_root())
-        .args(["build", "--lib", "--message-format=json-render-diagnostics"])
+    let mut cmd = match toolchain {
+        Toolchain::Portable { cargo_zigbuild } => {
+            let mut cmd = Command::new(cargo_zigbuild);
+            cmd.args(["zigbuild", "--target", PORTABLE_TARGET]);
+            // cargo-zigbuild runs zig through `python -m ziglang` when no zig is on PATH; the
+            // ziglang package lives in the project's .venv.
+            let venv_python = root.join(".venv/bin/python");
+            if std::env::var_os("CARGO_ZIGBUILD_ZIG_PATH").is_none()
+                && std::env::var_os("CARGO_ZIGBUILD_PYTHON_PATH").is_none()
+                && venv_python.is_file()
+            {
+                cmd.env("CARGO_ZIGBUILD_PYTHON_PATH", &venv_python);
+            }
+            cmd
+        }
+        Toolchain::Host => {
+            let mut cmd = Command::new(&cargo);
+            cmd.arg("build");
+            cmd
+        }
+    };
+    for variable in RUSTFLAGS_VARIABLES {
+        if let Ok(flags) = std::env::var(variable) {
+            if CPU_FLAG_WORDS.iter().any(|w| flags.contains(w)) {
+                println!(
+                    "package-fmu: ignoring ${variable} ({flags:?}): the FMU is built for baseline x86_64"
+                );
+            }
+        }
+        cmd.env_remove(variable);
+    }
+    cmd.env("CARGO_ENCODED_RUSTFLAGS", "")
+        .env("CARGO", &cargo)
+        .current_dir(&root)
+        .args(["--lib", "--message-format=json-render-diagnostics"])
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit());
     if release {
         cmd.arg("--release");
     }
+    let shown = format!("{:?} {:?}", cmd.get_program(), cmd.get_args().collect::<Vec<_>>());
     let output = cmd
         .output()
-        .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+        .map_err(|e| format!("cannot run {shown}: {e}"))?;
     if !output.status.success() {
-        return Err(format!(
-            "`{cargo} build --lib` (release: {release}) failed ({})",
-            output.status
-        ));
+        return Err(format!("{shown} failed ({})", output.status));
     }
     let stdout = String::from_utf8_lossy(&output.stdout);
     for line in stdout.lines() {
@@ -79,8 +168,9 @@ fn build_cdylib(release: bool) -> Result<PathBuf, String> {
     Err("cargo reported no cdylib artifact for the turborotor library".into())
 }
 
-/// Highest GLIBC_x.y symbol version the library references (scanned from its dynamic strings).
-fn glibc_floor(library: &[u8]) -> Option<String> {
+/// Highest GLIBC_x.y symbol version the library references (scanned from its dynamic strings;
+/// fmu-tests/test_portability.py reads the ELF version sections properly).
+fn glibc_floor(library: &[u8]) -> Option<(Vec<u32>, String)> {
     let mut best: Option<(Vec<u32>, String)> = None;
     let needle = b"GLIBC_";
     let mut i = 0;
@@ -101,14 +191,28 @@ fn glibc_floor(library: &[u8]) -> Option<String> {
             i += 1;
         }
     }
-    best.map(|(_, t)| t)
+    best
 }
 
-fn package(library: &Path, fmu: &Path) -> Result<(), String> {
+fn package(library: &Path, fmu: &Path, portable: bool) -> Result<(), String> {
     use zip::write::SimpleFileOptions;
     let root = repo_root();
     let so =
         std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    let floor = glibc_floor(&so);
+    if portable {
+        let limit = vec![PORTABLE_GLIBC.0, PORTABLE_GLIBC.1];
+        if let Some((version, text)) = &floor {
+            if *version > limit {
+                return Err(format!(
+                    "{} requires glibc {text}, above the portable build's {}.{}",
+                    library.display(),
+                    PORTABLE_GLIBC.0,
+                    PORTABLE_GLIBC.1
+                ));
+            }
+        }
+    }
     let model_file = root
         .join("resources")
         .join(turborotor::fmi::instance::DEFAULT_MODEL_FILE);
@@ -166,8 +270,8 @@ fn package(library: &Path, fmu: &Path) -> Result<(), String> {
         fmu.display(),
         entries.len()
     );
-    match glibc_floor(&so) {
-        Some(v) => println!("package-fmu: {MODEL_IDENTIFIER}.so requires glibc >= {v}"),
+    match floor {
+        Some((_, v)) => println!("package-fmu: {MODEL_IDENTIFIER}.so requires glibc >= {v}"),
         None => println!("package-fmu: {MODEL_IDENTIFIER}.so references no GLIBC_ symbol versions"),
     }
     Ok(())
@@ -177,14 +281,27 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = if args.iter().any(|a| a == "--write-model-description") {
         write_committed_files()
-    } else if let Some(bad) = args.iter().find(|a| *a != "--debug") {
+    } else if let Some(bad) = args.iter().find(|a| *a != "--debug" && *a != "--host") {
         Err(format!(
-            "unknown argument '{bad}'; expected --debug or --write-model-description"
+            "unknown argument '{bad}'; expected --debug, --host or --write-model-description"
         ))
     } else {
         let release = !args.iter().any(|a| a == "--debug");
-        build_cdylib(release)
-            .and_then(|so| package(&so, &repo_root().join("target/fmu/TurboRotor.fmu")))
+        let portable = !args.iter().any(|a| a == "--host");
+        let toolchain = if portable {
+            find_cargo_zigbuild().map(|cargo_zigbuild| Toolchain::Portable { cargo_zigbuild })
+        } else {
+            Ok(Toolchain::Host)
+        };
+        toolchain
+            .and_then(|toolchain| build_cdylib(release, &toolchain))
+            .and_then(|so| {
+                package(
+                    &so,
+                    &repo_root().join("target/fmu/TurboRotor.fmu"),
+                    portable,
+                )
+            })
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -173,7 +173,7 @@ pub fn index_html() -> String {
 /// docs/fmu.md of the repository.
 pub fn markdown() -> String {
     let mut md = String::new();
-    md.push_str("<!-- Generated from src/fmi/variables.rs by `cargo run --bin package-fmu -- --write-model-description`. Do not edit. -->\n");
+    md.push_str("<!-- Generated from src/fmi/variables.rs by `cargo run --features packager --bin package-fmu -- --write-model-description`. Do not edit. -->\n");
     md.push_str("# The TurboRotor FMU\n\n");
     md.push_str(OVERVIEW);
     md.push_str("\n\n");
@@ -182,11 +182,15 @@ pub fn markdown() -> String {
     md.push_str(RUNNING_NOTES);
     md.push_str("\n\n");
     md.push_str(INPUT_DERIVATIVE_NOTES);
-    md.push_str("\n\n## Building\n\n```sh\ncargo run --release --bin package-fmu   # writes target/fmu/TurboRotor.fmu\n```\n\n");
+    md.push_str("\n\n## Building\n\n```sh\ncargo run --release --features packager --bin package-fmu   # writes target/fmu/TurboRotor.fmu\n```\n\n");
     md.push_str(
-        "`package-fmu` runs `cargo build --release --lib` itself and packages the cdylib as \
+        "`package-fmu` builds the cdylib itself with `cargo-zigbuild zigbuild --release --lib \
+                 --target x86_64-unknown-linux-gnu.2.17` (zig links it against glibc 2.17, so the FMU \
+                 loads on Linux systems from RHEL 7 and Ubuntu 18.04 on; `scripts/setup.sh` installs zig \
+                 and cargo-zigbuild) and packages it as \
                  `binaries/linux64/TurboRotor.so`, with `modelDescription.xml`, \
-                 `resources/reference-turbo.toml` and `documentation/index.html`.\n\n",
+                 `resources/reference-turbo.toml` and `documentation/index.html`. The binary needs \
+                 baseline x86_64 only: AVX kernels are chosen at run time.\n\n",
     );
     md.push_str("## Variables\n\n| Name | VR | Causality | Unit | Start | Range | Description |\n|---|---|---|---|---|---|---|\n");
     for v in VARIABLES {
@@ -219,7 +223,7 @@ mod tests {
         assert!(
             committed == markdown(),
             "{MARKDOWN_PATH} differs from the text generated from src/fmi/variables.rs; regenerate it \
-             with `cargo run --bin package-fmu -- --write-model-description` and commit it"
+             with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
         );
     }
 

@@ -285,7 +285,7 @@ mod tests {
         assert!(
             committed == model_description_xml(),
             "{COMMITTED_PATH} differs from the description generated from src/fmi/variables.rs; \
-             regenerate it with `cargo run --bin package-fmu -- --write-model-description` and commit it"
+             regenerate it with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
         );
     }
 
