@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::colour::ColourScale;
+use super::output::{write_figure, PlotError};
 use super::svg::{element, escape, palette, px, Colour};
 use super::ticks::{decade_exponent, format_linear, inner_linear, log_ticks, loose_linear};
 
@@ -411,22 +412,7 @@ pub struct Figure {
     auto_colours: usize,
 }
 
-/// Failure to write a figure.
-#[derive(Debug)]
-pub struct PlotError {
-    pub path: String,
-    pub source: std::io::Error,
-}
-
-impl std::fmt::Display for PlotError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "cannot write plot to {}: {}", self.path, self.source)
-    }
-}
-
-impl std::error::Error for PlotError {}
-
-const FONT: &str = "DejaVu Sans, Helvetica, Arial, sans-serif";
+pub(crate) const FONT: &str = "DejaVu Sans, Helvetica, Arial, sans-serif";
 const TICK_FONT: f64 = 12.0;
 const LABEL_FONT: f64 = 14.0;
 const LEGEND_FONT: f64 = 12.0;
@@ -916,12 +902,9 @@ impl Figure {
         out
     }
 
-    /// Write the SVG to `path`.
+    /// Write the figure to `path`, as SVG or PNG by the extension (see `write_figure`).
     pub fn save(&self, path: &Path) -> Result<(), PlotError> {
-        std::fs::write(path, self.to_svg()).map_err(|source| PlotError {
-            path: path.display().to_string(),
-            source,
-        })
+        write_figure(path, &self.to_svg())
     }
 
     fn draw_grid(&self, out: &mut String, f: &Frame) {

@@ -5,8 +5,9 @@
 use std::path::Path;
 
 use super::figure::{
-    Anchor, Annotation, Axis, Dash, Figure, LegendPosition, LineSeries, Marker, PlotError, Shape,
+    Anchor, Annotation, Axis, Dash, Figure, LegendPosition, LineSeries, Marker, Shape,
 };
+use super::output::PlotError;
 use super::svg::Colour;
 use crate::model::RotorModel;
 

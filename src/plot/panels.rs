@@ -2,7 +2,7 @@
 //! spectrum). Each figure is rendered on its own and nested as an inner `<svg>`; its clip path
 //! gets a panel-specific id so the panels do not clip each other.
 
-use super::figure::Figure;
+use super::figure::{Figure, FONT};
 use super::svg::{escape, px};
 
 /// The figures in rows of `columns`, each at its own size, under an optional title.
@@ -15,7 +15,7 @@ pub fn panels_svg(title: &str, figures: &[Figure], columns: usize) -> String {
     let width = cell_w * columns.min(figures.len().max(1)) as f64;
     let height = top + cell_h * rows as f64;
     let mut out = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"Helvetica, Arial, sans-serif\">\n<rect x=\"0\" y=\"0\" width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"{FONT}\">\n<rect x=\"0\" y=\"0\" width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n",
         w = px(width),
         h = px(height)
     );

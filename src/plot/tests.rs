@@ -390,3 +390,169 @@ fn panels_nest_figures_with_distinct_clip_paths() {
     );
     save_sample("panels.svg", &svg);
 }
+
+/// Width, height and RGBA pixels of a PNG, read by an independent decoder.
+fn decode_png(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
+    let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+        .read_info()
+        .expect("PNG header");
+    let mut pixels = vec![0; reader.output_buffer_size().expect("image size")];
+    let info = reader.next_frame(&mut pixels).expect("PNG data");
+    assert_eq!(
+        (info.color_type, info.bit_depth),
+        (png::ColorType::Rgba, png::BitDepth::Eight)
+    );
+    pixels.truncate(info.buffer_size());
+    (info.width, info.height, pixels)
+}
+
+/// Pixels in rows [y0, y1) darker than mid grey: drawn text and lines on the white background.
+fn dark_pixels(width: u32, pixels: &[u8], y0: u32, y1: u32) -> usize {
+    pixels
+        .chunks_exact(4)
+        .enumerate()
+        .filter(|(i, p)| {
+            let y = (*i as u32) / width;
+            y >= y0 && y < y1 && (p[0] as u32 + p[1] as u32 + p[2] as u32) < 3 * 100
+        })
+        .count()
+}
+
+fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("turborotor-plot-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch dir");
+    dir
+}
+
+#[test]
+fn png_figure_is_written_at_twice_the_svg_size_with_text_and_colours() {
+    let dir = scratch_dir("png");
+    let fig = campbell_like();
+    let path = dir.join("campbell.png");
+    fig.save(&path).expect("write PNG");
+    let bytes = std::fs::read(&path).expect("read PNG");
+    assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "PNG signature");
+    let (w, h, pixels) = decode_png(&bytes);
+    assert_eq!(
+        (w, h),
+        (
+            (fig.width * PNG_SCALE as f64).ceil() as u32,
+            (fig.height * PNG_SCALE as f64).ceil() as u32
+        )
+    );
+    // The red operating-speed line is drawn in its own colour.
+    let red = pixels
+        .chunks_exact(4)
+        .filter(|p| p[..3] == [Colour::RED.0, Colour::RED.1, Colour::RED.2])
+        .count();
+    assert!(red > 100, "{red} red pixels");
+    // The title is set in the embedded font: without it the band above the plot stays blank.
+    let band = (0, 30 * PNG_SCALE as u32);
+    let mut untitled = campbell_like();
+    untitled.title = String::new();
+    let (_, _, blank) = decode_png(&svg_to_png(&untitled.to_svg(), PNG_SCALE).unwrap());
+    let (with_title, without) = (
+        dark_pixels(w, &pixels, band.0, band.1),
+        dark_pixels(w, &blank, band.0, band.1),
+    );
+    assert!(
+        with_title > without + 300,
+        "title band: {with_title} dark pixels with the title, {without} without"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn svg_and_png_are_chosen_by_extension_and_others_are_refused() {
+    use std::path::Path;
+    assert_eq!(
+        FigureFormat::from_path(Path::new("a/b.SVG")).unwrap(),
+        FigureFormat::Svg
+    );
+    assert_eq!(
+        FigureFormat::from_path(Path::new("b.Png")).unwrap(),
+        FigureFormat::Png
+    );
+    let dir = scratch_dir("ext");
+    let fig = campbell_like();
+    let svg_path = dir.join("c.svg");
+    fig.save(&svg_path).unwrap();
+    assert_eq!(std::fs::read_to_string(&svg_path).unwrap(), fig.to_svg());
+    for name in ["c.pdf", "c", "c.svg.txt"] {
+        let path = dir.join(name);
+        let err = write_figure(&path, &fig.to_svg()).unwrap_err();
+        let text = err.to_string();
+        assert!(
+            matches!(err, PlotError::Format { .. })
+                && text.contains(name)
+                && text.contains(".svg or .png"),
+            "{text}"
+        );
+        assert!(!path.exists(), "{name} written despite the error");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn nested_panels_and_mode_shapes_render_to_png() {
+    let figs: Vec<Figure> = (0..3)
+        .map(|i| {
+            let mut f = Figure::new(
+                &format!("panel {i}"),
+                Axis::linear("x", "m"),
+                Axis::linear("y", "m"),
+            )
+            .size(300.0, 250.0);
+            f.line(LineSeries::new(
+                "a",
+                vec![0.0, 1.0],
+                vec![0.0, i as f64 + 1.0],
+            ));
+            f
+        })
+        .collect();
+    let (w, h, pixels) =
+        decode_png(&svg_to_png(&panels_svg("three panels", &figs, 2), 1.0).unwrap());
+    assert_eq!((w, h), (600, 36 + 2 * 250));
+    // Every panel is drawn: each quadrant holds its frame, ticks and labels.
+    for (x0, y0) in [(0, 36), (300, 36), (0, 286)] {
+        let dark = pixels
+            .chunks_exact(4)
+            .enumerate()
+            .filter(|(i, p)| {
+                let (x, y) = ((*i as u32) % w, (*i as u32) / w);
+                (x0..x0 + 300).contains(&x) && (y0..y0 + 250).contains(&y) && p[0] < 100
+            })
+            .count();
+        assert!(dark > 500, "panel at ({x0}, {y0}): {dark} dark pixels");
+    }
+    // The empty fourth cell stays white.
+    assert_eq!(
+        pixels
+            .chunks_exact(4)
+            .enumerate()
+            .filter(|(i, p)| (*i as u32) % w >= 300
+                && (*i as u32) / w >= 286
+                && p[..3] != [255, 255, 255])
+            .count(),
+        0
+    );
+    let model = small_model();
+    let mut plot = ModeShapePlot::new("modes", RotorOutline::from_model(&model));
+    let z = model.station_positions();
+    let shape = z.iter().map(|z| 1.0 - 10.0 * z).collect();
+    plot.add_shape("mode 1", z, shape);
+    let dir = scratch_dir("mode");
+    let path = dir.join("mode.png");
+    plot.save(&path).unwrap();
+    let (w, h, _) = decode_png(&std::fs::read(&path).unwrap());
+    let fig = plot.to_figure();
+    assert_eq!(
+        (w, h),
+        (
+            (fig.width * 2.0).ceil() as u32,
+            (fig.height * 2.0).ceil() as u32
+        )
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
