@@ -1,7 +1,11 @@
-//! Radix-2 complex FFT (iterative, in place) and the windowed DTFT at one frequency, which the
-//! spectrum uses to refine peaks between bins.
+//! Complex FFTs (by rustfft: SIMD kernels, 3 to 8 times faster than the radix-2 transform this
+//! module used to carry, see examples/bench_fft.rs) and the windowed DTFT at one frequency, which
+//! the spectra use to refine peaks between bins.
 
 use std::f64::consts::PI;
+
+pub use rustfft::num_complex::Complex64;
+use rustfft::FftPlanner;
 
 /// A complex sample as (re, im). Kept as a plain pair so the results layer needs no numeric crate.
 pub type Complex = (f64, f64);
@@ -11,43 +15,40 @@ pub fn next_power_of_two(n: usize) -> usize {
     n.max(1).next_power_of_two()
 }
 
-/// In-place forward DFT X_k = sum_n x_n exp(-2 pi i k n / N). `data.len()` must be a power of two
-/// (checked by the caller; returns false otherwise and leaves the data untouched).
+/// Forward DFT X_k = sum_n x_n exp(-2 pi i k n / N) in place, any length (rustfft; planned per
+/// call: for one-off spectra, not for hot loops, which keep their own plans).
+pub fn fft_forward(data: &mut [Complex64]) {
+    if data.len() > 1 {
+        FftPlanner::new().plan_fft_forward(data.len()).process(data);
+    }
+}
+
+/// The same on (re, im) pairs. `data.len()` must be a power of two (the callers' zero padding;
+/// returns false otherwise and leaves the data untouched).
 pub fn fft_in_place(data: &mut [Complex]) -> bool {
     let n = data.len();
     if n == 0 || !n.is_power_of_two() {
         return false;
     }
-    // Bit-reversal permutation.
-    let bits = n.trailing_zeros();
-    if bits > 0 {
-        for i in 0..n {
-            let j = i.reverse_bits() >> (usize::BITS - bits);
-            if j > i {
-                data.swap(i, j);
-            }
-        }
-    }
-    let mut len = 2;
-    while len <= n {
-        let ang = -2.0 * PI / len as f64;
-        let (w_re, w_im) = (ang.cos(), ang.sin());
-        for start in (0..n).step_by(len) {
-            // Twiddle by recurrence within the block; re-seeded per block to limit round-off.
-            let (mut c, mut s) = (1.0, 0.0);
-            for k in 0..len / 2 {
-                let (a, b) = (data[start + k], data[start + k + len / 2]);
-                let t = (b.0 * c - b.1 * s, b.0 * s + b.1 * c);
-                data[start + k] = (a.0 + t.0, a.1 + t.1);
-                data[start + k + len / 2] = (a.0 - t.0, a.1 - t.1);
-                let c_next = c * w_re - s * w_im;
-                s = c * w_im + s * w_re;
-                c = c_next;
-            }
-        }
-        len <<= 1;
+    let mut buf: Vec<Complex64> = data
+        .iter()
+        .map(|&(re, im)| Complex64::new(re, im))
+        .collect();
+    fft_forward(&mut buf);
+    for (d, b) in data.iter_mut().zip(&buf) {
+        *d = (b.re, b.im);
     }
     true
+}
+
+/// exp(-2 pi i k / m) for k < m / 2 (the whirl estimate recombines short transforms with them).
+pub fn twiddle_table(m: usize) -> Vec<Complex> {
+    (0..m / 2)
+        .map(|k| {
+            let a = -2.0 * PI * k as f64 / m as f64;
+            (a.cos(), a.sin())
+        })
+        .collect()
 }
 
 /// Windowed DTFT of uniformly sampled `z` at frequency `f` [Hz]: sum_n w_n z_n exp(-2 pi i f n dt).
@@ -120,6 +121,28 @@ mod tests {
         }
         let mut odd = vec![(0.0, 0.0); 6];
         assert!(!fft_in_place(&mut odd), "not a power of two");
+    }
+
+    #[test]
+    fn fft_forward_matches_naive_dft_for_any_length() {
+        for n in [1usize, 3, 12, 128, 1000] {
+            let x: Vec<Complex> = (0..n)
+                .map(|i| {
+                    (
+                        (i as f64 * 0.71).cos() - 0.02 * i as f64,
+                        (i as f64 * 0.23).sin(),
+                    )
+                })
+                .collect();
+            let mut y: Vec<Complex64> = x.iter().map(|&(re, im)| Complex64::new(re, im)).collect();
+            fft_forward(&mut y);
+            for (a, b) in y.iter().zip(naive_dft(&x)) {
+                assert!(
+                    (a.re - b.0).abs() < 1e-9 && (a.im - b.1).abs() < 1e-9,
+                    "n={n}"
+                );
+            }
+        }
     }
 
     #[test]

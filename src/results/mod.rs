@@ -14,7 +14,9 @@ mod settle;
 mod spectrum;
 pub mod streaming;
 
-pub use fft::{dtft_at, fft_in_place, hann, next_power_of_two, Complex};
+pub use fft::{
+    dtft_at, fft_forward, fft_in_place, hann, next_power_of_two, twiddle_table, Complex, Complex64,
+};
 pub use limit_cycle::{classify, LimitCycle, OrbitState};
 pub use orbit::{max_diameter, orbit_size, OrbitSize};
 pub use probe::{analyse_orbit, AnalysisOptions, OrbitAnalysis};

@@ -10,7 +10,7 @@
 //! FFT. Peaks are refined between bins by maximising the windowed DTFT, which also gives their
 //! amplitude free of the window's scalloping loss.
 
-use super::fft::{dtft_at, fft_in_place, hann, next_power_of_two, Complex};
+use super::fft::{dtft_at, fft_forward, hann, next_power_of_two, Complex, Complex64};
 use super::ResultsError;
 use serde::{Deserialize, Serialize};
 
@@ -129,11 +129,11 @@ impl Prepared {
     fn spectrum(&self) -> Spectrum {
         let n = self.z.len();
         let nfft = next_power_of_two(2 * n);
-        let mut buf = vec![(0.0, 0.0); nfft];
+        let mut buf = vec![Complex64::new(0.0, 0.0); nfft];
         for (b, (z, w)) in buf.iter_mut().zip(self.z.iter().zip(&self.window)) {
-            *b = (z.0 * w, z.1 * w);
+            *b = Complex64::new(z.0 * w, z.1 * w);
         }
-        fft_in_place(&mut buf);
+        fft_forward(&mut buf);
         let df = 1.0 / (nfft as f64 * self.dt);
         // Reorder so frequencies ascend: bins nfft/2.. are the negative ones.
         let half = nfft / 2;
@@ -145,7 +145,7 @@ impl Prepared {
                 k as f64
             };
             f.push(signed * df);
-            a.push(buf[k].0.hypot(buf[k].1) / self.window_sum);
+            a.push(buf[k].re.hypot(buf[k].im) / self.window_sum);
         }
         Spectrum {
             frequency_hz: f,

@@ -12,9 +12,11 @@
 //!
 //! Pure numerics: no simulator, no FMI types.
 
-use super::fft::Complex;
+use super::fft::{twiddle_table, Complex, Complex64};
+use rustfft::{Fft, FftPlanner};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Cubic Hermite resampling onto the grid t_k = origin + k dt (k = 0, 1, ...). Knots must come
 /// in increasing time; every grid time in (previous knot, new knot] is emitted once, the first
@@ -473,37 +475,6 @@ fn suffix_row(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
     }
 }
 
-/// In-place forward DFT of `data` (radix 2, decimation in time; length a power of two dividing
-/// 2 x twiddles.len()) with the twiddles exp(-2 pi i k / (2 twiddles.len())), k < len: no serial
-/// twiddle recurrence, and exact twiddles.
-fn fft_radix2(data: &mut [Complex], twiddles: &[Complex]) {
-    let m = data.len();
-    let bits = m.trailing_zeros();
-    if m < 2 {
-        return;
-    }
-    for i in 0..m {
-        let j = i.reverse_bits() >> (usize::BITS - bits);
-        if j > i {
-            data.swap(i, j);
-        }
-    }
-    let table = 2 * twiddles.len();
-    let mut half = 1;
-    while half < m {
-        let stride = table / (2 * half);
-        for block in data.chunks_exact_mut(2 * half) {
-            let (lo, hi) = block.split_at_mut(half);
-            for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
-                let w = twiddles[k * stride];
-                let t = (b.0 * w.0 - b.1 * w.1, b.0 * w.1 + b.1 * w.0);
-                (*a, *b) = ((a.0 + t.0, a.1 + t.1), (a.0 - t.0, a.1 - t.1));
-            }
-        }
-        half *= 2;
-    }
-}
-
 /// Settings of the sub-synchronous whirl search.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WhirlSearch {
@@ -542,6 +513,42 @@ pub struct WhirlEstimate {
     pub synchronous_amplitude: f64,
 }
 
+/// Planned FFTs, indexed by log2 of the length minus one.
+#[derive(Clone)]
+struct FftPlans(Vec<Arc<dyn Fft<f64>>>);
+
+impl std::fmt::Debug for FftPlans {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "FftPlans(lengths 2 to {})", 1usize << self.0.len())
+    }
+}
+
+impl FftPlans {
+    fn up_to(m: usize) -> FftPlans {
+        let mut planner = FftPlanner::new();
+        FftPlans(
+            (1..=m.trailing_zeros())
+                .map(|b| planner.plan_fft_forward(1 << b))
+                .collect(),
+        )
+    }
+
+    fn scratch_len(&self) -> usize {
+        self.0
+            .iter()
+            .map(|p| p.get_inplace_scratch_len())
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// Transform every consecutive chunk of length `len` (a planned power of two) in `data`.
+    fn forward(&self, len: usize, data: &mut [Complex64], scratch: &mut [Complex64]) {
+        if len >= 2 {
+            self.0[len.trailing_zeros() as usize - 1].process_with_scratch(data, scratch);
+        }
+    }
+}
+
 /// Whirl line search over the samples of two channels (x, y) of a full `SampleRing`.
 #[derive(Debug, Clone)]
 pub struct WhirlEstimator {
@@ -554,9 +561,13 @@ pub struct WhirlEstimator {
     z_re: Vec<f64>,
     z_im: Vec<f64>,
     /// Zero-padded spectrum (power of two >= 2 x capacity).
-    spectrum: Vec<Complex>,
-    /// exp(-2 pi i k / spectrum length), k < length / 2: the FFT's twiddle factors.
+    spectrum: Vec<Complex64>,
+    /// exp(-2 pi i k / spectrum length), k < length / 2: the recombination's twiddle factors.
     twiddles: Vec<Complex>,
+    /// Forward FFTs of every power-of-two length 2 .. spectrum length, planned here so that an
+    /// estimate allocates nothing, and their shared scratch.
+    plans: FftPlans,
+    scratch: Vec<Complex64>,
     /// The low bins of the spectrum (the searched band and its neighbours).
     bins: Vec<Complex>,
 }
@@ -571,12 +582,9 @@ impl WhirlEstimator {
             .collect();
         let window_sum = window.iter().sum();
         let m = (2 * n).next_power_of_two();
-        let twiddles = (0..m / 2)
-            .map(|k| {
-                let a = -2.0 * PI * k as f64 / m as f64;
-                (a.cos(), a.sin())
-            })
-            .collect();
+        let twiddles = twiddle_table(m);
+        let plans = FftPlans::up_to(m);
+        let scratch = vec![Complex64::default(); plans.scratch_len()];
         WhirlEstimator {
             search,
             window,
@@ -584,8 +592,10 @@ impl WhirlEstimator {
             z: vec![(0.0, 0.0); n],
             z_re: vec![0.0; n],
             z_im: vec![0.0; n],
-            spectrum: vec![(0.0, 0.0); m],
+            spectrum: vec![Complex64::default(); m],
             twiddles,
+            plans,
+            scratch,
             bins: vec![(0.0, 0.0); m],
         }
     }
@@ -600,20 +610,29 @@ impl WhirlEstimator {
         let n = self.z.len();
         let count = count.min(m);
         let l = count.next_power_of_two().max(2);
+        let c64 = |v: Complex| Complex64::new(v.0, v.1);
         if l >= m {
-            self.spectrum[..n].copy_from_slice(&self.z);
-            self.spectrum[n..].fill((0.0, 0.0));
-            fft_radix2(&mut self.spectrum, &self.twiddles);
-            self.bins[..count].copy_from_slice(&self.spectrum[..count]);
+            for (s, z) in self.spectrum.iter_mut().zip(&self.z) {
+                *s = c64(*z);
+            }
+            self.spectrum[n..].fill(Complex64::default());
+            self.plans.forward(m, &mut self.spectrum, &mut self.scratch);
+            for (b, s) in self.bins[..count].iter_mut().zip(&self.spectrum) {
+                *b = (s.re, s.im);
+            }
             return;
         }
         let p = m / l;
         for (r, y) in self.spectrum.chunks_exact_mut(l).enumerate() {
             for (q, v) in y.iter_mut().enumerate() {
-                *v = self.z.get(r + p * q).copied().unwrap_or((0.0, 0.0));
+                *v = self
+                    .z
+                    .get(r + p * q)
+                    .map_or(Complex64::default(), |z| c64(*z));
             }
-            fft_radix2(y, &self.twiddles);
         }
+        // All P transforms in one call.
+        self.plans.forward(l, &mut self.spectrum, &mut self.scratch);
         let half = m / 2;
         for (k, bin) in self.bins[..count].iter_mut().enumerate() {
             let (mut re, mut im) = (0.0, 0.0);
@@ -626,8 +645,8 @@ impl WhirlEstimator {
                     (-t.0, -t.1)
                 };
                 let v = y[k];
-                re += v.0 * w.0 - v.1 * w.1;
-                im += v.0 * w.1 + v.1 * w.0;
+                re += v.re * w.0 - v.im * w.1;
+                im += v.re * w.1 + v.im * w.0;
             }
             *bin = (re, im);
         }
