@@ -28,3 +28,9 @@ if ! .venv/bin/python -c 'import fmpy, pytest' >/dev/null 2>&1; then
   echo "setup: installing Python test requirements into .venv"
   .venv/bin/python -m pip install -q --disable-pip-version-check -r fmu-tests/requirements.txt
 fi
+# >>> turborotor-studies: the design-study package (python/turborotor_studies) and its requirements
+if ! .venv/bin/python -c 'import turborotor_studies, dask, distributed, pyarrow, pandas, scipy, SALib, matplotlib' >/dev/null 2>&1; then
+  echo "setup: installing python/turborotor_studies into .venv"
+  .venv/bin/python -m pip install -q --disable-pip-version-check -e python/turborotor_studies
+fi
+# <<< turborotor-studies

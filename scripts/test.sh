@@ -15,3 +15,5 @@ if ls fmu-tests/test_*.py >/dev/null 2>&1; then
   echo "== pytest fmu-tests"
   .venv/bin/python -m pytest -q fmu-tests
 fi
+
+echo "== pytest python/turborotor_studies" && .venv/bin/python -m pytest -q python/turborotor_studies/tests
