@@ -243,7 +243,7 @@ def _model_path(r: _Reader, study: dict[str, Any], base_dir: Path) -> Path | Non
         return None
     path = (base_dir / text).resolve()
     if not path.is_file():
-        raise r.fail("study.model", f"'{text}' is not a file (resolved to {path.name} beside the study file)")
+        raise r.fail("study.model", f"'{text}' is not a file (looked for {path}, relative to the study file)")
     return path
 
 
@@ -410,7 +410,7 @@ def _check_analysis(
         raise r.fail(
             path,
             f"'{p.name}' cannot be varied by the stability analysis: stability-map has no "
-            f"{'option for it' if option is None else option} (its overrides: {have}); "
+            f"{'option for it' if option is None else option} (its options: {have}); "
             "vary it in a study without [stability]",
         )
 
