@@ -129,3 +129,15 @@ def test_a_task_is_a_small_picklable_record(serial) -> None:
     row = run_task(pickle.loads(pickle.dumps(task)))
     stored = next(r for r in rows if (r["sample"], r["analysis"], r["speed_rpm"]) == (0, "transient", task.speed_rpm))
     assert row == {k: stored[k] for k in row}
+
+
+def test_a_run_over_its_wall_budget_is_stopped_and_kept_as_failed(serial) -> None:
+    study, rows, _ = serial
+    task = study.tasks[0]
+    row = run_task(dataclasses.replace(task, job=dataclasses.replace(task.job, max_wall=-1.0)))
+    assert row["status"] == "failed"
+    assert "exceeded max_wall = -1 s of wall time" in row["error"], row["error"]
+    # The next run starts from a new instance and gives the stored row.
+    again = run_task(task)
+    stored = next(r for r in rows if (r["sample"], r["analysis"], r["speed_rpm"]) == (0, "transient", task.speed_rpm))
+    assert again == {k: stored[k] for k in again}

@@ -62,6 +62,7 @@ BAD = {
     "speed out of range": ('"80000 rpm"', '"800000 rpm"', "transient.speeds[1]", "outside (0, 50000]"),
     "duration too short": ('duration = "0.02 s"', 'duration = "1 ms"', "transient.duration", "outside 0.002 s"),
     "step does not divide": ('step = "1 ms"', 'step = "0.7 ms"', "transient.step", "equal steps"),
+    "wall budget out of range": ('step = "1 ms"', 'step = "1 ms"\nmax_wall = "0.5 s"', "transient.max_wall", "outside 1 s to 1e6 s"),
     "zero samples": ('samples = 16', 'samples = 0', "study.samples", "outside the allowed range 1"),
     "samples not a number": ('samples = 16', 'samples = "16"', "study.samples", "whole number"),
     "samples for a grid": ('method = "lhs"', 'method = "grid"', "study.samples", "not for method \"grid\""),

@@ -14,6 +14,7 @@ import ctypes
 import math
 import shutil
 import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -60,6 +61,7 @@ class TransientJob:
     step: float
     parameters: tuple[tuple[str, float], ...]
     outputs: tuple[str, ...]
+    max_wall: float = 600.0  # s: a run still going after this wall time is stopped as failed
 
 
 class _Instance:
@@ -157,7 +159,14 @@ def _simulate(inst: _Instance, job: TransientJob) -> dict[str, float]:
     sums = [0.0] * len(vrs)
     counted = 0
     last: list[float] = []
+    deadline = time.monotonic() + job.max_wall
     for k in range(n_steps):
+        if time.monotonic() > deadline:
+            raise RuntimeError(
+                f"stopped at t = {k * job.step:.6g} s of {job.duration:g} s: the run exceeded "
+                f"max_wall = {job.max_wall:g} s of wall time (contact or violent whirl makes the "
+                "integrator's steps small)"
+            )
         s.doStep(currentCommunicationPoint=k * job.step, communicationStepSize=job.step)
         if 2 * (k + 1) > n_steps:
             last = s.getReal(vrs)

@@ -37,7 +37,8 @@ STABILITY_OUTPUTS: dict[str, Quantity] = {
 
 _TOP_KEYS = ("study", "transient", "stability", "parameter", "limit")
 _STUDY_KEYS = ("name", "method", "samples", "seed", "model")
-_TRANSIENT_KEYS = ("speeds", "duration", "outputs", "step")
+_TRANSIENT_KEYS = ("speeds", "duration", "outputs", "step", "max_wall")
+DEFAULT_MAX_WALL = 600.0  # s of wall time per run
 _STABILITY_KEYS = ("speeds", "modes")
 _PARAMETER_KEYS = ("name", "distribution", "mean", "std", "low", "high", "mode", "value", "levels")
 _LIMIT_KEYS = ("output", "min", "max")
@@ -83,6 +84,7 @@ class TransientSpec:
     duration: float  # s
     step: float  # s
     outputs: tuple[str, ...]
+    max_wall: float = DEFAULT_MAX_WALL  # s of wall time before a run is stopped and recorded as failed
 
 
 @dataclass(frozen=True)
@@ -287,7 +289,11 @@ def _transient(r: _Reader, data: Any, catalog: Catalog) -> TransientSpec:
             )
     if len(set(outputs)) != len(outputs):
         raise r.fail("transient.outputs", "an output is listed twice")
-    return TransientSpec(speeds, duration, duration / round(steps), tuple(outputs))
+    max_wall = r.quantity(t, "transient", "max_wall", Quantity.TIME)
+    max_wall = DEFAULT_MAX_WALL if max_wall is None else max_wall
+    if not 1.0 <= max_wall <= 1e6:
+        raise r.fail("transient.max_wall", f"'{t['max_wall']}' = {max_wall:g} s is outside 1 s to 1e6 s")
+    return TransientSpec(speeds, duration, duration / round(steps), tuple(outputs), max_wall)
 
 
 def _stability(r: _Reader, data: Any) -> StabilitySpec:

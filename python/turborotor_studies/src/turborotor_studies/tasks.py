@@ -61,7 +61,7 @@ def make_tasks(spec: StudySpec, samples: list[dict[str, float]], fmu: str, binar
         if spec.transient:
             t = spec.transient
             for speed in t.speeds:
-                job = TransientJob(fmu, model, speed, t.duration, t.step, fmu_params, t.outputs)
+                job = TransientJob(fmu, model, speed, t.duration, t.step, fmu_params, t.outputs, t.max_wall)
                 tasks.append(Task(i, TRANSIENT, pairs, job))
         if spec.stability:
             s = spec.stability
