@@ -260,13 +260,16 @@ def _histograms(study: dict[str, Any], series: list[Series], quantities: dict[st
     limits = {l["output"]: l for l in study["limits"]}
     for output, q in quantities.items():
         fig, ax = plt.subplots(figsize=(6.4, 3.6))
-        empty = 0
-        for s in (s for s in series if s.output == output):
-            v = np.array([display(x, q) for x in s.frame[output].to_numpy(dtype=float)])
-            empty += int(np.isnan(v).sum())
+        groups = [(s, np.array([display(x, q) for x in s.frame[output].to_numpy(dtype=float)]))
+                  for s in series if s.output == output]
+        empty = sum(int(np.isnan(v).sum()) for _, v in groups)
+        known = np.concatenate([v[~np.isnan(v)] for _, v in groups])
+        # One set of bins for every speed, so the histograms compare.
+        edges = np.histogram_bin_edges(known, bins=max(10, min(40, int(2 * np.sqrt(len(known) / max(1, len(groups)))) + 1))) if len(known) else 10
+        for s, v in groups:
             v = v[~np.isnan(v)]
             if len(v):
-                ax.hist(v, bins=max(5, min(40, int(np.sqrt(len(v))) + 1)), alpha=0.55,
+                ax.hist(v, bins=edges, alpha=0.55,
                         label="stability map" if s.speed_rpm is None else f"{s.speed_rpm:.0f} rpm")
         lim = limits.get(output)
         for key in ("min", "max"):
