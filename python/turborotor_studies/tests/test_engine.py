@@ -52,22 +52,22 @@ def test_two_workers_give_exactly_the_serial_rows(serial, tmp_path) -> None:
 
 
 def test_a_killed_worker_loses_no_sample(serial, tmp_path) -> None:
-    from distributed import Client, LocalCluster
+    from distributed import LocalCluster
 
     study, rows, _ = serial
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-        with Client(cluster) as client:
-            pids = client.run(os.getpid)
-            victim = sorted(pids.values())[0]
-            seen = []
+        # The workers' pids from their nannies: no second client in this process.
+        pids = sorted(nanny.process.pid for nanny in cluster.workers.values())
+        victim = pids[0]
+        seen = []
 
-            def kill_after_three(row: dict) -> None:
-                seen.append(row)
-                if len(seen) == 3:
-                    os.kill(victim, signal.SIGKILL)
+        def kill_after_three(row: dict) -> None:
+            seen.append(row)
+            if len(seen) == 3:
+                os.kill(victim, signal.SIGKILL)
 
-            run_study(study, tmp_path / "out", _quiet(scheduler=cluster.scheduler_address, on_result=kill_after_three))
-            assert victim not in client.run(os.getpid).values()
+        run_study(study, tmp_path / "out", _quiet(scheduler=cluster.scheduler_address, on_result=kill_after_three))
+        assert victim not in [nanny.process.pid for nanny in cluster.workers.values()]
     assert _rows(tmp_path / "out") == rows
 
 

@@ -184,10 +184,13 @@ def _execute_dask(tasks: list[Task], options: RunOptions) -> Generator[dict[str,
 
 
 def _result(future: Any, task: Task) -> dict[str, Any]:
-    """The task's row, or a failed row when the cluster could not run it (e.g. workers died)."""
+    """The task's row, or a failed row when its runs killed worker after worker. Other cluster
+    errors stop the study (the rows so far are kept; run again to resume)."""
+    from distributed import KilledWorker
+
     try:
         return future.result()
-    except Exception as e:
+    except KilledWorker as e:
         row: dict[str, Any] = {"sample": task.sample, "analysis": task.analysis, "speed_rpm": task.speed_rpm}
         row.update(dict(task.values))
         row.update(status="failed", error=f"{type(e).__name__}: {e}")

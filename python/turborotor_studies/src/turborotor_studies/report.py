@@ -174,13 +174,15 @@ def _limits_section(study: dict[str, Any], series: list[Series], quantities: dic
         )
         for s in (s for s in series if s.output == lim["output"]):
             n = len(s.frame)
+            missing = study["samples"] - n  # failed or not yet run: not in the estimate
             if n == 0:
-                rows.append([s.title, text, 0, "", "", ""])
+                rows.append([s.title, text, 0, missing, "", "", ""])
                 continue
             k = int(crossings(s.frame[s.output], lim["min"], lim["max"], s.output).sum())
             p, lo, hi = crossing_probability(k, n)
-            rows.append([s.title, text, n, k, f"{p:.3f}", f"{lo:.3f} to {hi:.3f}"])
-    header = ["output", "limit", "samples", "crossing", "probability", f"{CONFIDENCE:.0%} interval (exact)"]
+            rows.append([s.title, text, n, missing, k, f"{p:.3f}", f"{lo:.3f} to {hi:.3f}"])
+    header = ["output", "limit", "samples ok", "failed or not run", "crossing", "probability",
+              f"{CONFIDENCE:.0%} interval (exact, over the samples ok)"]
     return "<h2>Probability of crossing each limit</h2>" + _table(header, rows, left=2)
 
 
