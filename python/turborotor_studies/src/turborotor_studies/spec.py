@@ -18,7 +18,7 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-from .parameters import NO_EFFECT, PARAMETERS, CliOverride, Parameter, cli_option, in_range, range_text
+from .parameters import NO_EFFECT, PARAMETERS, Parameter, cli_option, in_range, range_text
 from .units import Quantity, UnitError, example, parse_quantity
 
 METHODS = ("monte-carlo", "lhs", "grid", "sobol")
@@ -461,7 +461,3 @@ def _limits(r: _Reader, data: Any, outputs: dict[str, Quantity]) -> tuple[LimitS
         out.append(LimitSpec(name, low, high))
     return tuple(out)
 
-
-def parameter_uses_cli(p: Parameter) -> bool:
-    """Whether the stability analysis needs a CLI option for this parameter."""
-    return isinstance(p.cli, CliOverride)
