@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One-time set-up on a fresh machine: libclang for bindgen, qemu-user for the baseline-CPU test,
-# a Python venv with fmpy and pytest, and zig with cargo-zigbuild (from the Python package index)
+# a Python venv with fmpy, pytest and matplotlib, the design-study package, and zig with cargo-zigbuild (from the Python package index)
 # for the portable FMU build against glibc 2.17. Idempotent: a second run only checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,7 +29,7 @@ if [ ! -x .venv/bin/python ]; then
   echo "setup: creating .venv"
   python3 -m venv .venv
 fi
-if ! .venv/bin/python -c 'import fmpy, pytest' >/dev/null 2>&1; then
+if ! .venv/bin/python -c 'import fmpy, pytest, matplotlib' >/dev/null 2>&1; then
   echo "setup: installing Python test requirements into .venv"
   .venv/bin/python -m pip install -q --disable-pip-version-check -r fmu-tests/requirements.txt
 fi
@@ -42,4 +42,10 @@ if [ "$(.venv/bin/python -m ziglang version 2>/dev/null)" != "$ZIGLANG_VERSION" 
   echo "setup: installing zig $ZIGLANG_VERSION and cargo-zigbuild $CARGO_ZIGBUILD_VERSION into .venv"
   .venv/bin/python -m pip install -q --disable-pip-version-check \
     "ziglang==$ZIGLANG_VERSION" "cargo-zigbuild==$CARGO_ZIGBUILD_VERSION"
+fi
+
+# The design-study package (python/turborotor_studies) and its requirements.
+if ! .venv/bin/python -c 'import turborotor_studies, dask, distributed, pyarrow, pandas, scipy, SALib, matplotlib' >/dev/null 2>&1; then
+  echo "setup: installing python/turborotor_studies into .venv"
+  .venv/bin/python -m pip install -q --disable-pip-version-check -e python/turborotor_studies
 fi
