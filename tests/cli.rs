@@ -16,7 +16,7 @@ fn help_and_version_succeed() {
         assert!(
             help.contains(&format!("Usage: turborotor {name}"))
                 && help.contains("--json")
-                && help.contains("--plot <FILE.svg>")
+                && help.contains("--plot <FILE.svg|FILE.png>")
                 && help.contains("--quiet")
         );
     }
@@ -195,8 +195,8 @@ fn model_and_plot_files_are_checked() {
         &["cannot read model file 'no/such/rotor.toml'"],
     );
     expect_usage_error(
-        &["campbell", "--plot", "campbell.png"],
-        &["'--plot <FILE.svg>'", "ending in .svg"],
+        &["campbell", "--plot", "campbell.pdf"],
+        &["'--plot <FILE.svg|FILE.png>'", "ending in .svg or .png"],
     );
     let dir = std::env::temp_dir().join(format!("turborotor-cli-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -137,12 +137,10 @@ fn model_path(text: &str) -> Result<String, String> {
     }
 }
 
-fn svg_path(text: &str) -> Result<String, String> {
-    if text.to_ascii_lowercase().ends_with(".svg") {
-        Ok(text.to_string())
-    } else {
-        Err("expected a file name ending in .svg".into())
-    }
+fn plot_path(text: &str) -> Result<String, String> {
+    crate::plot::FigureFormat::from_path(std::path::Path::new(text))
+        .map(|_| text.to_string())
+        .map_err(|e| e.to_string())
 }
 
 /// Options every subcommand accepts.
@@ -154,8 +152,8 @@ pub struct CommonArgs {
     /// print machine-readable JSON on stdout instead of the table
     #[arg(long)]
     pub json: bool,
-    /// also write an SVG plot to FILE.svg
-    #[arg(long, value_name = "FILE.svg", value_parser = svg_path)]
+    /// also write the plot to FILE.svg or FILE.png (format from the extension)
+    #[arg(long, value_name = "FILE.svg|FILE.png", value_parser = plot_path)]
     pub plot: Option<String>,
     /// no progress bar on stderr (there is none either with --json or when stderr is not a terminal)
     #[arg(long, short)]

@@ -99,8 +99,8 @@ fn write_plot(report: &Report, common: &CommonArgs) -> Result<(), CliError> {
         .plot
         .as_ref()
         .ok_or_else(|| CliError::Unavailable("this command has no plot".into()))?;
-    std::fs::write(path, svg)
-        .map_err(|e| CliError::Output(format!("cannot write plot to '{path}': {e}")))
+    crate::plot::write_figure(std::path::Path::new(path), svg)
+        .map_err(|e| CliError::Output(e.to_string()))
 }
 
 #[cfg(test)]
@@ -150,7 +150,7 @@ mod tests {
             vec![],
             vec!["frobnicate"],
             vec!["eigen", "--bogus"],
-            vec!["eigen", "--plot", "out.png"],
+            vec!["eigen", "--plot", "out.pdf"],
             vec!["help", "nope"],
             vec!["completions", "tcsh"],
         ] {
