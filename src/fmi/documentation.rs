@@ -157,7 +157,7 @@ pub fn index_html() -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>TurboRotor FMU</title>\n\
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left}}</style></head>\n<body>\n\
-         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
+         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
          <h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th>\
          <th>Start</th><th>Range</th><th>Description</th></tr>\n{rows}</table>\n\
          <h2>Using it from Python (fmpy)</h2>\n<pre>{}</pre>\n</body>\n</html>\n",
@@ -165,10 +165,45 @@ pub fn index_html() -> String {
         html_escape(MODEL_NOTES),
         html_escape(RUNNING_NOTES),
         html_escape(INPUT_DERIVATIVE_NOTES),
+        html_escape(COMMUNICATION_NOTES),
+        html_escape(ERROR_NOTES),
         html_escape(&fmpy_example()),
         version = env!("CARGO_PKG_VERSION"),
     )
 }
+
+const COMMUNICATION_NOTES: &str = "Communication points. fmi2DoStep(t, h) integrates to \
+t + h and adopts that sum as the FMU's time. A currentCommunicationPoint t that differs from the \
+FMU's time only by rounding is accepted and snapped: the tolerance is the larger of 4e-12 times \
+the larger magnitude of the two times and 4 units in the last place (masters that accumulate \
+t += h, compute t0 + k h or round-trip times through decimal text stay far inside it). A point \
+further off is refused with fmi2Error and a message naming both times (use fmi2SetFMUstate to go \
+back in time). A step shorter than the integrator's resolution, 1e-12 s x max(1, |t| / 1 s) (a \
+hundred times the integrators' smallest step), down to the smallest positive double, advances \
+the FMU's time exactly without integrating: the state is held, so the outputs at such a point \
+are those of at most 1e-12 s x max(1, |t| / 1 s) earlier (for example 5e-8 rad of shaft.angle at \
+50,000 rad/s, 1e-13 m of a probe moving at 0.1 m/s), and the interval is integrated together \
+with the next step that reaches beyond the resolution, so a run with such steps ends where one \
+without them does, to rounding. Inputs set at a held point take effect from the last integrated \
+time. With stopTimeDefined, t + h may exceed stopTime by 1e-9 x max(1, |stopTime| / 1 s).";
+
+const ERROR_NOTES: &str = "After an error (FMI 2.0.4, section 2.1.3 and the state table of \
+section 4.2.4). A call refused for its arguments or for the state it is called in returns \
+fmi2Error with a logged message and changes nothing: the instance stays usable. A failed \
+fmi2DoStep (the solver gave up, a step longer than the simulator's 10 s limit) returns \
+fmi2Error and puts the instance in the Error state; from there the standard allows \
+fmi2FreeInstance, fmi2Reset (back to the instantiated state with every start value, after which \
+a new initialization runs exactly as in a fresh instance), fmi2SetFMUstate with a state saved \
+before (the run continues from it bit for bit), fmi2GetFMUstate and the other FMU-state \
+functions, fmi2SetDebugLogging and fmi2Get* (the values of the last completed step, for \
+debugging; a value that is not finite is refused with fmi2Error instead of returned). Every \
+other call, fmi2Terminate included (the standard allows it after stepComplete and stepFailed \
+only), returns fmi2Error with a message that names the failure; the importers' usual \
+fmi2Terminate then fmi2FreeInstance therefore logs one refusal and frees everything. The FMU \
+never returns fmi2Fatal: it keeps nothing process-wide, a caught internal error (a panic) only \
+puts its own instance in the Error state, and other instances are not affected. It never \
+returns fmi2Discard from fmi2DoStep or fmi2Pending, so the states stepFailed and stepCanceled do \
+not occur.";
 
 /// docs/fmu.md of the repository.
 pub fn markdown() -> String {
@@ -182,6 +217,10 @@ pub fn markdown() -> String {
     md.push_str(RUNNING_NOTES);
     md.push_str("\n\n");
     md.push_str(INPUT_DERIVATIVE_NOTES);
+    md.push_str("\n\n");
+    md.push_str(COMMUNICATION_NOTES);
+    md.push_str("\n\n");
+    md.push_str(ERROR_NOTES);
     md.push_str("\n\n## Building\n\n```sh\ncargo run --release --bin package-fmu   # writes target/fmu/TurboRotor.fmu\n```\n\n");
     md.push_str(
         "`package-fmu` runs `cargo build --release --lib` itself and packages the cdylib as \

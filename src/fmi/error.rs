@@ -8,7 +8,12 @@ use std::fmt;
 #[derive(Debug, Clone, PartialEq)]
 pub enum FmuError {
     /// The call is not allowed in the instance's current state.
-    WrongState { phase: Phase, allowed: &'static str },
+    WrongState {
+        phase: Phase,
+        allowed: &'static str,
+        /// In the Error state: what failed.
+        failure: Option<String>,
+    },
     /// A pointer argument is NULL although its length is not zero.
     NullArgument(&'static str),
     UnknownValueReference {
@@ -36,8 +41,19 @@ pub enum FmuError {
 impl fmt::Display for FmuError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            FmuError::WrongState { phase, allowed } => {
-                write!(f, "not allowed in state {phase:?}; allowed in: {allowed}")
+            FmuError::WrongState {
+                phase,
+                allowed,
+                failure,
+            } => {
+                write!(f, "not allowed in state {phase:?}; allowed in: {allowed}")?;
+                match failure {
+                    Some(why) => write!(
+                        f,
+                        ". The instance is in the Error state because {why}; FMI 2.0.4 then allows only fmi2FreeInstance, fmi2Reset, fmi2SetFMUstate (a state saved before), the FMU-state functions and fmi2Get* (values for debugging)"
+                    ),
+                    None => Ok(()),
+                }
             }
             FmuError::NullArgument(arg) => write!(f, "argument '{arg}' is NULL"),
             FmuError::UnknownValueReference {

@@ -8,7 +8,7 @@
 use super::bindings::*;
 use super::error::FmuError;
 use super::fmu_state::{self, SavedState};
-use super::instance::{DerivativeOutcome, Instance, Phase, StepStatus};
+use super::instance::{DerivativeOutcome, Instance, StepStatus};
 use super::logging::{Category, Logger};
 use super::model_description::{guid, MODEL_IDENTIFIER};
 use super::resource_uri::resource_dir_from_uri;
@@ -65,11 +65,12 @@ fn with_instance(
             ERROR
         }
         Err(payload) => {
-            instance.state.phase = Phase::Error;
-            instance.logger.error(&format!(
+            let message = format!(
                 "{function}: internal error (panic): {}",
                 panic_text(&*payload)
-            ));
+            );
+            instance.logger.error(&message);
+            instance.fail(message);
             ERROR
         }
     }

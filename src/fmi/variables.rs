@@ -492,7 +492,7 @@ pub const DEFAULT_SHAFT_SPEED: f64 = 10471.975511965977;
 pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
 /// Start value (nominal) of the oil supply temperature input: 90 degC in K. The film
 /// temperatures of a model file are read as the film temperatures at this supply temperature.
-pub const NOMINAL_SUPPLY_TEMPERATURE: f64 = 363.15;
+pub use crate::transient::NOMINAL_SUPPLY_TEMPERATURE;
 /// Range of the oil supply temperature input [K]: -50 to 200 degC.
 pub const MIN_SUPPLY_TEMPERATURE: f64 = 223.15;
 pub const MAX_SUPPLY_TEMPERATURE: f64 = 473.15;
@@ -542,7 +542,7 @@ const fn running(
 }
 
 /// Number of probes the FMU reports (the model may have more; the first five are used).
-pub const PROBE_COUNT: usize = 5;
+pub const PROBE_COUNT: usize = crate::transient::running::RUNNING_PROBE_COUNT;
 
 /// Every scalar variable, in modelDescription.xml order (the 1-based position is the index used
 /// by `<ModelStructure>`).

@@ -2,6 +2,7 @@
 //! integrated with error control, landing exactly on the requested times.
 
 use super::integrator::{DormandPrince, StepControl};
+use super::oil::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
 use super::rosenbrock::{Method, Rosenbrock};
 use crate::model::RotorModel;
 use crate::system::{RotorBearingSystem, SystemOptions};
@@ -222,7 +223,16 @@ pub struct Simulator {
     state: SimState,
     /// Speed ramp of the running `advance_ramp_to` call: (speed at its start, rate, start time).
     ramp: Option<(f64, f64, f64)>,
+    /// The model's oil-temperature law (or why the model's oil cannot give one).
+    oil_law: Result<OilLaw, String>,
+    /// Oil inputs of the last `set_oil` (supply temperature [K], viscosity scale) ...
+    oil: (f64, f64),
+    /// ... and whether the film viscosities are still the ones set from them.
+    oil_applied: bool,
 }
+
+/// Relative time resolution of `advance_to` (see `Simulator::time_resolution`).
+pub const TIME_RESOLUTION: f64 = 1e-12;
 
 /// Upper bound of the shaft speed input [rad/s] (about 477,000 rpm).
 pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
@@ -269,6 +279,9 @@ impl Simulator {
             rosenbrock,
             settings: settings.clone(),
             ramp: None,
+            oil_law: OilLaw::new(model).map_err(|e| e.to_string()),
+            oil: (NOMINAL_SUPPLY_TEMPERATURE, 1.0),
+            oil_applied: false,
             state: SimState {
                 time: start_time,
                 shaft_speed: 0.0,
@@ -298,6 +311,14 @@ impl Simulator {
 
     pub fn time(&self) -> f64 {
         self.state.time
+    }
+
+    /// Shortest interval worth integrating at the current time [s]: `TIME_RESOLUTION` times
+    /// max(1, |t| / 1 s), a hundred times the integrators' smallest step. A caller whose clock
+    /// moves by less (an FMU master's rounding) holds the state and integrates the interval
+    /// together with the next longer one.
+    pub fn time_resolution(&self) -> f64 {
+        TIME_RESOLUTION * self.state.time.abs().max(1.0)
     }
 
     pub fn settings(&self) -> &SimSettings {
@@ -377,13 +398,79 @@ impl Simulator {
 
     /// Film viscosities of bearing `i` (model order) from now on: the model's viscosities times
     /// `inner` and `outer` (see `RotorBearingSystem::set_viscosity_scales`). Takes effect at the
-    /// current time without rebuilding anything; allocates nothing.
+    /// current time without rebuilding anything; allocates nothing. Overrides `set_oil` for
+    /// that bearing until `set_oil` is called with other oil inputs.
     pub fn set_viscosity_scales(
         &mut self,
         i: usize,
         inner: f64,
         outer: f64,
     ) -> Result<(), SimError> {
+        self.oil_applied = false;
+        self.apply_viscosity_scales(i, inner, outer)
+    }
+
+    /// The oil inputs from now on: supply temperature `supply` [K] and viscosity scale `scale`
+    /// [-]. Every film viscosity follows the model's oil-temperature law (`OilLaw::scales`: the
+    /// model's film temperatures move with the supply temperature, the Walther law of its oil
+    /// gives the viscosities; without an oil only `scale` acts). At the nominal supply
+    /// temperature (`NOMINAL_SUPPLY_TEMPERATURE`, 90 degC) and scale 1 the model's viscosities
+    /// hold. All scales are checked before any is applied; the same inputs again cost nothing;
+    /// allocates nothing.
+    pub fn set_oil(&mut self, supply: f64, scale: f64) -> Result<(), SimError> {
+        if self.oil_applied && self.oil == (supply, scale) {
+            return Ok(());
+        }
+        let law = self
+            .oil_law
+            .as_ref()
+            .map_err(|m| SimError::Model(m.clone()))?;
+        let n = law.bearing_count().min(self.system.bearing_count());
+        for i in 0..n {
+            if let Some(bad) = law
+                .scales(i, supply, scale)
+                .into_iter()
+                .find(|s| !(s.is_finite() && *s > 0.0))
+            {
+                return Err(SimError::InvalidInput {
+                    field: "oil supply temperature".into(),
+                    value: supply,
+                    expected: format!(
+                        "a temperature in K at which the model's oil gives a finite film viscosity (viscosity scale {bad} at scale input {scale})"
+                    ),
+                });
+            }
+        }
+        for i in 0..n {
+            let [inner, outer] = match &self.oil_law {
+                Ok(law) => law.scales(i, supply, scale),
+                Err(m) => return Err(SimError::Model(m.clone())),
+            };
+            self.apply_viscosity_scales(i, inner, outer)?;
+        }
+        self.oil = (supply, scale);
+        self.oil_applied = true;
+        Ok(())
+    }
+
+    /// `set_oil` with the viscosity scale of the last `set_oil` (1 if none).
+    pub fn set_oil_supply_temperature(&mut self, supply: f64) -> Result<(), SimError> {
+        let (_, scale) = self.oil_inputs();
+        self.set_oil(supply, scale)
+    }
+
+    /// `set_oil` with the supply temperature of the last `set_oil` (nominal if none).
+    pub fn set_viscosity_scale(&mut self, scale: f64) -> Result<(), SimError> {
+        let (supply, _) = self.oil_inputs();
+        self.set_oil(supply, scale)
+    }
+
+    /// The oil inputs of the last `set_oil` (the nominal ones before any).
+    pub fn oil_inputs(&self) -> (f64, f64) {
+        self.oil
+    }
+
+    fn apply_viscosity_scales(&mut self, i: usize, inner: f64, outer: f64) -> Result<(), SimError> {
         for (field, value) in [
             ("inner viscosity scale", inner),
             ("outer viscosity scale", outer),
@@ -590,6 +677,8 @@ impl Simulator {
             )));
         }
         self.state = state.clone();
+        // The next `set_oil` applies its inputs whatever they were before.
+        self.oil_applied = false;
         self.system.set_ring_guess(&state.ring_guess);
         self.state.ring_guess.clear();
         self.state.ring_guess.extend(self.system.ring_guess());

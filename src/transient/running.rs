@@ -1,19 +1,21 @@
-//! The FMU's running (trailing-window) outputs: p-p amplitude and orbit diameter at every probe,
-//! dominant forward sub-synchronous whirl at probe 1. Adapts `results::streaming` to the
-//! simulator: after every accepted integrator step (`Simulator::advance_to_observed`, steps no
+//! Running (trailing-window) outputs of a simulation, as the FMU reports them: p-p amplitude and
+//! orbit diameter at the first `RUNNING_PROBE_COUNT` probes, dominant forward sub-synchronous
+//! whirl at probe 1. Adapts `results::streaming` to the simulator: after every accepted integrator step (`Simulator::advance_to_observed`, steps no
 //! longer than `max_knot_interval`) the probe positions and velocities are handed to a cubic
 //! Hermite resampler, which feeds a uniform sample ring (`outputs.sample_interval`) over the
-//! trailing window (`outputs.pp_window`); the whirl estimate is refreshed at the end of a
+//! trailing window (the FMU's `outputs.pp_window`); the whirl estimate is refreshed at the end of a
 //! communication step once a quarter window of new samples has come in. Everything is allocated
 //! when the instance's simulator is built; feeding and reading allocate nothing.
 
-use super::error::FmuError;
-use super::variables::PROBE_COUNT;
+use super::simulator::{SimError, Simulator};
 use crate::results::streaming::{
     HermiteResampler, SampleRing, SlidingExtent, WhirlEstimate, WhirlEstimator, WhirlSearch,
 };
-use crate::transient::Simulator;
 use serde::{Deserialize, Serialize};
+
+/// Probes whose running outputs are kept (the first ones of the model).
+pub const RUNNING_PROBE_COUNT: usize = 5;
+const PROBE_COUNT: usize = RUNNING_PROBE_COUNT;
 
 /// Directions of the orbit-diameter fan (15 degrees apart: diameter within 0.86 % below).
 pub const DIAMETER_DIRECTIONS: usize = 12;
@@ -27,7 +29,7 @@ pub const KNOT_REVOLUTION_FRACTION: f64 = 1.0 / 12.0;
 /// Smallest sub-synchronous amplitude reported [m] (below: numerical noise).
 pub const WHIRL_FLOOR: f64 = 1e-9;
 
-/// What the running outputs are configured with (FMU parameters).
+/// What the running outputs are configured with (FMU parameters `outputs.*`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunningSettings {
     /// Trailing window [s].
@@ -40,12 +42,15 @@ pub struct RunningSettings {
 
 impl RunningSettings {
     /// Samples in the window (checked range).
-    pub fn window_samples(&self) -> Result<usize, FmuError> {
+    pub fn window_samples(&self) -> Result<usize, SimError> {
         let n = (self.window / self.sample_interval).round();
         if !(n >= MIN_WINDOW_SAMPLES as f64 && n <= MAX_WINDOW_SAMPLES as f64) {
-            return Err(FmuError::InvalidValue {
-                name: "outputs.pp_window / outputs.sample_interval".into(),
-                value: format!("{} s / {} s = {n}", self.window, self.sample_interval),
+            return Err(SimError::InvalidInput {
+                field: format!(
+                    "running window / sample interval ({} s / {} s)",
+                    self.window, self.sample_interval
+                ),
+                value: n,
                 expected: format!(
                     "between {MIN_WINDOW_SAMPLES} and {MAX_WINDOW_SAMPLES} samples in the window"
                 ),
@@ -89,7 +94,7 @@ fn pairs() -> [(usize, usize); PROBE_COUNT] {
 
 impl RunningOutputs {
     /// Buffers for `settings`; the first knot is the simulator's current state.
-    pub fn new(settings: &RunningSettings, sim: &Simulator) -> Result<Self, FmuError> {
+    pub fn new(settings: &RunningSettings, sim: &Simulator) -> Result<Self, SimError> {
         let n = settings.window_samples()?;
         let channels = 2 * PROBE_COUNT;
         // The probe displacements are linear in the positions: read the rows off unit states
@@ -230,11 +235,11 @@ impl RunningOutputs {
     }
 
     /// Continue from a saved state (taken with the same settings).
-    pub fn restore(&mut self, saved: &RunningState) -> Result<(), FmuError> {
+    pub fn restore(&mut self, saved: &RunningState) -> Result<(), SimError> {
         if saved.ring.capacity() != self.state.ring.capacity()
             || saved.ring.channels() != self.state.ring.channels()
         {
-            return Err(FmuError::State(format!(
+            return Err(SimError::Model(format!(
                 "the saved running outputs hold {} samples of {} channels; this instance needs {} of {}",
                 saved.ring.capacity(),
                 saved.ring.channels(),
