@@ -261,3 +261,30 @@ def test_unsupported_functions_return_error(slave_factory, function, args):
     s.init(stop=0.01)
     expect_error(s, function, *args())
     assert any("not supported" in m["message"] for m in errors_logged(function))
+
+
+def test_an_accumulating_master_reaches_its_stop_time(slave_factory, vrs):
+    """An importer that accumulates t += h: 100 x doStep(t, 1e-4), then doStep(t, 0.01 - t), a
+    step of about 5e-18 s, below the integrator's resolution: time advances exactly, status OK."""
+    s = slave_factory()
+    s.init(stop=0.01)
+    t = 0.0
+    for _ in range(100):
+        assert s.raw("fmi2DoStep", s.component, t, 1e-4, 1) == OK
+        t += 1e-4
+    last = 0.01 - t
+    assert 0.0 < last < 1e-16
+    assert s.raw("fmi2DoStep", s.component, t, last, 1) == OK
+    assert get_real(s, vrs["time"]) == t + last
+
+
+def test_terminate_after_a_failed_step_names_the_failure(slave_factory):
+    """FMI 2.0.4 allows only Reset, FreeInstance, SetFMUstate and Get after fmi2Error; the usual
+    importer sequence terminate-then-free gets one logged refusal naming the failed step."""
+    s = slave_factory()
+    s.init()
+    assert s.raw("fmi2DoStep", s.component, 0.0, 11.0, 1) == ERROR  # beyond the 10 s limit
+    expect_error(s, "fmi2Terminate")
+    assert any("Error state because fmi2DoStep failed" in m["message"]
+               for m in errors_logged("fmi2Terminate"))
+    assert s.raw("fmi2Reset", s.component) == OK
