@@ -60,6 +60,13 @@ pub trait OdeSystem {
     /// Structural role of state i in the Jacobian, which lets an implicit integrator eliminate
     /// trivial rows from its linear systems. Only used together with an analytic `jacobian`;
     /// the default derives it from `second_order_states`.
+    /// Weight of state i in the error norm of the error-controlled Rosenbrock integrators
+    /// (1 by default): a weight w makes the controller hold that state's local error to 1/w of
+    /// its tolerance, for a state whose errors matter more than its tolerance says (read once per
+    /// integrator, at its first `advance`).
+    fn error_weight(&self, _i: usize) -> f64 {
+        1.0
+    }
     fn state_kind(&self, i: usize) -> StateKind {
         let nq = self.second_order_states();
         if i < nq && 2 * nq <= self.dim() {

@@ -148,6 +148,11 @@ pub struct Rosenbrock {
     /// Accepted steps one Jacobian may serve (W23 only: Ros4 needs the exact one every step).
     pub jacobian_reuse: u32,
     fsal_valid: bool,
+    /// Per-state weights of the error norm (`OdeSystem::error_weight`), read once; `weighted`
+    /// when any differs from one.
+    weight: Vec<f64>,
+    weights_ready: bool,
+    weighted: bool,
 }
 
 /// Where the Jacobian/W factorisation stands inside one `advance` call.
@@ -202,6 +207,9 @@ impl Rosenbrock {
             max_steps: 5_000_000,
             jacobian_reuse: 20,
             fsal_valid: false,
+            weight: vec![1.0; dim],
+            weights_ready: false,
+            weighted: false,
         }
     }
 
@@ -368,6 +376,17 @@ impl Rosenbrock {
                 *s += r * r;
             }
         };
+        if self.weighted {
+            // Per-state weights (`OdeSystem::error_weight`): the plain loop, only when some
+            // weight differs from one.
+            let mut sum = 0.0;
+            for i in 0..self.n {
+                let sc = self.atol[i] + self.rtol * y[i].abs().max(self.y_new[i].abs());
+                let r = self.weight[i] * err[i] / sc;
+                sum += r * r;
+            }
+            return (sum / self.n as f64).sqrt();
+        }
         let mut acc = [0.0; 4];
         let quads = self.atol.chunks_exact(4).zip(y.chunks_exact(4));
         let quads = quads
@@ -588,6 +607,13 @@ impl Rosenbrock {
     ) -> Result<(), IntegrationError> {
         if t_end <= *t {
             return Ok(());
+        }
+        if !self.weights_ready {
+            for (i, w) in self.weight.iter_mut().enumerate() {
+                *w = sys.error_weight(i);
+            }
+            self.weighted = self.weight.iter().any(|&w| w != 1.0);
+            self.weights_ready = true;
         }
         if ctl.h <= 0.0 || !ctl.h.is_finite() {
             ctl.h = 1e-6f64.min(t_end - *t);
@@ -952,6 +978,69 @@ mod tests {
             errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0,
             "{errors:?}"
         );
+    }
+
+    /// The stiff oscillator with a weight on the velocity's error (`OdeSystem::error_weight`).
+    struct Weighted(Stiff, f64);
+    impl OdeSystem for Weighted {
+        fn dim(&self) -> usize {
+            3
+        }
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+            self.0.rhs(t, y, dy)
+        }
+        fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+            self.0.jacobian(t, y, jac)
+        }
+        fn second_order_states(&self) -> usize {
+            1
+        }
+        fn error_weight(&self, i: usize) -> f64 {
+            if i == 1 {
+                self.1
+            } else {
+                1.0
+            }
+        }
+    }
+
+    /// A weight w on a state acts like a tolerance w times tighter on it: weight 1 is the plain
+    /// norm bit for bit, and a weight on the only state that carries the error (here the
+    /// velocity, with a loose absolute tolerance) brings the solution to what the tight
+    /// tolerance gives.
+    #[test]
+    fn error_weights_tighten_the_control_of_their_state() {
+        let solve = |weight: f64, atol_v: f64| {
+            let stiff = Stiff {
+                w: 50.0,
+                zeta: 0.05,
+                lambda: 1e7,
+                analytic: true,
+            };
+            let mut sys = Weighted(stiff, weight);
+            let mut ros = Rosenbrock::new(3, 1e-4, vec![1e-7, atol_v, 1e-7], 1.0);
+            let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
+            ros.advance(&mut sys, &mut t, &mut y, 1.0, &mut ctl).unwrap();
+            ((y[0] - exact(50.0, 0.05, t)).abs(), ctl.accepted, y)
+        };
+        let plain = solve(1.0, 1e-5);
+        let mut unweighted = Rosenbrock::new(3, 1e-4, vec![1e-7, 1e-5, 1e-7], 1.0);
+        let mut sys = Stiff {
+            w: 50.0,
+            zeta: 0.05,
+            lambda: 1e7,
+            analytic: true,
+        };
+        let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
+        unweighted.advance(&mut sys, &mut t, &mut y, 1.0, &mut ctl).unwrap();
+        assert_eq!(plain.2, y);
+        // Loose velocity tolerance: a weight of 100 restores the accuracy of a 100x tighter one.
+        let loose = solve(1.0, 1e-1);
+        let weighted = solve(100.0, 1e-1);
+        let tight = solve(1.0, 1e-3);
+        assert!(weighted.1 > loose.1, "{weighted:?} vs {loose:?}");
+        assert!(weighted.0 < loose.0 / 3.0, "{weighted:?} vs {loose:?}");
+        assert!((weighted.0 / tight.0 - 1.0).abs() < 0.5, "{weighted:?} vs {tight:?}");
     }
 
     #[test]

@@ -1,0 +1,86 @@
+//! Rebuilds `tests/reference/<case>.json` for every case of the regime matrix
+//! (`tests/support/regime.rs`): the project's own converged run, Rosenbrock 4(3) at rtol 1e-6,
+//! checked against the same at 1e-5 (the relative change of each figure is stored as
+//! `convergence`; the tolerance sequence default, 1e-4, 1e-5, 1e-6 is printed with
+//! `REGIME_SEQUENCE=1`).
+//!
+//! cargo run --release --example regenerate_references [-- CASE ...]
+
+#[path = "../tests/support/regime.rs"]
+mod regime;
+
+use regime::{cases, errors, reference_path, run, Reference};
+use turborotor::transient::{SimSettings, SolverKind};
+
+fn ros4(rtol: f64) -> SimSettings {
+    SimSettings {
+        solver: SolverKind::Rosenbrock4,
+        relative_tolerance: rtol,
+        ..SimSettings::default()
+    }
+}
+
+fn commit() -> String {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let id = git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
+    let dirty = git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
+    if dirty {
+        format!("{id} (with uncommitted changes)")
+    } else {
+        id
+    }
+}
+
+fn main() {
+    let only: Vec<String> = std::env::args().skip(1).collect();
+    let commit = commit();
+    let sequence = std::env::var_os("REGIME_SEQUENCE").is_some();
+    for case in cases() {
+        if !only.is_empty() && !only.iter().any(|n| n == case.name) {
+            continue;
+        }
+        if sequence {
+            for (label, s) in [("default", SimSettings::default()), ("ros4 1e-4", ros4(1e-4))] {
+                let f = run(&case, &s).expect("run");
+                println!("{} {label}: {:?}", case.name, f);
+            }
+        }
+        let previous = ros4(1e-5);
+        let settings = ros4(1e-6);
+        let a = run(&case, &previous).unwrap_or_else(|e| panic!("{}: {e}", case.name));
+        let b = run(&case, &settings).unwrap_or_else(|e| panic!("{}: {e}", case.name));
+        let convergence = errors(&a, &b);
+        println!(
+            "{}: rtol 1e-5 -> 1e-6 changes [ring, p-p, whirl, friction] by {:.4?} %; {:?}",
+            case.name,
+            convergence.map(|e| 100.0 * e),
+            b
+        );
+        let reference = Reference {
+            case: case.name.into(),
+            description: case.description.into(),
+            command: format!("cargo run --release --example regenerate_references -- {}", case.name),
+            commit: commit.clone(),
+            settings,
+            previous,
+            rpm: case.rpm,
+            warmup_s: case.warmup,
+            window_s: case.window,
+            comm_step_s: case.comm,
+            figures: b,
+            convergence,
+        };
+        let path = reference_path(case.name);
+        std::fs::create_dir_all(path.parent().expect("tests/reference")).expect("mkdir");
+        let text = serde_json::to_string_pretty(&reference).expect("serialise") + "\n";
+        std::fs::write(&path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    }
+}

@@ -1,0 +1,108 @@
+//! Accuracy of the default stepping across the regime matrix (`tests/support/regime.rs`), against
+//! the project's own converged runs stored in `tests/reference/*.json`
+//! (`cargo run --release --example regenerate_references` rebuilds them), and the rigid-rotor
+//! validation case against its pinned converged result and an independent implementation.
+
+#[path = "support/regime.rs"]
+mod regime;
+
+use regime::{case, errors, load_reference, run, ERROR_NAMES};
+use turborotor::transient::{SimSettings, SolverKind};
+
+/// Default settings against the reference of each case: every figure within `limit`.
+fn check_default(names: &[&str], limit: f64) {
+    let mut failures = vec![];
+    for name in names {
+        let reference = load_reference(name);
+        let c = case(name);
+        assert_eq!(
+            (c.rpm, c.warmup, c.window, c.comm_step()),
+            (
+                reference.rpm,
+                reference.warmup_s,
+                reference.window_s,
+                reference.comm_step_s
+            ),
+            "{name}: the case changed since its reference was made; regenerate it"
+        );
+        let f = run(&c, &SimSettings::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let e = errors(&f, &reference.figures);
+        for (err, what) in e.iter().zip(ERROR_NAMES) {
+            if !(*err <= limit) {
+                failures.push(format!("{name}: {what} {:.2} % off", 100.0 * err));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The reference turbo in the source paper's studies, prescribed and torque-balance rings (the
+/// seized-turbine study is in the open group below).
+#[test]
+fn default_stepping_holds_2_percent_on_the_reference_turbo_studies() {
+    check_default(
+        &[
+            "turbo-baseline-ratio",
+            "turbo-baseline-torque",
+            "turbo-clearance-3-6-ratio",
+            "turbo-clearance-3-6-torque",
+            "turbo-balanced-ratio",
+            "turbo-balanced-torque",
+        ],
+        0.02,
+    );
+}
+
+/// The heavily loaded rigid rotor (12 kg per bearing: large static eccentricity, mild whirl).
+#[test]
+fn default_stepping_holds_2_percent_on_the_heavy_rigid_rotor() {
+    check_default(&["rigid-rotor-heavy"], 0.02);
+}
+
+/// Where the inner film whirls hard the default is far off (ring speed ratio 17 % low on the
+/// rigid rotor, 15 % on the light one: the error norm does not see the ring velocities'
+/// errors), and with the turbine bush seized and the compressor wheel rubbing (friction 21-24 %
+/// low, after 40 % rejected steps): docs/performance.md, "Accuracy across regimes". Kept so
+/// the fix has its check: `cargo test --release --test regime_accuracy -- --ignored`.
+#[test]
+#[ignore = "open: the default stepping misses 2 % in these regimes (docs/performance.md)"]
+fn default_stepping_holds_2_percent_where_the_films_whirl_hard_or_the_wheel_rubs() {
+    check_default(
+        &[
+            "rigid-rotor",
+            "rigid-rotor-light",
+            "turbo-seized-turbine-ratio",
+            "turbo-seized-turbine-torque",
+        ],
+        0.02,
+    );
+}
+
+/// Validation: the rigid rotor of `examples/models/rigid-rotor-floating-bush.toml` at 20,000 rpm.
+/// The project's converged result is pinned (a run 10x looser than the reference must agree to
+/// 0.3 %), and it agrees with an independent implementation of the same equations (stiff
+/// implicit integration at rtol 1e-7 from two initial states: ring speed ratio 0.289, whirl
+/// 0.640 of the shaft speed) to the three digits that implementation reported.
+#[test]
+fn rigid_rotor_converged_result_is_pinned_and_matches_an_independent_implementation() {
+    let reference = load_reference("rigid-rotor");
+    let r = &reference.figures;
+    let ring: Vec<f64> = r.ring_speed_ratio.iter().map(|x| x.expect("torque balance")).collect();
+    let whirl = r.whirl_ratio.expect("the rigid rotor whirls");
+    for x in &ring {
+        assert!((x - 0.289).abs() < 0.0015, "ring speed ratio {x} vs 0.289");
+    }
+    assert!((whirl - 0.640).abs() < 0.0015, "whirl ratio {whirl} vs 0.640");
+    let c = case("rigid-rotor");
+    let f = run(
+        &c,
+        &SimSettings {
+            solver: SolverKind::Rosenbrock4,
+            relative_tolerance: 1e-5,
+            ..SimSettings::default()
+        },
+    )
+    .unwrap();
+    let e = errors(&f, r);
+    assert!(e.iter().all(|&e| e < 0.003), "errors {e:?}\n{f:?}\nvs {r:?}");
+}
