@@ -53,27 +53,23 @@ fn default_stepping_holds_2_percent_on_the_reference_turbo_studies() {
     );
 }
 
-/// The heavily loaded rigid rotor (12 kg per bearing: large static eccentricity, mild whirl).
+/// The rigid rotor at three loads: the inner film whirling hard (3 and 0.5 kg per bearing,
+/// where steps longer than `FLOATING_RING_MAX_STEP` left the ring speed 15-17 % low) and a
+/// heavy static load (12 kg).
 #[test]
-fn default_stepping_holds_2_percent_on_the_heavy_rigid_rotor() {
-    check_default(&["rigid-rotor-heavy"], 0.02);
+fn default_stepping_holds_2_percent_on_the_rigid_rotor_at_three_loads() {
+    check_default(&["rigid-rotor", "rigid-rotor-light", "rigid-rotor-heavy"], 0.02);
 }
 
-/// Where the inner film whirls hard the default is far off (ring speed ratio 17 % low on the
-/// rigid rotor, 15 % on the light one: the error norm does not see the ring velocities'
-/// errors), and with the turbine bush seized and the compressor wheel rubbing (friction 21-24 %
-/// low, after 40 % rejected steps): docs/performance.md, "Accuracy across regimes". Kept so
-/// the fix has its check: `cargo test --release --test regime_accuracy -- --ignored`.
+/// With the turbine bush seized the compressor wheel rubs its housing all the time, and the
+/// default is off (friction 21-24 % low, orbit 5-11 %, after 40 % rejected steps):
+/// docs/performance.md, "Accuracy across regimes". Kept so the fix has its check:
+/// `cargo test --release --test regime_accuracy -- --ignored`.
 #[test]
-#[ignore = "open: the default stepping misses 2 % in these regimes (docs/performance.md)"]
-fn default_stepping_holds_2_percent_where_the_films_whirl_hard_or_the_wheel_rubs() {
+#[ignore = "open: the default stepping misses 2 % with the turbine bush seized (docs/performance.md)"]
+fn default_stepping_holds_2_percent_with_the_turbine_bush_seized() {
     check_default(
-        &[
-            "rigid-rotor",
-            "rigid-rotor-light",
-            "turbo-seized-turbine-ratio",
-            "turbo-seized-turbine-torque",
-        ],
+        &["turbo-seized-turbine-ratio", "turbo-seized-turbine-torque"],
         0.02,
     );
 }

@@ -52,6 +52,14 @@ impl Default for SystemOptions {
 /// Fixed-interface modes kept by default (the reference turbo's 12th is far above 10x top speed).
 pub const DEFAULT_MODES: usize = 12;
 
+/// Longest error-controlled implicit step with a dynamic floating ring [s]. Longer steps pass
+/// the Rosenbrock-W error estimate while their ring-velocity error biases the whirl orbit, and
+/// through the inner film's eccentricity the ring spin: on a rigid rotor whose inner film whirls
+/// at e = 0.9, 100 us steps left the ring speed 17 % low after 40 % rejected steps, 50 us steps
+/// 7 % low; 35 us steps hold every regime-matrix figure within 0.1 % with no rejection
+/// (tests/regime_accuracy.rs). The reference turbo's steps are shorter anyway.
+pub const FLOATING_RING_MAX_STEP: f64 = 35e-6;
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct SystemError(pub String);
 
@@ -1203,6 +1211,20 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
             *d = (*d - f0) / dt;
         }
         Ok(true)
+    }
+
+    /// With a dynamic floating ring, `FLOATING_RING_MAX_STEP`; else no limit.
+    fn max_step(&self) -> f64 {
+        let dynamic_ring = !self.quasi_static_ring
+            && self
+                .bearings
+                .iter()
+                .any(|b| matches!(b.element, BearingElement::FloatingBush { .. }));
+        if dynamic_ring {
+            FLOATING_RING_MAX_STEP
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// q_r' = v_r; ring x' = v_x, y' = v_y (dynamic ring only: the quasi-static ring velocity

@@ -60,6 +60,12 @@ pub trait OdeSystem {
     /// Structural role of state i in the Jacobian, which lets an implicit integrator eliminate
     /// trivial rows from its linear systems. Only used together with an analytic `jacobian`;
     /// the default derives it from `second_order_states`.
+    /// Longest step an error-controlled implicit integrator may take on this system [s]
+    /// (infinity by default): for systems whose embedded error estimate is known to under-report
+    /// the error of long steps.
+    fn max_step(&self) -> f64 {
+        f64::INFINITY
+    }
     /// Weight of state i in the error norm of the error-controlled Rosenbrock integrators
     /// (1 by default): a weight w makes the controller hold that state's local error to 1/w of
     /// its tolerance, for a state whose errors matter more than its tolerance says (read once per

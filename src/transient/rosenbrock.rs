@@ -618,6 +618,7 @@ impl Rosenbrock {
         if ctl.h <= 0.0 || !ctl.h.is_finite() {
             ctl.h = 1e-6f64.min(t_end - *t);
         }
+        let system_max_step = sys.max_step();
         let mut w = WState {
             jac_valid: false,
             jac_age: 0,
@@ -636,7 +637,7 @@ impl Rosenbrock {
                 });
             }
             let remaining = t_end - *t;
-            let proposed = ctl.h.min(self.h_max);
+            let proposed = ctl.h.min(self.h_max).min(system_max_step);
             // W is refactored every step when the Jacobian is: then follow the controller's
             // proposal at every step; with a reused Jacobian keep the equal steps while allowed.
             let fresh_w = self.method == Method::Ros4 || self.jacobian_reuse <= 1;
@@ -1020,7 +1021,10 @@ mod tests {
             let mut sys = Weighted(stiff, weight);
             let mut ros = Rosenbrock::new(3, 1e-4, vec![1e-7, atol_v, 1e-7], 1.0);
             let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
-            ros.advance(&mut sys, &mut t, &mut y, 1.0, &mut ctl).unwrap();
+            for k in 1..=40 {
+                ros.advance(&mut sys, &mut t, &mut y, k as f64 * 0.025, &mut ctl)
+                    .unwrap();
+            }
             ((y[0] - exact(50.0, 0.05, t)).abs(), ctl.accepted, y)
         };
         let plain = solve(1.0, 1e-5);
@@ -1032,7 +1036,11 @@ mod tests {
             analytic: true,
         };
         let (mut t, mut y, mut ctl) = (0.0, [1.0, 0.0, 1.0], StepControl::default());
-        unweighted.advance(&mut sys, &mut t, &mut y, 1.0, &mut ctl).unwrap();
+        for k in 1..=40 {
+            unweighted
+                .advance(&mut sys, &mut t, &mut y, k as f64 * 0.025, &mut ctl)
+                .unwrap();
+        }
         assert_eq!(plain.2, y);
         // Loose velocity tolerance: a weight of 100 restores the accuracy of a 100x tighter one.
         let loose = solve(1.0, 1e-1);
