@@ -61,8 +61,7 @@ fn default_stepping_holds_2_percent_on_the_rigid_rotor_at_three_loads() {
     check_default(&["rigid-rotor", "rigid-rotor-light", "rigid-rotor-heavy"], 0.02);
 }
 
-/// With the turbine bush seized the compressor wheel rubs its housing all the time, and the
-/// default is off (friction 21-24 % low, orbit 5-11 %, after 40 % rejected steps):
+/// With the turbine bush seized (a plain bearing on the outer film) the default is off (friction 21-24 % low, orbit 5-11 %, after 40 % rejected steps):
 /// docs/performance.md, "Accuracy across regimes". Kept so the fix has its check:
 /// `cargo test --release --test regime_accuracy -- --ignored`.
 #[test]
