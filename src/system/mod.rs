@@ -59,6 +59,14 @@ impl Default for SystemOptions {
 /// Fixed-interface modes kept by default (the reference turbo's 12th is far above 10x top speed).
 pub const DEFAULT_MODES: usize = 12;
 
+/// Longest error-controlled implicit step with a dynamic floating ring [s]. Longer steps pass
+/// the Rosenbrock-W error estimate while their ring-velocity error biases the whirl orbit, and
+/// through the inner film's eccentricity the ring spin: on a rigid rotor whose inner film whirls
+/// at e = 0.9, 100 us steps left the ring speed 17 % low after 40 % rejected steps, 50 us steps
+/// 7 % low; 35 us steps hold every regime-matrix figure within 0.1 % with no rejection
+/// (tests/regime_accuracy.rs). The reference turbo's steps are shorter anyway.
+pub const FLOATING_RING_MAX_STEP: f64 = 35e-6;
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct SystemError(pub String);
 

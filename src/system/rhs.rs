@@ -56,6 +56,20 @@ impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
         Ok(true)
     }
 
+    /// With a dynamic floating ring, `FLOATING_RING_MAX_STEP`; else no limit.
+    fn max_step(&self) -> f64 {
+        let dynamic_ring = !self.quasi_static_ring
+            && self
+                .bearings
+                .iter()
+                .any(|b| matches!(b.element, SupportElement::FloatingBush { .. }));
+        if dynamic_ring {
+            super::FLOATING_RING_MAX_STEP
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// q_r' = v_r; ring x' = v_x, y' = v_y (dynamic ring only: the quasi-static ring velocity
     /// is a function of the state); the rotor angle is a clock (theta' = Omega(t)).
     fn state_kind(&self, i: usize) -> StateKind {
