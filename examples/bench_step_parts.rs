@@ -13,7 +13,7 @@ use std::hint::black_box;
 use std::time::Instant;
 use turborotor::bearing::film::{Film, FilmKinematics, FilmOptions};
 use turborotor::model::{reference_model, BearingKind, RingSpeed};
-use turborotor::transient::integrator::OdeSystem;
+use turborotor::ode::integrator::OdeSystem;
 use turborotor::transient::{SimSettings, Simulator};
 
 /// Best time per call of `f` over five loops of `n` calls [ns].

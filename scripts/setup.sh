@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 
 need_apt=()
 # bindgen loads libclang at build time.
-if ! ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1 && ! ls /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1; then
+# (libclang-cpp alone, which other LLVM packages bring, is not enough: bindgen needs libclang.so.)
+if ! ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/llvm-*/lib/libclang-[0-9]*.so* /usr/lib/x86_64-linux-gnu/libclang-[0-9]*.so* >/dev/null 2>&1; then
   need_apt+=(libclang-dev)
 fi
 # fmu-tests/test_portability.py loads and steps the FMU on an emulated baseline x86_64 CPU.

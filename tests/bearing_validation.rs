@@ -1168,7 +1168,7 @@ fn s7_centred_films_in_series_combine_like_springs() {
 // ---------------------------------------------------------------------------------------------
 // S10 Walther fit and the S6 thermal column
 
-use turborotor::bearing::viscosity::{WaltherOil, DEFAULT_DENSITY_EXPANSION};
+use turborotor::model::viscosity::{WaltherOil, DEFAULT_DENSITY_EXPANSION};
 
 #[test]
 fn s10_walther_fit_reproduces_inputs_and_constants() {

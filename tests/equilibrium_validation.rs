@@ -20,7 +20,7 @@ use turborotor::bearing::{Film, FloatingBushBearing};
 use turborotor::fe::Rotor;
 use turborotor::model::*;
 use turborotor::system::{RotorBearingSystem, SystemOptions};
-use turborotor::transient::integrator::OdeSystem;
+use turborotor::ode::integrator::OdeSystem;
 
 const STEEL_DENSITY: f64 = 7800.0;
 

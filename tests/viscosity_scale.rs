@@ -4,7 +4,7 @@
 
 use turborotor::model::{reference_model, BearingKind, RotorModel};
 use turborotor::system::{RotorBearingSystem, SystemOptions};
-use turborotor::transient::integrator::OdeSystem;
+use turborotor::ode::integrator::OdeSystem;
 use turborotor::transient::{SimSettings, Simulator};
 
 /// Per bearing (inner, outer) scales.

@@ -8,7 +8,7 @@
 //! K W = omega^2 (M - G_p) W. M - G_p is indefinite when disks have Ip > Id, so we solve
 //! (M - G_p) W = mu K W with K positive definite and keep mu = 1/omega^2 > 0.
 
-use crate::linalg::{congruence_eigen, CongruenceError};
+use crate::numeric::linalg::{congruence_eigen, CongruenceError};
 use faer::{c64, Mat};
 
 use super::energy::{energy_split, EnergySplit};

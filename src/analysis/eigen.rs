@@ -1,7 +1,7 @@
 //! Damped complex eigen-analysis of a linear system at a speed (physics.md F): whirl frequency,
 //! log decrement, damping ratio, whirl direction, complex mode shapes, strain-energy split.
 
-use crate::linalg::{congruence_eigen, CongruenceError};
+use crate::numeric::linalg::{congruence_eigen, CongruenceError};
 use faer::{c64, Mat, Side};
 
 use super::energy::{energy_split, EnergySplit};

@@ -48,6 +48,16 @@ impl std::fmt::Display for BearingError {
 }
 impl std::error::Error for BearingError {}
 
+impl From<crate::model::viscosity::OilError> for BearingError {
+    fn from(e: crate::model::viscosity::OilError) -> Self {
+        BearingError::InvalidParameter {
+            field: e.field,
+            value: e.value,
+            expected: e.expected,
+        }
+    }
+}
+
 /// Ok when `ok` holds and `value` is finite, else an `InvalidParameter` naming the field.
 pub(crate) fn check(
     field: &'static str,

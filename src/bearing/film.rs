@@ -77,7 +77,7 @@ impl Default for FilmOptions {
         FilmOptions {
             pressure_torque: true,
             max_eccentricity_ratio: 0.995,
-            contact_stiffness: 1e9,
+            contact_stiffness: crate::model::DEFAULT_CONTACT_STIFFNESS,
             contact_friction: 0.1,
             friction_regularisation_speed: 1e-3,
         }

@@ -24,7 +24,6 @@ pub mod linear;
 pub mod long;
 pub mod plain;
 pub mod thermal;
-pub mod viscosity;
 
 pub use error::{BearingError, FilmError};
 pub use film::{Film, FilmKinematics, FilmOptions, FilmResponse};

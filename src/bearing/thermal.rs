@@ -14,7 +14,7 @@
 use super::error::{check, BearingError};
 use super::film::{Film, FilmOptions};
 use super::floating_bush::{BushEquilibrium, FloatingBushBearing};
-use super::viscosity::WaltherOil;
+use crate::model::viscosity::WaltherOil;
 use std::f64::consts::PI;
 
 /// Heat-transport parameters of one film.

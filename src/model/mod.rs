@@ -1,6 +1,7 @@
 //! Model files (TOML or JSON, every quantity with its unit) -> validated `RotorModel` in SI.
 
 mod parse;
+pub mod viscosity;
 mod raw;
 mod types;
 

@@ -12,7 +12,7 @@ use super::raw::{
     RawOil, RawPlainJournal, RawProbe, RawRegion, RawRub, RawShaft, RawUnbalance,
 };
 use super::types::*;
-use crate::bearing::viscosity::WaltherOil;
+use crate::model::viscosity::WaltherOil;
 use crate::units::{self, Quantity, UnitError};
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
@@ -611,7 +611,7 @@ impl<'a> Builder<'a> {
                 &raw.contact_stiffness,
                 Quantity::Stiffness,
                 Range::Positive,
-                crate::bearing::film::FilmOptions::default().contact_stiffness,
+                DEFAULT_CONTACT_STIFFNESS,
             )?;
             let friction_coefficient = self.opt_quantity(
                 &format!("{path}.friction_coefficient"),

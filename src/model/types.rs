@@ -6,8 +6,8 @@
 //!
 //! Frames and signs follow `physics.md` section 0: x horizontal, y up, spin positive from x to y.
 
-use crate::bearing::viscosity::WaltherOil;
-use crate::bearing::BearingError;
+use crate::model::viscosity::WaltherOil;
+use crate::model::viscosity::OilError;
 use serde::{Deserialize, Serialize};
 
 const KELVIN: f64 = 273.15;
@@ -223,12 +223,15 @@ pub struct Oil {
 
 /// Density expansion coefficient used when a model file gives none [1/K] (mineral oils,
 /// physics.md E).
-pub const DEFAULT_DENSITY_EXPANSION: f64 = crate::bearing::viscosity::DEFAULT_DENSITY_EXPANSION;
+pub const DEFAULT_DENSITY_EXPANSION: f64 = crate::model::viscosity::DEFAULT_DENSITY_EXPANSION;
+
+/// Penalty stiffness of metal contact in a film or a rub when a model gives none [N/m].
+pub const DEFAULT_CONTACT_STIFFNESS: f64 = 1e9;
 
 impl Oil {
     /// The fitted viscosity law (fails when the points do not give a viscosity falling with
     /// temperature; the parser has already checked that for models read from files).
-    pub fn walther(&self) -> Result<WaltherOil, BearingError> {
+    pub fn walther(&self) -> Result<WaltherOil, OilError> {
         let [p1, p2] = self.points;
         WaltherOil::fit(
             p1.temperature - KELVIN,
@@ -241,7 +244,7 @@ impl Oil {
     }
 
     /// Dynamic viscosity mu = rho(T) nu(T) [Pa s] at `temperature` [K].
-    pub fn dynamic_viscosity(&self, temperature: f64) -> Result<f64, BearingError> {
+    pub fn dynamic_viscosity(&self, temperature: f64) -> Result<f64, OilError> {
         Ok(self.walther()?.dynamic_viscosity(temperature - KELVIN))
     }
 }

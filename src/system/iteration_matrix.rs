@@ -29,10 +29,10 @@
 
 use super::assembly::SupportElement;
 use super::{RingSpin, RotorBearingSystem};
-use crate::linalg::{
+use crate::numeric::linalg::{
     lu_factor_in_place, lu_inverse_diagonal, lu_solve_in_place, lu_solve_in_place_recip,
 };
-use crate::matvec::add_scaled_columns;
+use crate::numeric::matvec::add_scaled_columns;
 
 /// Cached (hd, Omega, Omega') entries: equal steps inside communication intervals take a few
 /// values (interval / 2, / 3, ...), the step ladder and a controller that shrinks the step add
@@ -334,7 +334,7 @@ impl RotorBearingSystem {
         let theta = if prepared {
             self.prepared.theta_sin_cos
         } else {
-            crate::elementary::sin_cos(y[self.theta])
+            crate::numeric::elementary::sin_cos(y[self.theta])
         };
         for u in &self.unbalances {
             let (s, c) = u.angle(theta);
@@ -574,7 +574,7 @@ mod tests {
     use crate::model::{
         reference_model, BearingKind, LinearBearing, LinearCoefficients, RingSpeed,
     };
-    use crate::transient::integrator::OdeSystem;
+    use crate::ode::integrator::OdeSystem;
 
     /// An eccentric, moving state with the rings off centre and spinning.
     fn moving_state(sys: &RotorBearingSystem) -> Vec<f64> {

@@ -61,7 +61,7 @@ impl RotorBearingSystem {
                 }
             }
         }
-        let theta = crate::elementary::sin_cos(y[self.theta]);
+        let theta = crate::numeric::elementary::sin_cos(y[self.theta]);
         for u in &self.unbalances {
             let (s, c) = u.angle(theta);
             let dfx = u.magnitude * (-omega * omega * s + omega_dot * c);
@@ -210,7 +210,7 @@ impl RotorBearingSystem {
 mod tests {
     use super::super::{RotorBearingSystem, SystemOptions};
     use crate::model::{reference_model, BearingKind, RingSpeed};
-    use crate::transient::integrator::OdeSystem;
+    use crate::ode::integrator::OdeSystem;
 
     /// Analytic Jacobian against central differences of the right-hand side at an eccentric,
     /// moving state, with dynamic and quasi-static rings and both ring-speed modes.

@@ -7,7 +7,7 @@
 //! static loads at the boundary DOFs and converges with the number of modes; the time integrator
 //! then no longer resolves the shaft's very high bending and shear modes.
 
-use crate::linalg::{congruence_eigen, CongruenceError};
+use crate::numeric::linalg::{congruence_eigen, CongruenceError};
 use faer::{Mat, Side};
 
 #[derive(Debug, Clone)]

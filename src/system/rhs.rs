@@ -5,10 +5,10 @@ use super::assembly::SupportElement;
 use super::{rub, BearingReport, BearingSlot, RingSpin, RotorBearingSystem, RubSlot};
 use crate::bearing::film::FilmKinematics;
 use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing};
-use crate::matvec::add_scaled_columns;
-use crate::transient::integrator::StateKind;
+use crate::numeric::matvec::add_scaled_columns;
+use crate::ode::integrator::StateKind;
 
-impl crate::transient::integrator::OdeSystem for RotorBearingSystem {
+impl crate::ode::integrator::OdeSystem for RotorBearingSystem {
     fn dim(&self) -> usize {
         self.n_state
     }
@@ -178,7 +178,7 @@ impl RotorBearingSystem {
                 }
             }
         }
-        let theta = crate::elementary::sin_cos(y[self.theta]);
+        let theta = crate::numeric::elementary::sin_cos(y[self.theta]);
         self.prepared.theta_sin_cos = theta;
         self.prepared.rub_contact = rub_contact;
         let nb2 = 2 * self.bearings.len();

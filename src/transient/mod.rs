@@ -9,9 +9,7 @@
 //! (trailing-window p-p amplitudes, orbit diameters and whirl, fed from the step observer).
 
 mod inputs;
-pub mod integrator;
 mod oil;
-pub mod rosenbrock;
 pub mod running;
 mod simulator;
 

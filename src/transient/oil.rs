@@ -3,7 +3,7 @@
 //! `Simulator::set_oil` applies it; the FMU's oil inputs and the CLI's oil options both reach it.
 
 use super::simulator::SimError;
-use crate::bearing::viscosity::WaltherOil;
+use crate::model::viscosity::WaltherOil;
 use crate::model::RotorModel;
 
 /// Oil supply temperature [K] at which a model file's film temperatures and viscosities hold

@@ -1,9 +1,9 @@
 //! The simulator an FMU `doStep` (and the CLI transient) drives: the nonlinear rotor-bearing system
 //! integrated with error control, landing exactly on the requested times.
 
-use super::integrator::{DormandPrince, StepControl};
+use crate::ode::integrator::{DormandPrince, StepControl};
 use super::oil::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
-use super::rosenbrock::{Method, Rosenbrock};
+use crate::ode::rosenbrock::{Method, Rosenbrock};
 use crate::model::RotorModel;
 use crate::system::{RotorBearingSystem, SystemOptions};
 use serde::{Deserialize, Serialize};

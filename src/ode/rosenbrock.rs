@@ -80,7 +80,7 @@ impl Method {
     /// for the controller's range (the factor is clamped to [0.1, 5] after it).
     fn error_factor(self, err: f64) -> f64 {
         match self {
-            Method::W23 => crate::elementary::inverse_cube_root(err),
+            Method::W23 => crate::numeric::elementary::inverse_cube_root(err),
             Method::Ros4 => 1.0 / err.sqrt().sqrt(),
         }
     }
@@ -315,7 +315,7 @@ impl Rosenbrock {
                 }
             }
         }
-        crate::linalg::lu_factor_in_place(a, m, &mut self.piv[..m])
+        crate::numeric::linalg::lu_factor_in_place(a, m, &mut self.piv[..m])
     }
 
     /// Solve W x = b in place.
@@ -337,7 +337,7 @@ impl Rosenbrock {
             }
             *xi = b[ri] + hd * s;
         }
-        crate::linalg::lu_solve_in_place(&self.lu[..m * m], m, &self.piv[..m], x);
+        crate::numeric::linalg::lu_solve_in_place(&self.lu[..m * m], m, &self.piv[..m], x);
         for (&xi, &ri) in x.iter().zip(&self.kept) {
             b[ri] = xi;
         }

@@ -5,7 +5,27 @@
 //! Dynamic viscosity mu = rho nu. The D341 offset 0.7 is the standard one for nu >= 2 cSt;
 //! below that the law is extrapolated (it stays finite and positive).
 
-use super::error::{check, BearingError};
+/// A Walther fit parameter out of its range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("oil parameter {field} = {value} is out of range: expected {expected}")]
+pub struct OilError {
+    pub field: &'static str,
+    pub value: f64,
+    pub expected: &'static str,
+}
+
+/// Ok when `ok` holds and `value` is finite, else an `OilError` naming the field.
+fn check(field: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), OilError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(OilError {
+            field,
+            value,
+            expected,
+        })
+    }
+}
 
 const KELVIN: f64 = 273.15;
 /// Typical thermal expansion coefficient of mineral oil density [1/K].
@@ -34,7 +54,7 @@ impl WaltherOil {
         nu2_cst: f64,
         density_15c: f64,
         density_expansion: f64,
-    ) -> Result<WaltherOil, BearingError> {
+    ) -> Result<WaltherOil, OilError> {
         check("t1", t1_celsius, t1_celsius > -KELVIN, "> -273.15 degC")?;
         check(
             "t2",
