@@ -7,6 +7,7 @@ use clap::Args;
 use super::args::{factor_parser, quantity, quantity_parser, Given};
 use super::error::CliError;
 use turborotor::model::{BearingKind, RingSpeed, RotorModel};
+use turborotor::transient::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
 use turborotor::units::Quantity;
 
 /// Largest unbalance or Alford scale (the FMU's `unbalance_scale` / `alford_scale` range).
@@ -15,9 +16,6 @@ const SCALE_MAX: f64 = 1e3;
 const VISCOSITY_SCALE_RANGE: (f64, f64) = (0.01, 100.0);
 /// Range of the oil supply temperature [K] (the FMU's `oil.supply_temperature`: -50 to 200 degC).
 const SUPPLY_TEMPERATURE_RANGE: (f64, f64) = (223.15, 473.15);
-/// Supply temperature at which a model's film temperatures and viscosities hold [K] (90 degC, the
-/// FMU's nominal supply).
-pub const NOMINAL_SUPPLY_TEMPERATURE: f64 = 363.15;
 /// Largest diametral clearance accepted [m].
 const CLEARANCE_MAX: f64 = 0.01;
 
@@ -223,10 +221,10 @@ fn seize(model: &mut RotorModel, text: &str) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The film viscosities at oil supply temperature `supply` [K] with the model's Walther law
-/// (`Oil::dynamic_viscosity`, the law the FMU's `oil.supply_temperature` input follows).
+/// The film viscosities at the oil supply temperature: the transient layer's oil law
+/// (`OilLaw`, the one the FMU's `oil.supply_temperature` input follows) applied to the model.
 fn set_oil_temperature(model: &mut RotorModel, given: &Given) -> Result<(), CliError> {
-    let Some(oil) = model.oil.clone() else {
+    if model.oil.is_none() {
         return Err(usage(
             "oil-temperature",
             &given.text,
@@ -235,46 +233,27 @@ fn set_oil_temperature(model: &mut RotorModel, given: &Given) -> Result<(), CliE
                 model.name
             ),
         ));
-    };
-    let mu = |t: f64| {
-        oil.dynamic_viscosity(t).map_err(|e| {
-            usage(
+    }
+    let law = OilLaw::new(model).map_err(|e| usage("oil-temperature", &given.text, &e.to_string()))?;
+    for (i, b) in model.bearings.iter_mut().enumerate() {
+        let scales = law.scales(i, given.si, 1.0);
+        if !scales.iter().all(|s| s.is_finite() && *s > 0.0) {
+            return Err(usage(
                 "oil-temperature",
                 &given.text,
-                &format!("oil '{}': {e}", oil.name),
-            )
-        })
-    };
-    let rise = given.si - NOMINAL_SUPPLY_TEMPERATURE;
-    let direct = mu(given.si)? / mu(NOMINAL_SUPPLY_TEMPERATURE)?;
-    let ratio = |t: Option<f64>| -> Result<f64, CliError> {
-        let r = match t {
-            Some(t) => mu(t + rise)? / mu(t)?,
-            None => direct,
-        };
-        if r.is_finite() && r > 0.0 {
-            Ok(r)
-        } else {
-            Err(usage(
-                "oil-temperature",
-                &given.text,
-                &format!("the oil '{}' gives no finite viscosity there", oil.name),
-            ))
+                "the model's oil gives no finite viscosity there",
+            ));
         }
-    };
-    let temperatures = model.film_temperatures.clone();
-    for b in &mut model.bearings {
-        let films = temperatures.iter().find(|f| f.bearing == b.name);
-        let (inner, outer) = (films.and_then(|f| f.inner), films.and_then(|f| f.outer));
         match &mut b.kind {
             BearingKind::FloatingBush(fb) => {
-                fb.inner_viscosity *= ratio(inner)?;
-                fb.outer_viscosity *= ratio(outer)?;
+                fb.inner_viscosity *= scales[0];
+                fb.outer_viscosity *= scales[1];
             }
-            BearingKind::PlainJournal(pj) => pj.viscosity *= ratio(inner)?,
+            BearingKind::PlainJournal(pj) => pj.viscosity *= scales[0],
             BearingKind::Linear(_) => {}
         }
     }
+    let rise = given.si - NOMINAL_SUPPLY_TEMPERATURE;
     for f in &mut model.film_temperatures {
         f.inner = f.inner.map(|t| t + rise);
         f.outer = f.outer.map(|t| t + rise);
