@@ -31,9 +31,32 @@ fn eigen_on_the_floating_bush_turbo_reports_wheel_phase_and_the_equilibrium() {
         let phase = w["relative_phase_deg"].as_f64().unwrap().abs();
         assert_eq!(phase > 90.0, motion == "out_of_phase", "{m}");
         conical += usize::from(motion == "out_of_phase");
-        assert_eq!(
-            m["stable"].as_bool().unwrap(),
-            m["log_dec"].as_f64().unwrap() > 0.0
+        // The reported figures obey the eigen conventions (physics.md F) among themselves:
+        // log dec = -2 pi sigma / omega_d, damping ratio = -sigma / |lambda|.
+        let (sigma, wd) = (
+            m["real_part_per_s"].as_f64().unwrap(),
+            m["whirl_rad_s"].as_f64().unwrap(),
+        );
+        let log_dec = m["log_dec"].as_f64().unwrap();
+        assert!(
+            (log_dec + 2.0 * std::f64::consts::PI * sigma / wd).abs()
+                < 1e-12 * log_dec.abs().max(1.0)
+        );
+        let zeta = m["damping_ratio"].as_f64().unwrap();
+        assert!((zeta + sigma / sigma.hypot(wd)).abs() < 1e-12);
+    }
+    // The README's eigen table, to half a unit in its printed digits (whirl cpm, log dec).
+    for (i, cpm, log_dec) in [
+        (1, 9510.0, -1.0332),
+        (2, 10119.0, -0.3414),
+        (3, 12925.0, 0.3850),
+        (5, 16652.0, -1.8892),
+    ] {
+        let m = &modes[i];
+        assert!((m["whirl_cpm"].as_f64().unwrap() - cpm).abs() <= 0.5, "{m}");
+        assert!(
+            (m["log_dec"].as_f64().unwrap() - log_dec).abs() <= 5e-5,
+            "{m}"
         );
     }
     assert!(

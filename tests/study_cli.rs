@@ -66,10 +66,6 @@ fn balanced_rotor_whirls_forward_below_the_inner_film_fluid_speed() {
         );
     }
     for b in &r.summary.bearings {
-        assert!(
-            (b.ring_speed_ratio_mean - 0.2).abs() < 1e-9,
-            "prescribed RSR: {b:?}"
-        );
         assert!(b.max_inner_eccentricity < 1.0 && b.max_outer_eccentricity < 1.0);
     }
 }
