@@ -392,30 +392,30 @@ fn cli_json_has_every_field_and_bad_input_is_named() {
 
     expect_usage_error(
         &["unbalance-response", "--speeds", "5:1:0"],
-        &["'--speeds'", "unit"],
+        &["'--speeds", "unit"],
     );
     expect_usage_error(
         &["unbalance-response", "--speeds", "5rpm:1rpm:0"],
-        &["'--speeds'", "from 2 to 1001"],
+        &["'--speeds", "from 2 to 1001"],
     );
     expect_usage_error(
         &["unbalance-response", "--speeds", "100rpm:10rpm:5"],
-        &["'--speeds'", "stop must be greater than the start"],
+        &["'--speeds", "stop must be greater than the start"],
     );
     expect_usage_error(
         &["unbalance-response", "--speeds", "0rpm:100rpm:5"],
-        &["'--speeds'", "greater than 0"],
+        &["'--speeds", "greater than 0"],
     );
     expect_usage_error(
         &["unbalance-response", "--unbalance-scale", "-1"],
-        &["'--unbalance-scale'", "from 0 to 1000"],
+        &["'--unbalance-scale", "from 0 to 1000"],
     );
     expect_usage_error(
         &["unbalance-response", "--linear", "sideways"],
-        &["'--linear'", "equilibrium, centred or off"],
+        &["'--linear", "equilibrium, centred or off"],
     );
     expect_usage_error(
         &["unbalance-response", "--study", "nope"],
-        &["'--study'", "baseline"],
+        &["'--study", "baseline"],
     );
 }

@@ -587,7 +587,18 @@ impl Simulator {
             *g = v;
         }
         self.update_outputs();
-        res.map_err(|e| SimError::Solver(e.to_string()))
+        res.map_err(|e| SimError::Solver(e.to_string()))?;
+        // The last step's result is never fed back into the right-hand side, whose own check
+        // would catch it: a diverging step must end here with an error, not as NaN outputs.
+        let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+        if finite(&self.state.y) && self.state.outputs.total_friction_power.is_finite() {
+            Ok(())
+        } else {
+            Err(SimError::Solver(format!(
+                "the state became non-finite in the step to t = {t} s (the solution diverged; \
+                 a smaller step or tolerance may hold it)"
+            )))
+        }
     }
 
     /// Refresh the outputs in place (no allocation once the vectors have their length).
