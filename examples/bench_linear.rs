@@ -186,12 +186,21 @@ fn floating_bush_campbell() -> Result<(), Box<dyn std::error::Error>> {
     let model = turborotor::model::reference_model();
     let rotor = Rotor::assemble(&model)?;
     let rpm = std::f64::consts::PI / 30.0;
-    let speeds: Vec<f64> = (0..100).map(|i| (10000.0 + 1400.0 * i as f64) * rpm).collect();
+    let speeds: Vec<f64> = (0..100)
+        .map(|i| (10000.0 + 1400.0 * i as f64) * rpm)
+        .collect();
     let eo = EquilibriumOptions::default();
     let (t_eq, _) = best_of(5, || static_equilibrium(&rotor, &model, speeds[50], &eo));
     let (t_one, _) = best_of(3, || -> Result<DampedModes, AnalysisError> {
         let (sys, _) = linear_system_of_model(&rotor, &model, speeds[50], &eo)?;
-        damped_modes(&sys, speeds[50], EigenOptions { n_modes: 8, shapes: true })
+        damped_modes(
+            &sys,
+            speeds[50],
+            EigenOptions {
+                n_modes: 8,
+                shapes: true,
+            },
+        )
     });
     println!(
         "model '{}': {} FE DOFs + 4 ring DOFs; equilibrium {:.2} ms; equilibrium + linearisation + full eigen {:.2} ms",

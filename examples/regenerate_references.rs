@@ -31,7 +31,8 @@ fn commit() -> String {
             .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
     let id = git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
-    let dirty = git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
+    let dirty =
+        git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
     if dirty {
         format!("{id} (with uncommitted changes)")
     } else {
@@ -48,7 +49,10 @@ fn main() {
             continue;
         }
         if sequence {
-            for (label, s) in [("default", SimSettings::default()), ("ros4 1e-4", ros4(1e-4))] {
+            for (label, s) in [
+                ("default", SimSettings::default()),
+                ("ros4 1e-4", ros4(1e-4)),
+            ] {
                 let f = run(&case, &s).expect("run");
                 println!("{} {label}: {:?}", case.name, f);
             }
@@ -67,7 +71,10 @@ fn main() {
         let reference = Reference {
             case: case.name.into(),
             description: case.description.into(),
-            command: format!("cargo run --release --example regenerate_references -- {}", case.name),
+            command: format!(
+                "cargo run --release --example regenerate_references -- {}",
+                case.name
+            ),
             commit: commit.clone(),
             settings,
             previous,

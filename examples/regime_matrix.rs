@@ -69,7 +69,11 @@ fn main() {
             }
         }
         let reference = match &against {
-            Some(n) => run(&case, &parse_setting(n).expect("REGIME_AGAINST names a setting")).ok(),
+            Some(n) => run(
+                &case,
+                &parse_setting(n).expect("REGIME_AGAINST names a setting"),
+            )
+            .ok(),
             None if reference_path(case.name).exists() => Some(load_reference(case.name).figures),
             None => None,
         };

@@ -569,7 +569,7 @@ fn builder_errors_and_interpolation() {
             viscosity: 0.01,
         });
     let err = linear_system_at_speed(&rotor, &model, 500.0, &[]).unwrap_err();
-    assert!(err.message.contains("turbine_bearing"), "{err}");
+    assert!(err.to_string().contains("turbine_bearing"), "{err}");
     let ext = BearingCoefficients {
         name: "turbine_bearing".into(),
         k: [[K_REF, 0.0], [0.0, K_REF]],

@@ -19,8 +19,8 @@ use turborotor::bearing::floating_bush::BodyState;
 use turborotor::bearing::{Film, FloatingBushBearing};
 use turborotor::fe::Rotor;
 use turborotor::model::*;
-use turborotor::system::{RotorBearingSystem, SystemOptions};
 use turborotor::ode::integrator::OdeSystem;
+use turborotor::system::{RotorBearingSystem, SystemOptions};
 
 const STEEL_DENSITY: f64 = 7800.0;
 

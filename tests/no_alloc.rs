@@ -53,7 +53,12 @@ fn allocations_in(f: impl FnOnce()) -> usize {
 /// and the value references of all its Real outputs.
 fn fmu_instance(name: &str) -> (Instance, Vec<u32>) {
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
-    let logger = Logger::new(None, std::ptr::null_mut(), CString::new(name).unwrap(), false);
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        CString::new(name).unwrap(),
+        false,
+    );
     let mut fmu = Instance::new(logger, Ok(resources)).unwrap();
     fmu.setup_experiment(None, 0.0, None).unwrap();
     fmu.enter_initialization_mode().unwrap();

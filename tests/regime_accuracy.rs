@@ -58,7 +58,10 @@ fn default_stepping_holds_2_percent_on_the_reference_turbo_studies() {
 /// heavy static load (12 kg).
 #[test]
 fn default_stepping_holds_2_percent_on_the_rigid_rotor_at_three_loads() {
-    check_default(&["rigid-rotor", "rigid-rotor-light", "rigid-rotor-heavy"], 0.02);
+    check_default(
+        &["rigid-rotor", "rigid-rotor-light", "rigid-rotor-heavy"],
+        0.02,
+    );
 }
 
 /// With the turbine bush seized (a plain bearing on the outer film) the default is off (friction 21-24 % low, orbit 5-11 %, after 40 % rejected steps):
@@ -82,12 +85,19 @@ fn default_stepping_holds_2_percent_with_the_turbine_bush_seized() {
 fn rigid_rotor_converged_result_is_pinned_and_matches_an_independent_implementation() {
     let reference = load_reference("rigid-rotor");
     let r = &reference.figures;
-    let ring: Vec<f64> = r.ring_speed_ratio.iter().map(|x| x.expect("torque balance")).collect();
+    let ring: Vec<f64> = r
+        .ring_speed_ratio
+        .iter()
+        .map(|x| x.expect("torque balance"))
+        .collect();
     let whirl = r.whirl_ratio.expect("the rigid rotor whirls");
     for x in &ring {
         assert!((x - 0.289).abs() < 0.0015, "ring speed ratio {x} vs 0.289");
     }
-    assert!((whirl - 0.640).abs() < 0.0015, "whirl ratio {whirl} vs 0.640");
+    assert!(
+        (whirl - 0.640).abs() < 0.0015,
+        "whirl ratio {whirl} vs 0.640"
+    );
     let c = case("rigid-rotor");
     let f = run(
         &c,
@@ -99,5 +109,8 @@ fn rigid_rotor_converged_result_is_pinned_and_matches_an_independent_implementat
     )
     .unwrap();
     let e = errors(&f, r);
-    assert!(e.iter().all(|&e| e < 0.003), "errors {e:?}\n{f:?}\nvs {r:?}");
+    assert!(
+        e.iter().all(|&e| e < 0.003),
+        "errors {e:?}\n{f:?}\nvs {r:?}"
+    );
 }

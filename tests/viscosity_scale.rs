@@ -3,8 +3,8 @@
 //! Jacobian and trajectories.
 
 use turborotor::model::{reference_model, BearingKind, RotorModel};
-use turborotor::system::{RotorBearingSystem, SystemOptions};
 use turborotor::ode::integrator::OdeSystem;
+use turborotor::system::{RotorBearingSystem, SystemOptions};
 use turborotor::transient::{SimSettings, Simulator};
 
 /// Per bearing (inner, outer) scales.

@@ -51,36 +51,24 @@ pub use unbalance_response::{
     UnbalanceResponseOptions, UnbalanceResponsePoint, C64,
 };
 
-/// Error of the analysis layer.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AnalysisError {
-    pub message: String,
+/// Error of the analysis layer: the system cannot be built, or an analysis fails (no convergence,
+/// a singular matrix, an argument out of range).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AnalysisError {
+    /// The FE rotor cannot be assembled.
+    #[error("{0}")]
+    Rotor(#[from] crate::fe::FeError),
+    /// The rotor-bearing system cannot be built or evaluated.
+    #[error("{0}")]
+    System(#[from] crate::system::SystemError),
+    /// The analysis itself failed; the message says where and why.
+    #[error("{0}")]
+    Failed(String),
 }
 
 impl AnalysisError {
+    /// An analysis failure with its reason.
     pub fn new(message: String) -> Self {
-        AnalysisError { message }
-    }
-}
-
-impl std::fmt::Display for AnalysisError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for AnalysisError {}
-
-impl From<crate::fe::FeError> for AnalysisError {
-    fn from(e: crate::fe::FeError) -> Self {
-        AnalysisError {
-            message: e.to_string(),
-        }
-    }
-}
-
-impl From<crate::system::SystemError> for AnalysisError {
-    fn from(e: crate::system::SystemError) -> Self {
-        AnalysisError { message: e.0 }
+        AnalysisError::Failed(message)
     }
 }

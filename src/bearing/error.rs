@@ -1,15 +1,17 @@
 //! The bearing layer's error type.
 
 /// Errors of the bearing layer (films, coefficients, bush elements, equilibria, viscosity).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum BearingError {
     /// A parameter is out of its allowed range.
+    #[error("bearing parameter {field} = {value} is out of range: expected {expected}")]
     InvalidParameter {
         field: &'static str,
         value: f64,
         expected: &'static str,
     },
     /// An iterative solve did not converge.
+    #[error("{what} did not converge in {iterations} iterations (residual {residual:e})")]
     NoConvergence {
         what: &'static str,
         iterations: usize,
@@ -19,34 +21,6 @@ pub enum BearingError {
 
 /// The film's error (the suggested public name; same type as the layer error).
 pub type FilmError = BearingError;
-
-impl std::fmt::Display for BearingError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            BearingError::InvalidParameter {
-                field,
-                value,
-                expected,
-            } => {
-                write!(
-                    f,
-                    "bearing parameter {field} = {value} is out of range: expected {expected}"
-                )
-            }
-            BearingError::NoConvergence {
-                what,
-                iterations,
-                residual,
-            } => {
-                write!(
-                    f,
-                    "{what} did not converge in {iterations} iterations (residual {residual:e})"
-                )
-            }
-        }
-    }
-}
-impl std::error::Error for BearingError {}
 
 impl From<crate::model::viscosity::OilError> for BearingError {
     fn from(e: crate::model::viscosity::OilError) -> Self {

@@ -142,7 +142,11 @@ fn build_cdylib(release: bool, toolchain: &Toolchain) -> Result<PathBuf, String>
     if release {
         cmd.arg("--release");
     }
-    let shown = format!("{:?} {:?}", cmd.get_program(), cmd.get_args().collect::<Vec<_>>());
+    let shown = format!(
+        "{:?} {:?}",
+        cmd.get_program(),
+        cmd.get_args().collect::<Vec<_>>()
+    );
     let output = cmd
         .output()
         .map_err(|e| format!("cannot run {shown}: {e}"))?;

@@ -29,20 +29,13 @@ impl Dof {
 }
 
 /// Error of the FE layer: the offending item and what is wrong with it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{item}: {message}")]
 pub struct FeError {
     /// The model item, e.g. "disk 'turbine_wheel'" or "shaft section 'mid_shaft'".
     pub item: String,
     pub message: String,
 }
-
-impl std::fmt::Display for FeError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.item, self.message)
-    }
-}
-
-impl std::error::Error for FeError {}
 
 fn fe_error(item: String, message: String) -> FeError {
     FeError { item, message }

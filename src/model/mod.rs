@@ -1,9 +1,9 @@
 //! Model files (TOML or JSON, every quantity with its unit) -> validated `RotorModel` in SI.
 
 mod parse;
-pub mod viscosity;
 mod raw;
 mod types;
+pub mod viscosity;
 
 pub use parse::{
     load_model_file, parse_model_str, reference_model, ModelError, ModelErrorKind, ModelFormat,

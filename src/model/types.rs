@@ -6,8 +6,8 @@
 //!
 //! Frames and signs follow `physics.md` section 0: x horizontal, y up, spin positive from x to y.
 
-use crate::model::viscosity::WaltherOil;
 use crate::model::viscosity::OilError;
+use crate::model::viscosity::WaltherOil;
 use serde::{Deserialize, Serialize};
 
 const KELVIN: f64 = 273.15;

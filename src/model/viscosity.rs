@@ -15,7 +15,12 @@ pub struct OilError {
 }
 
 /// Ok when `ok` holds and `value` is finite, else an `OilError` naming the field.
-fn check(field: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), OilError> {
+fn check(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<(), OilError> {
     if ok && value.is_finite() {
         Ok(())
     } else {

@@ -163,16 +163,18 @@ impl Assembly {
         let mut next = 0;
         for sb in &rotor.bearings {
             let mb = model.bearings.get(sb.model_index).ok_or_else(|| {
-                SystemError(format!(
+                SystemError::Model(format!(
                     "bearing '{}': model index {} out of range (model does not match the rotor)",
                     sb.name, sb.model_index
                 ))
             })?;
-            let bad =
-                |e: &dyn std::fmt::Display| SystemError(format!("bearing '{}': {e}", sb.name));
+            let bad = |source| SystemError::Bearing {
+                name: sb.name.clone(),
+                source,
+            };
             let (kind, element, journal_mass) = match &mb.kind {
                 BearingKind::FloatingBush(fb) => {
-                    let bush = FloatingBushBearing::from_model(fb).map_err(|e| bad(&e))?;
+                    let bush = FloatingBushBearing::from_model(fb).map_err(bad)?;
                     if bush.seized {
                         let (element, m) = fold_seized_ring(&bush);
                         (SupportKind::SeizedBush, element, m)
@@ -189,11 +191,11 @@ impl Assembly {
                 }
                 BearingKind::PlainJournal(p) => {
                     let film = Film::new(0.5 * p.diameter, p.length, p.clearance, p.viscosity)
-                        .map_err(|e| bad(&e))?;
+                        .map_err(bad)?;
                     (SupportKind::PlainJournal, SupportElement::Film(film), 0.0)
                 }
                 BearingKind::Linear(lb) => {
-                    let table = LinearTable::from_model(lb).map_err(|e| bad(&e))?;
+                    let table = LinearTable::from_model(lb).map_err(bad)?;
                     (SupportKind::Linear, SupportElement::Linear(table), 0.0)
                 }
             };
@@ -216,7 +218,7 @@ impl Assembly {
         let mut rubs = Vec::with_capacity(model.rubs.len());
         for rb in &model.rubs {
             let station = rotor.station_at(rb.z).ok_or_else(|| {
-                SystemError(format!(
+                SystemError::Model(format!(
                     "rub '{}' at z = {} m is not at a station",
                     rb.name, rb.z
                 ))
@@ -242,7 +244,7 @@ impl Assembly {
 
     /// Assemble the FE rotor of `model` and its assembly.
     pub fn of_model(model: &RotorModel) -> Result<(Rotor, Assembly), SystemError> {
-        let rotor = Rotor::assemble(model).map_err(|e| SystemError(e.to_string()))?;
+        let rotor = Rotor::assemble(model)?;
         let assembly = Assembly::new(model, &rotor)?;
         Ok((rotor, assembly))
     }

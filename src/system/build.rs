@@ -34,7 +34,7 @@ fn static_fit(
         let mphi = mass * &phi;
         let gram = phi.transpose() * &mphi;
         let llt = gram.llt(faer::Side::Lower).map_err(|_| {
-            SystemError("the reduced basis is not independent in the mass norm".into())
+            SystemError::Model("the reduced basis is not independent in the mass norm".into())
         })?;
         use faer::linalg::solvers::Solve;
         // G = (Phi^T M Phi)^-1 Phi^T M, then F_I = G (I - Psi S_B).
@@ -80,7 +80,7 @@ impl RotorBearingSystem {
         let stiffness = &rotor.stiffness;
         let gyro = &rotor.gyroscopic;
         if assembly.supports.is_empty() {
-            return Err(SystemError(format!(
+            return Err(SystemError::Model(format!(
                 "model '{}' has no bearings: the rotor is unsupported",
                 assembly.name
             )));
@@ -92,7 +92,7 @@ impl RotorBearingSystem {
         for b in &assembly.supports {
             let s = b.station;
             if stations.contains(&s) {
-                return Err(SystemError(format!(
+                return Err(SystemError::Model(format!(
                     "bearing '{}' shares station {s} with another bearing",
                     b.name
                 )));
@@ -111,8 +111,7 @@ impl RotorBearingSystem {
         let translational: Vec<bool> = (0..n).map(|i| i % 4 < 2).collect();
         let red: Reduction = match opts.modes {
             Some(m) => {
-                reduction::craig_bampton(&mass, stiffness, gyro, &boundary, m, &translational)
-                    .map_err(|e| SystemError(e.to_string()))?
+                reduction::craig_bampton(&mass, stiffness, gyro, &boundary, m, &translational)?
             }
             None => reduction::identity(&mass, stiffness, gyro, &boundary),
         };
@@ -120,10 +119,9 @@ impl RotorBearingSystem {
         let t = &red.t;
         let static_fit = static_fit(t, &mass, &boundary, &red.boundary)?;
         let k_total = &red.stiffness + t.transpose() * &alford * t;
-        let m_llt = red
-            .mass
-            .llt(faer::Side::Lower)
-            .map_err(|_| SystemError("reduced mass matrix is not positive definite".into()))?;
+        let m_llt = red.mass.llt(faer::Side::Lower).map_err(|_| {
+            SystemError::Model("reduced mass matrix is not positive definite".into())
+        })?;
         use faer::linalg::solvers::Solve;
         let a_k = m_llt.solve(&k_total);
         let a_g = m_llt.solve(&red.gyroscopic);
@@ -158,7 +156,7 @@ impl RotorBearingSystem {
                         (Some(i), _) => RingSpin::State(*i),
                         (None, RingSpeedMode::Ratio(r)) => RingSpin::Ratio(r),
                         (None, RingSpeedMode::TorqueBalance) => {
-                            return Err(SystemError(format!(
+                            return Err(SystemError::Model(format!(
                                 "bearing '{}': torque-balance ring without a spin state",
                                 b.name
                             )))

@@ -67,15 +67,33 @@ pub const DEFAULT_MODES: usize = 12;
 /// (tests/regime_accuracy.rs). The reference turbo's steps are shorter anyway.
 pub const FLOATING_RING_MAX_STEP: f64 = 35e-6;
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct SystemError(pub String);
-
-impl std::fmt::Display for SystemError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
+/// Error of the system layer: the model cannot be assembled into a system, an argument is out of
+/// range, or the right-hand side cannot be evaluated at a state.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SystemError {
+    /// The FE rotor cannot be assembled.
+    #[error("{0}")]
+    Rotor(#[from] crate::fe::FeError),
+    /// A bearing's data are invalid.
+    #[error("bearing '{name}': {source}")]
+    Bearing {
+        name: String,
+        #[source]
+        source: crate::bearing::BearingError,
+    },
+    /// The component-mode reduction failed.
+    #[error("{0}")]
+    Reduction(#[from] reduction::ReductionError),
+    /// The model does not make a system (no bearings, two bearings at one station...).
+    #[error("{0}")]
+    Model(String),
+    /// An argument is out of its allowed range.
+    #[error("{0}")]
+    InvalidInput(String),
+    /// f(t, y) cannot be evaluated at this state (kept allocation-free: it ends integrator steps).
+    #[error("{0}")]
+    Evaluation(&'static str),
 }
-impl std::error::Error for SystemError {}
 
 /// How a free ring spins.
 #[derive(Debug, Clone, Copy)]

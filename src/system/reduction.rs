@@ -23,14 +23,9 @@ pub struct Reduction {
     pub boundary: Vec<usize>,
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("rotor reduction failed: {0}")]
 pub struct ReductionError(pub String);
-
-impl std::fmt::Display for ReductionError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "rotor reduction failed: {}", self.0)
-    }
-}
 
 /// No reduction: T = I, boundary DOFs keep their indices. The full-order reference.
 pub fn identity(

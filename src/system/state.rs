@@ -55,7 +55,7 @@ impl RotorBearingSystem {
     ) -> Result<Vec<f64>, SystemError> {
         let nb = self.bearings.len();
         if displacement.len() != self.n_fe || rings.len() != nb || ring_speeds.len() != nb {
-            return Err(SystemError(format!(
+            return Err(SystemError::InvalidInput(format!(
                 "static state: {} displacements, {} rings, {} ring speeds; expected {}, {nb}, {nb}",
                 displacement.len(),
                 rings.len(),
@@ -69,7 +69,9 @@ impl RotorBearingSystem {
             .chain(ring_speeds.iter().flatten())
             .find(|v| !v.is_finite())
         {
-            return Err(SystemError(format!("static state: non-finite value {v}")));
+            return Err(SystemError::InvalidInput(format!(
+                "static state: non-finite value {v}"
+            )));
         }
         let mut y = self.initial_state();
         for (r, q) in y[..self.nr].iter_mut().enumerate() {

@@ -16,14 +16,14 @@ impl RotorBearingSystem {
     ) -> Result<(), SystemError> {
         for (what, s) in [("inner", inner), ("outer", outer)] {
             if !(s.is_finite() && s > 0.0) {
-                return Err(SystemError(format!(
+                return Err(SystemError::InvalidInput(format!(
                     "{what} viscosity scale = {s} is invalid: expected a finite value > 0"
                 )));
             }
         }
         let n = self.bearings.len();
         let b = self.bearings.get_mut(i).ok_or_else(|| {
-            SystemError(format!(
+            SystemError::InvalidInput(format!(
                 "bearing index {i} is out of range: the system has {n} bearings"
             ))
         })?;

@@ -1,10 +1,10 @@
 //! The simulator an FMU `doStep` (and the CLI transient) drives: the nonlinear rotor-bearing system
 //! integrated with error control, landing exactly on the requested times.
 
-use crate::ode::integrator::{DormandPrince, StepControl};
 use super::oil::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
-use crate::ode::rosenbrock::{Method, Rosenbrock};
 use crate::model::RotorModel;
+use crate::ode::integrator::{DormandPrince, StepControl};
+use crate::ode::rosenbrock::{Method, Rosenbrock};
 use crate::system::{RotorBearingSystem, SystemOptions};
 use serde::{Deserialize, Serialize};
 

@@ -130,17 +130,69 @@ pub fn cases() -> Vec<Case> {
         comm: 1e-4,
     };
     vec![
-        turbo_case("turbo-baseline-ratio", "reference turbo, baseline study, rings at the prescribed ratio 0.2", Study::Baseline, false),
-        turbo_case("turbo-baseline-torque", "reference turbo, baseline study, torque-balance rings", Study::Baseline, true),
-        turbo_case("turbo-clearance-3-6-ratio", "reference turbo, 3/6 mil clearances, prescribed rings", Study::Clearance3x6, false),
-        turbo_case("turbo-clearance-3-6-torque", "reference turbo, 3/6 mil clearances, torque-balance rings", Study::Clearance3x6, true),
-        turbo_case("turbo-seized-turbine-ratio", "reference turbo, turbine bush seized, prescribed compressor ring", Study::SeizedTurbine, false),
-        turbo_case("turbo-seized-turbine-torque", "reference turbo, turbine bush seized, torque-balance compressor ring", Study::SeizedTurbine, true),
-        turbo_case("turbo-balanced-ratio", "reference turbo without unbalance, prescribed rings", Study::Balanced, false),
-        turbo_case("turbo-balanced-torque", "reference turbo without unbalance, torque-balance rings", Study::Balanced, true),
-        rigid_case("rigid-rotor", "rigid rotor, 3 kg per bearing, torque-balance rings (inner film near e = 0.9)", 3.0),
-        rigid_case("rigid-rotor-light", "light load: the rigid rotor with 0.5 kg per bearing", 0.5),
-        rigid_case("rigid-rotor-heavy", "heavy load: the rigid rotor with 12 kg per bearing", 12.0),
+        turbo_case(
+            "turbo-baseline-ratio",
+            "reference turbo, baseline study, rings at the prescribed ratio 0.2",
+            Study::Baseline,
+            false,
+        ),
+        turbo_case(
+            "turbo-baseline-torque",
+            "reference turbo, baseline study, torque-balance rings",
+            Study::Baseline,
+            true,
+        ),
+        turbo_case(
+            "turbo-clearance-3-6-ratio",
+            "reference turbo, 3/6 mil clearances, prescribed rings",
+            Study::Clearance3x6,
+            false,
+        ),
+        turbo_case(
+            "turbo-clearance-3-6-torque",
+            "reference turbo, 3/6 mil clearances, torque-balance rings",
+            Study::Clearance3x6,
+            true,
+        ),
+        turbo_case(
+            "turbo-seized-turbine-ratio",
+            "reference turbo, turbine bush seized, prescribed compressor ring",
+            Study::SeizedTurbine,
+            false,
+        ),
+        turbo_case(
+            "turbo-seized-turbine-torque",
+            "reference turbo, turbine bush seized, torque-balance compressor ring",
+            Study::SeizedTurbine,
+            true,
+        ),
+        turbo_case(
+            "turbo-balanced-ratio",
+            "reference turbo without unbalance, prescribed rings",
+            Study::Balanced,
+            false,
+        ),
+        turbo_case(
+            "turbo-balanced-torque",
+            "reference turbo without unbalance, torque-balance rings",
+            Study::Balanced,
+            true,
+        ),
+        rigid_case(
+            "rigid-rotor",
+            "rigid rotor, 3 kg per bearing, torque-balance rings (inner film near e = 0.9)",
+            3.0,
+        ),
+        rigid_case(
+            "rigid-rotor-light",
+            "light load: the rigid rotor with 0.5 kg per bearing",
+            0.5,
+        ),
+        rigid_case(
+            "rigid-rotor-heavy",
+            "heavy load: the rigid rotor with 12 kg per bearing",
+            12.0,
+        ),
     ]
 }
 
@@ -244,7 +296,11 @@ pub fn reference_path(name: &str) -> std::path::PathBuf {
 
 pub fn load_reference(name: &str) -> Reference {
     let path = reference_path(name);
-    let text = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (cargo run --release --example regenerate_references)", path.display()));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (cargo run --release --example regenerate_references)",
+            path.display()
+        )
+    });
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }

@@ -314,7 +314,7 @@ pub fn unbalance_response(
             LinearReference::Off => (None, None),
             _ => match linear.at(w) {
                 Ok(p) => (Some(p.0), None),
-                Err(e) => (None, Some(e.message)),
+                Err(e) => (None, Some(e.to_string())),
             },
         };
         points.push(UnbalanceResponsePoint {

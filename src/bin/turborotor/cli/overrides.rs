@@ -234,7 +234,8 @@ fn set_oil_temperature(model: &mut RotorModel, given: &Given) -> Result<(), CliE
             ),
         ));
     }
-    let law = OilLaw::new(model).map_err(|e| usage("oil-temperature", &given.text, &e.to_string()))?;
+    let law =
+        OilLaw::new(model).map_err(|e| usage("oil-temperature", &given.text, &e.to_string()))?;
     for (i, b) in model.bearings.iter_mut().enumerate() {
         let scales = law.scales(i, given.si, 1.0);
         if !scales.iter().all(|s| s.is_finite() && *s > 0.0) {
