@@ -137,7 +137,7 @@ fn isotropic_linear_bearings_reproduce_the_linear_response() {
     }
     let e = unbalance_response(&aniso, &speeds, &UnbalanceResponseOptions::default()).unwrap_err();
     assert!(
-        e.message.contains(&aniso.bearings[0].name) && e.message.contains("isotropic"),
+        e.to_string().contains(&aniso.bearings[0].name) && e.to_string().contains("isotropic"),
         "{e}"
     );
 }
