@@ -79,7 +79,7 @@ impl<'a> FilmSweepModel<'a> {
             modes,
             &translational,
         )
-        .map_err(|e| AnalysisError::new(e.to_string()))?;
+        .map_err(crate::system::SystemError::from)?;
         // A constant coupling: the speed does not enter.
         let alford = assembly.alford_matrix(n, 0.0);
         let t = red.t;

@@ -10,12 +10,14 @@ use serde::{Deserialize, Serialize};
 
 /// A first-order ODE y' = f(t, y).
 pub trait OdeSystem {
+    /// Why f(t, y) cannot be evaluated; the integrator passes it on as the source of its error.
+    type Error: std::error::Error + Send + Sync + 'static;
     fn dim(&self) -> usize;
     /// Evaluate f(t, y) into `dy`. An error aborts the integration (non-finite state, contact...).
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String>;
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error>;
     /// Write the Jacobian df/dy at (t, y) row-major into `jac` (dim x dim) and return true, or
     /// return false to let an implicit integrator use finite differences.
-    fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut [f64]) -> Result<bool, String> {
+    fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut [f64]) -> Result<bool, Self::Error> {
         Ok(false)
     }
     /// Number nq of leading states q whose derivative is exactly the next nq states (q' = v), as
@@ -33,7 +35,7 @@ pub trait OdeSystem {
         _y: &[f64],
         _f: &[f64],
         _dfdt: &mut [f64],
-    ) -> Result<bool, String> {
+    ) -> Result<bool, Self::Error> {
         Ok(false)
     }
     /// Structured iteration matrices (optional): a system that knows the structure of its
@@ -47,10 +49,15 @@ pub trait OdeSystem {
     /// (t, y, hd), never on history.
     /// f(t, y) where the integrator will most likely ask for the Jacobian next (the start of
     /// the next step): a system may evaluate parts of it alongside. Same result as `rhs`.
-    fn rhs_preparing_jacobian(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+    fn rhs_preparing_jacobian(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dy: &mut [f64],
+    ) -> Result<(), Self::Error> {
         self.rhs(t, y, dy)
     }
-    fn structured_jacobian(&mut self, _t: f64, _y: &[f64]) -> Result<bool, String> {
+    fn structured_jacobian(&mut self, _t: f64, _y: &[f64]) -> Result<bool, Self::Error> {
         Ok(false)
     }
     fn structured_factor(&mut self, _hd: f64) -> bool {
@@ -117,17 +124,38 @@ impl Default for StepControl {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
+/// Why an integration stopped.
+#[derive(Debug, Clone)]
 pub enum IntegrationError {
-    Rhs { t: f64, message: String },
-    StepSizeUnderflow { t: f64, h: f64 },
-    TooManySteps { t: f64, steps: u64 },
+    /// The system could not evaluate f(t, y) (or its Jacobian) at time t; `source` says why.
+    Rhs {
+        t: f64,
+        source: std::sync::Arc<dyn std::error::Error + Send + Sync>,
+    },
+    /// The implicit integrator's iteration matrix I - h gamma J is singular at time t.
+    SingularIterationMatrix {
+        t: f64,
+    },
+    StepSizeUnderflow {
+        t: f64,
+        h: f64,
+    },
+    TooManySteps {
+        t: f64,
+        steps: u64,
+    },
 }
 
 impl std::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            IntegrationError::Rhs { t, message } => write!(f, "at t = {t:.9} s: {message}"),
+            IntegrationError::Rhs { t, source } => write!(f, "at t = {t:.9} s: {source}"),
+            IntegrationError::SingularIterationMatrix { t } => {
+                write!(
+                    f,
+                    "at t = {t:.9} s: the Rosenbrock iteration matrix is singular"
+                )
+            }
             IntegrationError::StepSizeUnderflow { t, h } => {
                 write!(f, "step size fell to {h:.3e} s at t = {t:.9} s (the system is too stiff or singular there)")
             }
@@ -137,6 +165,25 @@ impl std::fmt::Display for IntegrationError {
                     "gave up after {steps} steps at t = {t:.9} s; shorten the communication step"
                 )
             }
+        }
+    }
+}
+
+impl std::error::Error for IntegrationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            IntegrationError::Rhs { source, .. } => Some(source.as_ref()),
+            _ => None,
+        }
+    }
+}
+
+impl IntegrationError {
+    /// The system failed to evaluate at time t.
+    pub fn rhs<E: std::error::Error + Send + Sync + 'static>(t: f64, source: E) -> Self {
+        IntegrationError::Rhs {
+            t,
+            source: std::sync::Arc::new(source),
         }
     }
 }
@@ -277,7 +324,7 @@ impl DormandPrince {
         }
         if !self.fsal_valid {
             sys.rhs(*t, y, &mut self.k[0])
-                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(*t, e))?;
             self.fsal_valid = true;
         }
         if ctl.h <= 0.0 || !ctl.h.is_finite() {
@@ -302,7 +349,7 @@ impl DormandPrince {
                 return Err(IntegrationError::StepSizeUnderflow { t: *t, h });
             }
             self.stages(sys, *t, y, h)
-                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(*t, e))?;
             let err = self.error_norm(y, h);
             if err <= 1.0 && err.is_finite() {
                 // PI controller (Hairer & Wanner II, beta = 0.04).
@@ -342,7 +389,7 @@ impl DormandPrince {
         t: f64,
         y: &[f64],
         h: f64,
-    ) -> Result<(), String> {
+    ) -> Result<(), S::Error> {
         let n = y.len();
         let [k1, k2, k3, k4, k5, k6, k7] = &mut self.k;
         let ys = &mut self.y_stage;
@@ -386,10 +433,11 @@ mod tests {
         zeta: f64,
     }
     impl OdeSystem for Oscillator {
+        type Error = std::io::Error;
         fn dim(&self) -> usize {
             2
         }
-        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
             dy[0] = y[1];
             dy[1] = -2.0 * self.zeta * self.w * y[1] - self.w * self.w * y[0];
             Ok(())
@@ -452,12 +500,13 @@ mod tests {
     fn rhs_errors_and_step_limits_are_reported() {
         struct Failing;
         impl OdeSystem for Failing {
+            type Error = std::io::Error;
             fn dim(&self) -> usize {
                 1
             }
-            fn rhs(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+            fn rhs(&mut self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
                 if t > 0.5 {
-                    return Err("contact".into());
+                    return Err(std::io::Error::other("contact"));
                 }
                 dy[0] = 1.0;
                 Ok(())

@@ -264,7 +264,7 @@ impl Rosenbrock {
         self.structure_analytic = analytic;
     }
 
-    fn jacobian<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), String> {
+    fn jacobian<S: OdeSystem>(&mut self, sys: &mut S, t: f64, y: &[f64]) -> Result<(), S::Error> {
         self.structured = sys.structured_jacobian(t, y)?;
         if self.structured {
             return Ok(());
@@ -416,7 +416,7 @@ impl Rosenbrock {
         t: f64,
         y: &[f64],
         h: f64,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, S::Error> {
         match self.method {
             Method::W23 => self.step_w23(sys, t, y, h),
             Method::Ros4 => self.step_ros4(sys, t, y, h),
@@ -430,7 +430,7 @@ impl Rosenbrock {
         t: f64,
         y: &[f64],
         h: f64,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, S::Error> {
         // (Zipped iterators: the vectors share one length, so no bounds checks in the loops.)
         let hdt = if self.has_dfdt { h * D } else { 0.0 };
         for ((k1, f0), d) in self.k1.iter_mut().zip(&self.f0).zip(&self.dfdt) {
@@ -474,7 +474,7 @@ impl Rosenbrock {
         t: f64,
         y: &[f64],
         h: f64,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, S::Error> {
         use ros4::*;
         let n = self.n;
         let gh = GAMMA * h;
@@ -542,7 +542,7 @@ impl Rosenbrock {
     ) -> Result<(), IntegrationError> {
         if !self.fsal_valid {
             sys.rhs_preparing_jacobian(t, y, &mut self.f0)
-                .map_err(|m| IntegrationError::Rhs { t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(t, e))?;
             self.fsal_valid = true;
         }
         Ok(())
@@ -565,18 +565,15 @@ impl Rosenbrock {
         };
         if !w.jac_valid || w.jac_age >= reuse {
             self.jacobian(sys, t, y)
-                .map_err(|m| IntegrationError::Rhs { t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(t, e))?;
             self.has_dfdt = sys
                 .time_derivative(t, y, &self.f0, &mut self.dfdt)
-                .map_err(|m| IntegrationError::Rhs { t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(t, e))?;
             (w.jac_valid, w.jac_age, w.h) = (true, 0, 0.0);
         }
         if w.h != h {
             if !self.factor(sys, h) {
-                return Err(IntegrationError::Rhs {
-                    t,
-                    message: "the Rosenbrock iteration matrix is singular".into(),
-                });
+                return Err(IntegrationError::SingularIterationMatrix { t });
             }
             w.h = h;
         }
@@ -659,7 +656,7 @@ impl Rosenbrock {
             self.prepare(sys, *t, y, h, &mut w)?;
             let err = self
                 .step(sys, *t, y, h)
-                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(*t, e))?;
             if err <= 1.0 && err.is_finite() {
                 let fac = if err == 0.0 {
                     5.0
@@ -733,7 +730,7 @@ impl Rosenbrock {
         for i in 1..=count {
             self.prepare(sys, *t, y, h, &mut w)?;
             self.step(sys, *t, y, h)
-                .map_err(|m| IntegrationError::Rhs { t: *t, message: m })?;
+                .map_err(|e| IntegrationError::rhs(*t, e))?;
             self.accept(y);
             *t = if i == count { t_end } else { t0 + h * i as f64 };
             ctl.accepted += 1;
@@ -765,10 +762,11 @@ mod tests {
         analytic: bool,
     }
     impl OdeSystem for Stiff {
+        type Error = std::io::Error;
         fn dim(&self) -> usize {
             3
         }
-        fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+        fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut [f64]) -> Result<bool, Self::Error> {
             let (w, z, l) = (self.w, self.zeta, self.lambda);
             jac.copy_from_slice(&[0.0, 1.0, 0.0, -w * w, -2.0 * z * w, 0.0, l, 0.0, -l]);
             Ok(self.analytic)
@@ -776,7 +774,7 @@ mod tests {
         fn second_order_states(&self) -> usize {
             1
         }
-        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
             dy[0] = y[1];
             dy[1] = -2.0 * self.zeta * self.w * y[1] - self.w * self.w * y[0];
             // Fast mode relaxing onto the oscillator position.
@@ -875,10 +873,11 @@ mod tests {
         with_dfdt: bool,
     }
     impl OdeSystem for Forced {
+        type Error = std::io::Error;
         fn dim(&self) -> usize {
             2
         }
-        fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+        fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut [f64]) -> Result<bool, Self::Error> {
             jac.copy_from_slice(&[0.0, 1.0, -1.0, 0.0]);
             Ok(true)
         }
@@ -891,12 +890,12 @@ mod tests {
             _y: &[f64],
             _f: &[f64],
             dfdt: &mut [f64],
-        ) -> Result<bool, String> {
+        ) -> Result<bool, Self::Error> {
             dfdt[0] = 0.0;
             dfdt[1] = -2.0 * (2.0 * t).sin();
             Ok(self.with_dfdt)
         }
-        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
             dy[0] = y[1];
             dy[1] = -y[0] + (2.0 * t).cos();
             Ok(())
@@ -984,13 +983,14 @@ mod tests {
     /// The stiff oscillator with a weight on the velocity's error (`OdeSystem::error_weight`).
     struct Weighted(Stiff, f64);
     impl OdeSystem for Weighted {
+        type Error = std::io::Error;
         fn dim(&self) -> usize {
             3
         }
-        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Self::Error> {
             self.0.rhs(t, y, dy)
         }
-        fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+        fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64]) -> Result<bool, Self::Error> {
             self.0.jacobian(t, y, jac)
         }
         fn second_order_states(&self) -> usize {

@@ -26,47 +26,26 @@ pub const M_PER_MIL: f64 = 25.4e-6;
 /// N per lbf.
 pub const N_PER_LBF: f64 = 4.448_221_615_260_5;
 
-#[derive(Debug, Clone, PartialEq)]
+/// Error of a study run; the layers' errors below are kept as sources.
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum StudyError {
     /// A run setting is out of range: (field, value, allowed range).
+    #[error("{field} = {value} is out of range: expected {expected}")]
     InvalidInput {
         field: String,
         value: f64,
         expected: String,
     },
     /// The model does not suit the study.
+    #[error("{0}")]
     Model(String),
+    /// The FE rotor cannot be assembled.
+    #[error("{0}")]
+    Rotor(#[from] crate::fe::FeError),
     /// The simulator failed.
-    Simulation(SimError),
+    #[error("simulation: {0}")]
+    Simulation(#[from] SimError),
     /// The results layer rejected the record.
-    Results(ResultsError),
-}
-
-impl std::fmt::Display for StudyError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            StudyError::InvalidInput {
-                field,
-                value,
-                expected,
-            } => write!(f, "{field} = {value} is out of range: expected {expected}"),
-            StudyError::Model(m) => f.write_str(m),
-            StudyError::Simulation(e) => write!(f, "simulation: {e}"),
-            StudyError::Results(e) => write!(f, "results: {e}"),
-        }
-    }
-}
-
-impl std::error::Error for StudyError {}
-
-impl From<SimError> for StudyError {
-    fn from(e: SimError) -> Self {
-        StudyError::Simulation(e)
-    }
-}
-
-impl From<ResultsError> for StudyError {
-    fn from(e: ResultsError) -> Self {
-        StudyError::Results(e)
-    }
+    #[error("results: {0}")]
+    Results(#[from] ResultsError),
 }

@@ -226,7 +226,7 @@ fn place_at_equilibrium(
     model: &RotorModel,
     settings: &RunSettings,
 ) -> Result<(), StudyError> {
-    let rotor = Rotor::assemble(model).map_err(|e| StudyError::Model(e.to_string()))?;
+    let rotor = Rotor::assemble(model)?;
     let opts = EquilibriumOptions {
         gravity: settings.sim.gravity,
         ..EquilibriumOptions::default()

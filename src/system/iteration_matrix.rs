@@ -28,6 +28,7 @@
 //! the quasi-static ring and a rub in contact (and `SystemOptions::dense_iteration_matrix`).
 
 use super::assembly::SupportElement;
+use super::SystemError;
 use super::{RingSpin, RotorBearingSystem};
 use crate::numeric::linalg::{
     lu_factor_in_place, lu_inverse_diagonal, lu_solve_in_place, lu_solve_in_place_recip,
@@ -294,7 +295,11 @@ fn eliminate_ring_sized(block: &mut Block, hd: f64, n: usize) -> bool {
 impl RotorBearingSystem {
     /// Evaluate the bearings' local Jacobians and the unbalance column at (t, y). False where
     /// the structure does not hold (quasi-static ring, a rub in contact).
-    pub(crate) fn structured_jacobian_at(&mut self, t: f64, y: &[f64]) -> Result<bool, String> {
+    pub(crate) fn structured_jacobian_at(
+        &mut self,
+        t: f64,
+        y: &[f64],
+    ) -> Result<bool, SystemError> {
         if self.quasi_static_ring || self.dense_iteration_matrix {
             return Ok(false);
         }

@@ -7,6 +7,7 @@
 //! derivative -(dR/dv_r)^-1 dR/dz (R = the ring force balance) is folded in by the chain rule.
 
 use super::assembly::SupportElement;
+use super::SystemError;
 use super::{BearingSlot, RingSpin, RotorBearingSystem};
 use crate::bearing::film::FilmKinematics;
 
@@ -17,7 +18,7 @@ impl RotorBearingSystem {
         t: f64,
         y: &[f64],
         jac: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<(), SystemError> {
         let n = self.n_state;
         let nr = self.nr;
         let (omega, omega_dot) = self.speed_at(t);
@@ -93,7 +94,7 @@ impl RotorBearingSystem {
         b: &BearingSlot,
         y: &[f64],
         omega: f64,
-    ) -> Result<[[f64; 9]; 6], String> {
+    ) -> Result<[[f64; 9]; 6], SystemError> {
         let (journal, mut ring_body, wr) = self.bush_state(b, y, omega);
         let out;
         match &b.element {
@@ -139,7 +140,7 @@ impl RotorBearingSystem {
         y: &[f64],
         omega: f64,
         jac: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<(), SystemError> {
         let (n, nr) = (self.n_state, self.nr);
         let journal_cols = [b.jx, b.jy, nr + b.jx, nr + b.jy];
         let j = self.bearing_local_jacobian(ib, b, y, omega)?;
@@ -165,7 +166,9 @@ impl RotorBearingSystem {
                     let (a, bb, c, d) = (j[2][6], j[2][7], j[3][6], j[3][7]);
                     let det = a * d - bb * c;
                     if !(det.is_finite() && det != 0.0) {
-                        return Err("quasi-static ring: singular film damping".into());
+                        return Err(SystemError::Evaluation(
+                            "quasi-static ring: singular film damping",
+                        ));
                     }
                     for &(k, state) in cols.iter().filter(|(k, _)| *k != 6 && *k != 7) {
                         let Some(col) = state else { continue };

@@ -1,10 +1,16 @@
 //! Outputs at a state: bearing, rub and probe reports, and the quasi-static ring warm starts.
 
+use super::SystemError;
 use super::{BearingReport, RotorBearingSystem, RubReport};
 
 impl RotorBearingSystem {
     /// Report of bearing `i` at state y and time t.
-    pub fn bearing_report(&self, i: usize, t: f64, y: &[f64]) -> Result<BearingReport, String> {
+    pub fn bearing_report(
+        &self,
+        i: usize,
+        t: f64,
+        y: &[f64],
+    ) -> Result<BearingReport, SystemError> {
         let (omega, _) = self.speed_at(t);
         if self.prepared.at(omega, y).is_some() {
             if let Some(rep) = self.prepared.reports.get(i) {
@@ -20,7 +26,7 @@ impl RotorBearingSystem {
     }
 
     /// Bearing reports at state y and time t.
-    pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Result<Vec<BearingReport>, String> {
+    pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Result<Vec<BearingReport>, SystemError> {
         (0..self.bearings.len())
             .map(|i| self.bearing_report(i, t, y))
             .collect()

@@ -2,6 +2,7 @@
 //! `OdeSystem` the integrators see.
 
 use super::assembly::SupportElement;
+use super::SystemError;
 use super::{rub, BearingReport, BearingSlot, RingSpin, RotorBearingSystem, RubSlot};
 use crate::bearing::film::FilmKinematics;
 use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing};
@@ -9,11 +10,12 @@ use crate::numeric::matvec::add_scaled_columns;
 use crate::ode::integrator::StateKind;
 
 impl crate::ode::integrator::OdeSystem for RotorBearingSystem {
+    type Error = SystemError;
     fn dim(&self) -> usize {
         self.n_state
     }
 
-    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64]) -> Result<bool, String> {
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64]) -> Result<bool, SystemError> {
         self.assemble_jacobian(t, y, jac)?;
         Ok(true)
     }
@@ -22,7 +24,7 @@ impl crate::ode::integrator::OdeSystem for RotorBearingSystem {
         self.nr
     }
 
-    fn structured_jacobian(&mut self, t: f64, y: &[f64]) -> Result<bool, String> {
+    fn structured_jacobian(&mut self, t: f64, y: &[f64]) -> Result<bool, SystemError> {
         self.structured_jacobian_at(t, y)
     }
 
@@ -42,7 +44,7 @@ impl crate::ode::integrator::OdeSystem for RotorBearingSystem {
         y: &[f64],
         f: &[f64],
         dfdt: &mut [f64],
-    ) -> Result<bool, String> {
+    ) -> Result<bool, SystemError> {
         if self.omega_dot == 0.0 {
             return Ok(false);
         }
@@ -93,13 +95,18 @@ impl crate::ode::integrator::OdeSystem for RotorBearingSystem {
         StateKind::General
     }
 
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SystemError> {
         self.evaluate_rhs(t, y, dy, false)
     }
 
     /// The Rosenbrock schemes evaluate f at the next step's start: the films' Jacobians come
     /// with it for little more than the films' cost (shared polar state and J integrals).
-    fn rhs_preparing_jacobian(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
+    fn rhs_preparing_jacobian(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dy: &mut [f64],
+    ) -> Result<(), SystemError> {
         let prepare = !(self.quasi_static_ring || self.dense_iteration_matrix);
         self.evaluate_rhs(t, y, dy, prepare)
     }
@@ -113,7 +120,7 @@ impl RotorBearingSystem {
         y: &[f64],
         dy: &mut [f64],
         prepare: bool,
-    ) -> Result<(), String> {
+    ) -> Result<(), SystemError> {
         let nr = self.nr;
         self.prepared.valid = false;
         let mut local = std::mem::take(&mut self.prepared.local);
@@ -204,7 +211,9 @@ impl RotorBearingSystem {
             }
             Ok(())
         } else {
-            Err("the state derivative became non-finite".into())
+            Err(SystemError::Evaluation(
+                "the state derivative became non-finite",
+            ))
         }
     }
 }
@@ -230,7 +239,7 @@ impl RotorBearingSystem {
         jac: Option<&mut [[f64; 9]; 6]>,
         omega: f64,
         guess: &mut [f64; 2],
-    ) -> Result<BearingReport, String> {
+    ) -> Result<BearingReport, SystemError> {
         let nr = self.nr;
         let (xj, yj, vxj, vyj) = (y[b.jx], y[b.jy], y[nr + b.jx], y[nr + b.jy]);
         let mut rep = BearingReport::default();

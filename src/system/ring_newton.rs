@@ -1,6 +1,7 @@
 //! The massless (quasi-static) ring: its velocity from the film force balance.
 
 use super::RotorBearingSystem;
+use super::SystemError;
 use crate::bearing::floating_bush::{BodyState, BushResponse, FloatingBushBearing};
 
 /// Newton iterations allowed for the quasi-static ring force balance.
@@ -24,7 +25,7 @@ impl RotorBearingSystem {
         omega: f64,
         ring_speed: f64,
         guess: [f64; 2],
-    ) -> Result<([f64; 2], BushResponse), String> {
+    ) -> Result<([f64; 2], BushResponse), SystemError> {
         let opts = &self.film_options;
         let weight = bush.ring_mass * self.gravity;
         let mut body = *ring;
@@ -53,6 +54,8 @@ impl RotorBearingSystem {
                 break;
             }
         }
-        Err("the quasi-static ring force balance did not converge".into())
+        Err(SystemError::Evaluation(
+            "the quasi-static ring force balance did not converge",
+        ))
     }
 }

@@ -111,36 +111,29 @@ impl SimSettings {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
+/// Error of the transient layer; the system's and the integrator's errors are kept as sources.
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum SimError {
     /// An argument is out of its allowed range: (what, value, allowed range).
+    #[error("{field} = {value} is out of range: expected {expected}")]
     InvalidInput {
         field: String,
         value: f64,
         expected: String,
     },
     /// The model cannot be simulated (missing bearings, etc.).
+    #[error("model error: {0}")]
     Model(String),
-    /// The integrator failed (step size underflow, non-finite state...).
+    /// The rotor-bearing system cannot be built or changed as asked.
+    #[error("model error: {0}")]
+    System(#[from] crate::system::SystemError),
+    /// The integrator stopped (the system could not be evaluated, step size underflow...).
+    #[error("solver error: {0}")]
+    Integration(#[from] crate::ode::integrator::IntegrationError),
+    /// The solution is not usable (a non-finite state after a step...).
+    #[error("solver error: {0}")]
     Solver(String),
 }
-
-impl std::fmt::Display for SimError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SimError::InvalidInput {
-                field,
-                value,
-                expected,
-            } => {
-                write!(f, "{field} = {value} is out of range: expected {expected}")
-            }
-            SimError::Model(m) => write!(f, "model error: {m}"),
-            SimError::Solver(m) => write!(f, "solver error: {m}"),
-        }
-    }
-}
-impl std::error::Error for SimError {}
 
 /// Motion of one probe station.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -224,7 +217,7 @@ pub struct Simulator {
     /// Speed ramp of the running `advance_ramp_to` call: (speed at its start, rate, start time).
     ramp: Option<(f64, f64, f64)>,
     /// The model's oil-temperature law (or why the model's oil cannot give one).
-    oil_law: Result<OilLaw, String>,
+    oil_law: Result<OilLaw, SimError>,
     /// Oil inputs of the last `set_oil` (supply temperature [K], viscosity scale) ...
     oil: (f64, f64),
     /// ... and whether the film viscosities are still the ones set from them.
@@ -260,8 +253,7 @@ impl Simulator {
             dense_iteration_matrix: settings.dense_iteration_matrix,
             ..SystemOptions::default()
         };
-        let mut system =
-            RotorBearingSystem::new(model, &opts).map_err(|e| SimError::Model(e.to_string()))?;
+        let mut system = RotorBearingSystem::new(model, &opts)?;
         system.set_speed(0.0, 0.0, start_time);
         let y = system.initial_state();
         let ring_guess = system.ring_guess().collect();
@@ -279,7 +271,7 @@ impl Simulator {
             rosenbrock,
             settings: settings.clone(),
             ramp: None,
-            oil_law: OilLaw::new(model).map_err(|e| e.to_string()),
+            oil_law: OilLaw::new(model),
             oil: (NOMINAL_SUPPLY_TEMPERATURE, 1.0),
             oil_applied: false,
             state: SimState {
@@ -421,10 +413,7 @@ impl Simulator {
         if self.oil_applied && self.oil == (supply, scale) {
             return Ok(());
         }
-        let law = self
-            .oil_law
-            .as_ref()
-            .map_err(|m| SimError::Model(m.clone()))?;
+        let law = self.oil_law.as_ref().map_err(Clone::clone)?;
         let n = law.bearing_count().min(self.system.bearing_count());
         for i in 0..n {
             if let Some(bad) = law
@@ -444,7 +433,7 @@ impl Simulator {
         for i in 0..n {
             let [inner, outer] = match &self.oil_law {
                 Ok(law) => law.scales(i, supply, scale),
-                Err(m) => return Err(SimError::Model(m.clone())),
+                Err(e) => return Err(e.clone()),
             };
             self.apply_viscosity_scales(i, inner, outer)?;
         }
@@ -483,9 +472,7 @@ impl Simulator {
                 });
             }
         }
-        self.system
-            .set_viscosity_scales(i, inner, outer)
-            .map_err(|e| SimError::Model(e.to_string()))?;
+        self.system.set_viscosity_scales(i, inner, outer)?;
         // The right-hand side changed: no FSAL derivative or Jacobian from before may be reused.
         self.integrator.invalidate();
         self.rosenbrock.invalidate();
@@ -587,7 +574,7 @@ impl Simulator {
             *g = v;
         }
         self.update_outputs();
-        res.map_err(|e| SimError::Solver(e.to_string()))?;
+        res?;
         // The last step's result is never fed back into the right-hand side, whose own check
         // would catch it: a diverging step must end here with an error, not as NaN outputs.
         let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
@@ -666,8 +653,7 @@ impl Simulator {
     ) -> Result<(), SimError> {
         let y = self
             .system
-            .state_at_rest(displacement, rings, ring_speeds)
-            .map_err(|e| SimError::Model(e.to_string()))?;
+            .state_at_rest(displacement, rings, ring_speeds)?;
         self.state.y = y;
         self.state.control = StepControl {
             accepted: self.state.control.accepted,
