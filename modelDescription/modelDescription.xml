@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="e33b4db1-5125-8da8-662b-e2f70c97a6b7"
+  guid="c3851dab-514a-e69e-77a8-acf117c8ba51"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -140,32 +140,32 @@
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="compressor_bearing.seized" valueReference="1" causality="parameter" variability="fixed" initial="exact"
-        description="Compressor bearing ring seized to the shaft (acts as a plain journal bearing)">
+        description="True seizes the compressor bearing ring to the shaft (it then acts as a plain journal bearing); false keeps the model file&apos;s">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="turbine_bearing.seized" valueReference="2" causality="parameter" variability="fixed" initial="exact"
-        description="Turbine bearing ring seized to the shaft (acts as a plain journal bearing)">
+        description="True seizes the turbine bearing ring to the shaft (it then acts as a plain journal bearing); false keeps the model file&apos;s">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="compressor_bearing.ring_speed_ratio" valueReference="4" causality="parameter" variability="fixed" initial="exact"
-        description="Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1)">
-      <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.2"/>
+        description="Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1); 0 keeps the model file&apos;s ring speed (its ratio or its torque balance)">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="turbine_bearing.ring_speed_ratio" valueReference="5" causality="parameter" variability="fixed" initial="exact"
-        description="Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1)">
-      <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.2"/>
+        description="Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1); 0 keeps the model file&apos;s ring speed (its ratio or its torque balance)">
+      <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="compressor_bearing.ring_torque_balance" valueReference="3" causality="parameter" variability="fixed" initial="exact"
-        description="Compressor bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio">
+        description="True: the compressor bearing ring spins as the torque balance of its two films gives (a state); false keeps the model file&apos;s ring speed unless ring_speed_ratio prescribes one">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="turbine_bearing.ring_torque_balance" valueReference="4" causality="parameter" variability="fixed" initial="exact"
-        description="Turbine bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio">
+        description="True: the turbine bearing ring spins as the torque balance of its two films gives (a state); false keeps the model file&apos;s ring speed unless ring_speed_ratio prescribes one">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 12 -->
@@ -478,6 +478,66 @@
         description="Rotor angle since the start time (the time integral of the shaft speed, not wrapped): the phase reference of the unbalance forces">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="compressor_bearing.in_effect.seized" valueReference="5" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Whether the compressor bearing ring runs seized to the shaft (the model file&apos;s flag or the seized parameter)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="compressor_bearing.in_effect.ring_torque_balance" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Whether the compressor bearing ring spin is a torque-balance state (as the model file says, or as the parameters change it)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="compressor_bearing.in_effect.ring_speed_ratio" valueReference="700" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="The prescribed ring speed / shaft speed the compressor bearing runs with (the model file&apos;s or ring_speed_ratio); 0 when its ring spin is a torque-balance state">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="compressor_bearing.in_effect.inner_clearance" valueReference="701" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="The radial clearance of the compressor bearing&apos;s inner film the rotor runs with (the model file&apos;s or the parameter)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="compressor_bearing.in_effect.outer_clearance" valueReference="702" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="The radial clearance of the compressor bearing&apos;s outer film the rotor runs with (the model file&apos;s or the parameter)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="turbine_bearing.in_effect.seized" valueReference="7" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Whether the turbine bearing ring runs seized to the shaft (the model file&apos;s flag or the seized parameter)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="turbine_bearing.in_effect.ring_torque_balance" valueReference="8" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Whether the turbine bearing ring spin is a torque-balance state (as the model file says, or as the parameters change it)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="turbine_bearing.in_effect.ring_speed_ratio" valueReference="703" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="The prescribed ring speed / shaft speed the turbine bearing runs with (the model file&apos;s or ring_speed_ratio); 0 when its ring spin is a torque-balance state">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="turbine_bearing.in_effect.inner_clearance" valueReference="704" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="The radial clearance of the turbine bearing&apos;s inner film the rotor runs with (the model file&apos;s or the parameter)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="turbine_bearing.in_effect.outer_clearance" valueReference="705" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="The radial clearance of the turbine bearing&apos;s outer film the rotor runs with (the model file&apos;s or the parameter)">
+      <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="unbalance[1].in_effect.phase" valueReference="706" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Phase of the model&apos;s first unbalance with unbalance[1].phase_shift added; 0 when the model has no first unbalance">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="unbalance[2].in_effect.phase" valueReference="707" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Phase of the model&apos;s second unbalance with unbalance[2].phase_shift added; 0 when the model has no second unbalance">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -581,6 +641,18 @@
       <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,10 +5,11 @@
 
 use super::error::FmuError;
 use super::instance::{DerivativeOutcome, Instance, Phase};
+use super::parameters::ModelInEffect;
 use super::parameters::{slot_index, BearingLayout};
 use super::variables::{
-    self, BaseType, BearingQuantity, Binding, Causality, PeakToPeakKind, Setting, Variable,
-    WhirlQuantity,
+    self, BaseType, BearingQuantity, Binding, Causality, InEffect, PeakToPeakKind, Setting,
+    Variable, WhirlQuantity,
 };
 use crate::transient::running::{PeakToPeak, RunningOutputs};
 use crate::transient::{BearingOutput, SimOutputs};
@@ -47,6 +48,15 @@ impl Instance {
         Ok((live.simulator.outputs(), live.layout))
     }
 
+    /// The model's settings in effect: known once the simulator is built from the parameters.
+    fn in_effect(&mut self) -> Result<ModelInEffect, FmuError> {
+        self.outputs()?;
+        self.live
+            .as_ref()
+            .map(|live| live.in_effect)
+            .ok_or_else(|| FmuError::Simulation("the model is not loaded".into()))
+    }
+
     fn running(&mut self) -> Result<&RunningOutputs, FmuError> {
         self.outputs()?;
         self.live
@@ -77,6 +87,18 @@ impl Instance {
                 s @ (Setting::ModelFile | Setting::Seized(_) | Setting::RingTorqueBalance(_)),
             ) => {
                 unreachable!("{s:?} is not Real")
+            }
+            Binding::InEffect(q) => {
+                let e = self.in_effect()?;
+                match q {
+                    InEffect::RingSpeedRatio(s) => e.ring_speed_ratio[slot_index(s)],
+                    InEffect::InnerClearance(s) => e.inner_clearance[slot_index(s)],
+                    InEffect::OuterClearance(s) => e.outer_clearance[slot_index(s)],
+                    InEffect::UnbalancePhase(k) => e.unbalance_phase[k],
+                    InEffect::Seized(_) | InEffect::RingTorqueBalance(_) => {
+                        unreachable!("{q:?} is not Real")
+                    }
+                }
             }
             Binding::Probe { index, vertical } => {
                 let (outputs, _) = self.outputs()?;
@@ -173,6 +195,10 @@ impl Instance {
                 Binding::Setting(Setting::RingTorqueBalance(s)) => {
                     self.state.parameters.ring_torque_balance[slot_index(s)]
                 }
+                Binding::InEffect(InEffect::Seized(s)) => self.in_effect()?.seized[slot_index(s)],
+                Binding::InEffect(InEffect::RingTorqueBalance(s)) => {
+                    self.in_effect()?.ring_torque_balance[slot_index(s)]
+                }
                 other => unreachable!("Boolean variable bound to {other:?}"),
             };
         }
@@ -207,10 +233,12 @@ impl Instance {
                 reason: "it is a fixed parameter and initialization is over (value unchanged)"
                     .into(),
             }),
-            (_, Causality::Output | Causality::Independent) => Err(FmuError::NotSettable {
-                name: v.name,
-                reason: format!("its causality is {:?}", v.causality),
-            }),
+            (_, Causality::Output | Causality::Independent | Causality::CalculatedParameter) => {
+                Err(FmuError::NotSettable {
+                    name: v.name,
+                    reason: format!("its causality is {:?}", v.causality),
+                })
+            }
             (_, _) => self.allowed(
                 &[],
                 "Instantiated, InitializationMode (parameters, inputs), StepComplete (inputs)",

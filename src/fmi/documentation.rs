@@ -10,6 +10,7 @@ pub const MARKDOWN_PATH: &str = "docs/fmu.md";
 fn causality(v: &Variable) -> &'static str {
     match v.causality {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculated parameter",
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Independent => "independent",
@@ -58,8 +59,15 @@ resources/reference-turbo.toml. Another model (TOML or JSON, every quantity with
 given with the string parameter model_file (absolute, or relative to the resources directory); \
 it must have exactly two floating-bush bearings (bearing 1 in axial order = compressor_bearing, \
 bearing 2 = turbine_bearing) and at least five probes (the first five are probe[1..5]). \
-ring_speed_ratio prescribes the ring speed of each bearing; alford_scale and unbalance_scale \
-multiply the model's Alford stiffnesses and unbalances. All parameters are fixed: set them before \
+The rotor runs as its model file says: every parameter that mirrors a setting of the file keeps \
+the file's value at its start value, and changes it only when set. ring_speed_ratio 0 keeps the \
+ring speed of the file (its ratio, or its torque balance), a ratio in (0, 1) prescribes one; \
+ring_torque_balance true makes the ring spin a torque-balance state (ring_speed_ratio must then \
+be 0); seized true seizes the ring (false keeps the file's flag, so a ring the file seizes stays \
+seized); a clearance of 0 keeps the file's; phase_shift adds to the file's unbalance phase. The \
+calculated parameters *.in_effect.* report the settings the rotor runs with, readable from \
+initialization mode on. alford_scale and unbalance_scale multiply the model's Alford \
+stiffnesses and unbalances. All parameters are fixed: set them before \
 fmi2ExitInitializationMode. The solver uses the smaller of solver.relative_tolerance and the \
 tolerance given in fmi2SetupExperiment.";
 

@@ -7,11 +7,11 @@
 use super::bindings::fmi2Status;
 use super::error::FmuError;
 use super::logging::{Category, Logger};
-use super::parameters::real_start;
 pub use super::parameters::{
     apply_parameters, bearing_layout, BearingLayout, DerivativeOutcome, Experiment,
     InputDerivatives, Parameters,
 };
+use super::parameters::{real_start, ModelInEffect};
 use super::variables::{self, BaseType, Setting, Variable};
 use crate::model::{load_model_file, RotorModel};
 use crate::transient::running::{RunningOutputs, RunningSettings, RunningState};
@@ -98,6 +98,8 @@ struct BuildKey {
 pub(super) struct LiveSimulator {
     key: BuildKey,
     pub(super) layout: BearingLayout,
+    /// The model's settings the simulator runs with (the calculated parameters).
+    pub(super) in_effect: ModelInEffect,
     pub(super) simulator: Simulator,
     pub(super) running: RunningOutputs,
 }
@@ -284,6 +286,7 @@ impl Instance {
             let model = self.model(&key.parameters.model_file)?;
             let layout = bearing_layout(&model)?;
             let model = apply_parameters(&model, layout, &key.parameters)?;
+            let in_effect = ModelInEffect::of(&model, layout);
             let settings = self.settings();
             let mut simulator = Simulator::new(&model, &settings, key.experiment.start_time)
                 .map_err(|e| FmuError::Model(e.to_string()))?;
@@ -307,6 +310,7 @@ impl Instance {
             let live = LiveSimulator {
                 key,
                 layout,
+                in_effect,
                 simulator,
                 running,
             };

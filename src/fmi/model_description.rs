@@ -61,6 +61,7 @@ pub fn number(x: f64) -> String {
 fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Independent => "independent",
@@ -242,7 +243,12 @@ fn render(guid: &str) -> String {
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for (i, v) in VARIABLES.iter().enumerate() {
-        if v.causality == Causality::Output && v.initial == Initial::Calculated {
+        // FMI 2.0 section 3.2.2: the calculated outputs and every calculated parameter.
+        if matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) && v.initial == Initial::Calculated
+        {
             let _ = writeln!(x, "      <Unknown index=\"{}\"/>", i + 1);
         }
     }
@@ -303,12 +309,15 @@ mod tests {
     #[test]
     fn outputs_and_initial_unknowns_list_every_output_once() {
         let xml = model_description_xml();
-        let n_out = VARIABLES
-            .iter()
-            .filter(|v| v.causality == Causality::Output)
-            .count();
+        let count = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).count();
+        let (n_out, n_calc) = (
+            count(Causality::Output),
+            count(Causality::CalculatedParameter),
+        );
+        assert!(n_calc > 0);
         assert_eq!(xml.matches("dependencies=\"\"").count(), n_out);
-        assert_eq!(xml.matches("<Unknown index=").count(), 2 * n_out);
+        // Outputs once in <Outputs>; outputs and calculated parameters once in <InitialUnknowns>.
+        assert_eq!(xml.matches("<Unknown index=").count(), 2 * n_out + n_calc);
         assert_eq!(xml.matches("<ScalarVariable ").count(), VARIABLES.len());
     }
 

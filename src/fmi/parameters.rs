@@ -37,6 +37,10 @@ pub(super) fn slot_index(slot: BearingSlot) -> usize {
     }
 }
 
+fn slot_bearing(slot: usize) -> BearingSlot {
+    [BearingSlot::Compressor, BearingSlot::Turbine][slot]
+}
+
 pub(super) fn real_start(setting: Setting) -> f64 {
     match variables::setting_variable(setting).start {
         Start::Real(x) => x,
@@ -183,7 +187,52 @@ pub fn bearing_layout(model: &RotorModel) -> Result<BearingLayout, FmuError> {
     })
 }
 
-/// The model with the FMU parameters applied.
+/// The settings of the simulated model that the FMU's calculated parameters report
+/// (`variables::InEffect`), read off the model after `apply_parameters`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelInEffect {
+    /// [compressor, turbine].
+    pub seized: [bool; 2],
+    pub ring_torque_balance: [bool; 2],
+    /// 0 where the ring spin is a torque-balance state.
+    pub ring_speed_ratio: [f64; 2],
+    pub inner_clearance: [f64; 2],
+    pub outer_clearance: [f64; 2],
+    /// Phases of the first two unbalances [rad]; 0 where the model has none.
+    pub unbalance_phase: [f64; 2],
+}
+
+impl ModelInEffect {
+    /// Read off a model with the parameters applied.
+    pub fn of(model: &RotorModel, layout: BearingLayout) -> Self {
+        let mut e = ModelInEffect {
+            seized: [false; 2],
+            ring_torque_balance: [false; 2],
+            ring_speed_ratio: [0.0; 2],
+            inner_clearance: [0.0; 2],
+            outer_clearance: [0.0; 2],
+            unbalance_phase: [0.0; 2],
+        };
+        for slot in 0..2 {
+            if let BearingKind::FloatingBush(fb) = &model.bearings[layout.index[slot]].kind {
+                e.seized[slot] = fb.seized;
+                match fb.ring_speed {
+                    RingSpeed::TorqueBalance => e.ring_torque_balance[slot] = true,
+                    RingSpeed::Ratio(r) => e.ring_speed_ratio[slot] = r,
+                }
+                e.inner_clearance[slot] = fb.inner_clearance;
+                e.outer_clearance[slot] = fb.outer_clearance;
+            }
+        }
+        for (phase, u) in e.unbalance_phase.iter_mut().zip(&model.unbalances) {
+            *phase = u.phase;
+        }
+        e
+    }
+}
+
+/// The model with the FMU parameters applied: each parameter at its start value keeps the model
+/// file's setting.
 pub fn apply_parameters(
     model: &RotorModel,
     layout: BearingLayout,
@@ -192,13 +241,34 @@ pub fn apply_parameters(
     let mut model = model.clone();
     // `bearing_layout` has checked that both slots are floating bushes.
     for slot in 0..2 {
+        let prefix = variables::setting_variable(Setting::Seized(slot_bearing(slot)))
+            .name
+            .trim_end_matches(".seized");
+        let ratio = p.ring_speed_ratio[slot];
+        if p.ring_torque_balance[slot] && ratio > 0.0 {
+            return Err(FmuError::InvalidValue {
+                name: format!("{prefix}.ring_speed_ratio"),
+                value: ratio.to_string(),
+                expected: format!(
+                    "0 while {prefix}.ring_torque_balance is true (the ring spin is then a state)"
+                ),
+            });
+        }
+        if ratio >= 1.0 {
+            return Err(FmuError::InvalidValue {
+                name: format!("{prefix}.ring_speed_ratio"),
+                value: ratio.to_string(),
+                expected: "0 (the model file's ring speed) or a ratio in (0, 1)".into(),
+            });
+        }
         if let BearingKind::FloatingBush(fb) = &mut model.bearings[layout.index[slot]].kind {
-            fb.seized = p.seized[slot];
-            fb.ring_speed = if p.ring_torque_balance[slot] {
-                RingSpeed::TorqueBalance
-            } else {
-                RingSpeed::Ratio(p.ring_speed_ratio[slot])
-            };
+            // Every setting keeps the model file's value unless its parameter asks for another.
+            fb.seized |= p.seized[slot];
+            if p.ring_torque_balance[slot] {
+                fb.ring_speed = RingSpeed::TorqueBalance;
+            } else if ratio > 0.0 {
+                fb.ring_speed = RingSpeed::Ratio(ratio);
+            }
             if p.inner_clearance[slot] > 0.0 {
                 fb.inner_clearance = p.inner_clearance[slot];
             }
@@ -247,7 +317,7 @@ mod tests {
         assert_eq!(layout.index, [1, 0]);
         let p = Parameters {
             seized: [false, true],
-            ring_speed_ratio: [0.3, 0.1],
+            ring_speed_ratio: [0.3, 0.0],
             alford_scale: 2.0,
             unbalance_scale: 0.5,
             ring_torque_balance: [false, true],
@@ -289,6 +359,79 @@ mod tests {
         }
     }
 
+    fn bush(model: &RotorModel, i: usize) -> crate::model::FloatingBush {
+        match &model.bearings[i].kind {
+            BearingKind::FloatingBush(fb) => fb.clone(),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn start_values_keep_the_model_files_settings() {
+        let mut model = reference_model();
+        let layout = bearing_layout(&model).unwrap();
+        let [c, t] = layout.index;
+        if let BearingKind::FloatingBush(fb) = &mut model.bearings[c].kind {
+            fb.ring_speed = RingSpeed::TorqueBalance;
+            fb.seized = true;
+        }
+        if let BearingKind::FloatingBush(fb) = &mut model.bearings[t].kind {
+            fb.ring_speed = RingSpeed::Ratio(0.3);
+        }
+        let kept = apply_parameters(&model, layout, &Parameters::default()).unwrap();
+        assert_eq!(kept, model);
+        let e = ModelInEffect::of(&kept, layout);
+        assert_eq!(e.seized, [true, false]);
+        assert_eq!(e.ring_torque_balance, [true, false]);
+        assert_eq!(e.ring_speed_ratio, [0.0, 0.3]);
+        assert_eq!(e.inner_clearance[1], bush(&model, t).inner_clearance);
+        assert_eq!(e.unbalance_phase[0], model.unbalances[0].phase);
+
+        // A ratio replaces the file's torque balance, and torque balance the file's ratio.
+        let p = Parameters {
+            ring_speed_ratio: [0.25, 0.0],
+            ring_torque_balance: [false, true],
+            ..Parameters::default()
+        };
+        let changed = apply_parameters(&model, layout, &p).unwrap();
+        assert_eq!(bush(&changed, c).ring_speed, RingSpeed::Ratio(0.25));
+        assert_eq!(bush(&changed, t).ring_speed, RingSpeed::TorqueBalance);
+        assert!(
+            bush(&changed, c).seized,
+            "false keeps the file's seized ring"
+        );
+    }
+
+    #[test]
+    fn contradicting_ring_settings_are_refused_by_name() {
+        let model = reference_model();
+        let layout = bearing_layout(&model).unwrap();
+        let both = Parameters {
+            ring_speed_ratio: [0.0, 0.3],
+            ring_torque_balance: [false, true],
+            ..Parameters::default()
+        };
+        let e = apply_parameters(&model, layout, &both)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("turbine_bearing.ring_speed_ratio") && e.contains("0.3"),
+            "{e}"
+        );
+        assert!(e.contains("ring_torque_balance"), "{e}");
+        let one = Parameters {
+            ring_speed_ratio: [1.0, 0.0],
+            ..Parameters::default()
+        };
+        let e = apply_parameters(&model, layout, &one)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("compressor_bearing.ring_speed_ratio") && e.contains("(0, 1)"),
+            "{e}"
+        );
+    }
+
     #[test]
     fn models_that_do_not_fit_are_refused_with_a_reason() {
         let mut three = reference_model();
@@ -309,7 +452,7 @@ mod tests {
     fn default_parameters_are_the_table_start_values() {
         let p = Parameters::default();
         assert_eq!(p.gravity, 9.80665);
-        assert_eq!(p.ring_speed_ratio, [0.2, 0.2]);
+        assert_eq!(p.ring_speed_ratio, [0.0, 0.0]);
         assert_eq!(p.model_file, "");
         assert_eq!(
             InstanceState::default().shaft_speed,

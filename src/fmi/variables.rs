@@ -13,6 +13,8 @@ pub enum BaseType {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
+    /// Fixed after initialization and computed by the FMU (the model's settings in effect).
+    CalculatedParameter,
     Input,
     Output,
     Independent,
@@ -330,11 +332,26 @@ pub enum WhirlQuantity {
     SynchronousAmplitude,
 }
 
+/// A setting of the simulated model after the FMU's parameters are applied to the model file:
+/// what the rotor runs with (the model file's value wherever the parameter keeps it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InEffect {
+    Seized(BearingSlot),
+    RingTorqueBalance(BearingSlot),
+    /// The prescribed ring speed ratio; 0 when the ring spin is a torque-balance state.
+    RingSpeedRatio(BearingSlot),
+    InnerClearance(BearingSlot),
+    OuterClearance(BearingSlot),
+    /// Phase of the model's unbalance k (0-based) with its shift; 0 when the model has none.
+    UnbalancePhase(usize),
+}
+
 /// Where a variable's value comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Binding {
     Time,
     Setting(Setting),
+    InEffect(InEffect),
     /// Probe index (0-based, model order), true = y.
     Probe {
         index: usize,
@@ -429,6 +446,31 @@ const fn boolean_parameter(
         open_interval: false,
         description,
         binding: Binding::Setting(setting),
+    }
+}
+
+const fn in_effect(
+    name: &'static str,
+    vr: u32,
+    base_type: BaseType,
+    quantity: Option<Quantity>,
+    description: &'static str,
+    what: InEffect,
+) -> Variable {
+    Variable {
+        name,
+        value_reference: vr,
+        base_type,
+        causality: Causality::CalculatedParameter,
+        variability: Variability::Fixed,
+        initial: Initial::Calculated,
+        quantity,
+        start: Start::None,
+        min: None,
+        max: None,
+        open_interval: false,
+        description,
+        binding: Binding::InEffect(what),
     }
 }
 
@@ -618,47 +660,47 @@ pub static VARIABLES: &[Variable] = &[
     boolean_parameter(
         "compressor_bearing.seized",
         1,
-        "Compressor bearing ring seized to the shaft (acts as a plain journal bearing)",
+        "True seizes the compressor bearing ring to the shaft (it then acts as a plain journal bearing); false keeps the model file's",
         Setting::Seized(C),
     ),
     boolean_parameter(
         "turbine_bearing.seized",
         2,
-        "Turbine bearing ring seized to the shaft (acts as a plain journal bearing)",
+        "True seizes the turbine bearing ring to the shaft (it then acts as a plain journal bearing); false keeps the model file's",
         Setting::Seized(T),
     ),
     real_parameter(
         "compressor_bearing.ring_speed_ratio",
         4,
         Quantity::Ratio,
-        0.2,
+        0.0,
         0.0,
         1.0,
-        true,
-        "Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1)",
+        false,
+        "Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1); 0 keeps the model file's ring speed (its ratio or its torque balance)",
         Setting::RingSpeedRatio(C),
     ),
     real_parameter(
         "turbine_bearing.ring_speed_ratio",
         5,
         Quantity::Ratio,
-        0.2,
+        0.0,
         0.0,
         1.0,
-        true,
-        "Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1)",
+        false,
+        "Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1); 0 keeps the model file's ring speed (its ratio or its torque balance)",
         Setting::RingSpeedRatio(T),
     ),
     boolean_parameter(
         "compressor_bearing.ring_torque_balance",
         3,
-        "Compressor bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio",
+        "True: the compressor bearing ring spins as the torque balance of its two films gives (a state); false keeps the model file's ring speed unless ring_speed_ratio prescribes one",
         Setting::RingTorqueBalance(C),
     ),
     boolean_parameter(
         "turbine_bearing.ring_torque_balance",
         4,
-        "Turbine bearing ring spin from the torque balance of its two films (a state) instead of the prescribed ring_speed_ratio",
+        "True: the turbine bearing ring spins as the torque balance of its two films gives (a state); false keeps the model file's ring speed unless ring_speed_ratio prescribes one",
         Setting::RingTorqueBalance(T),
     ),
     real_parameter(
@@ -1163,6 +1205,102 @@ pub static VARIABLES: &[Variable] = &[
         "Rotor angle since the start time (the time integral of the shaft speed, not wrapped): the phase reference of the unbalance forces",
         Binding::ShaftAngle,
     ),
+    in_effect(
+        "compressor_bearing.in_effect.seized",
+        5,
+        BaseType::Boolean,
+        None,
+        "Whether the compressor bearing ring runs seized to the shaft (the model file's flag or the seized parameter)",
+        InEffect::Seized(C),
+    ),
+    in_effect(
+        "compressor_bearing.in_effect.ring_torque_balance",
+        6,
+        BaseType::Boolean,
+        None,
+        "Whether the compressor bearing ring spin is a torque-balance state (as the model file says, or as the parameters change it)",
+        InEffect::RingTorqueBalance(C),
+    ),
+    in_effect(
+        "compressor_bearing.in_effect.ring_speed_ratio",
+        700,
+        BaseType::Real,
+        Some(Quantity::Ratio),
+        "The prescribed ring speed / shaft speed the compressor bearing runs with (the model file's or ring_speed_ratio); 0 when its ring spin is a torque-balance state",
+        InEffect::RingSpeedRatio(C),
+    ),
+    in_effect(
+        "compressor_bearing.in_effect.inner_clearance",
+        701,
+        BaseType::Real,
+        Some(Quantity::Displacement),
+        "The radial clearance of the compressor bearing's inner film the rotor runs with (the model file's or the parameter)",
+        InEffect::InnerClearance(C),
+    ),
+    in_effect(
+        "compressor_bearing.in_effect.outer_clearance",
+        702,
+        BaseType::Real,
+        Some(Quantity::Displacement),
+        "The radial clearance of the compressor bearing's outer film the rotor runs with (the model file's or the parameter)",
+        InEffect::OuterClearance(C),
+    ),
+    in_effect(
+        "turbine_bearing.in_effect.seized",
+        7,
+        BaseType::Boolean,
+        None,
+        "Whether the turbine bearing ring runs seized to the shaft (the model file's flag or the seized parameter)",
+        InEffect::Seized(T),
+    ),
+    in_effect(
+        "turbine_bearing.in_effect.ring_torque_balance",
+        8,
+        BaseType::Boolean,
+        None,
+        "Whether the turbine bearing ring spin is a torque-balance state (as the model file says, or as the parameters change it)",
+        InEffect::RingTorqueBalance(T),
+    ),
+    in_effect(
+        "turbine_bearing.in_effect.ring_speed_ratio",
+        703,
+        BaseType::Real,
+        Some(Quantity::Ratio),
+        "The prescribed ring speed / shaft speed the turbine bearing runs with (the model file's or ring_speed_ratio); 0 when its ring spin is a torque-balance state",
+        InEffect::RingSpeedRatio(T),
+    ),
+    in_effect(
+        "turbine_bearing.in_effect.inner_clearance",
+        704,
+        BaseType::Real,
+        Some(Quantity::Displacement),
+        "The radial clearance of the turbine bearing's inner film the rotor runs with (the model file's or the parameter)",
+        InEffect::InnerClearance(T),
+    ),
+    in_effect(
+        "turbine_bearing.in_effect.outer_clearance",
+        705,
+        BaseType::Real,
+        Some(Quantity::Displacement),
+        "The radial clearance of the turbine bearing's outer film the rotor runs with (the model file's or the parameter)",
+        InEffect::OuterClearance(T),
+    ),
+    in_effect(
+        "unbalance[1].in_effect.phase",
+        706,
+        BaseType::Real,
+        Some(Quantity::Angle),
+        "Phase of the model's first unbalance with unbalance[1].phase_shift added; 0 when the model has no first unbalance",
+        InEffect::UnbalancePhase(0),
+    ),
+    in_effect(
+        "unbalance[2].in_effect.phase",
+        707,
+        BaseType::Real,
+        Some(Quantity::Angle),
+        "Phase of the model's second unbalance with unbalance[2].phase_shift added; 0 when the model has no second unbalance",
+        InEffect::UnbalancePhase(1),
+    ),
 ];
 
 /// The variable of a base type with this value reference. O(1): masters look up every output
@@ -1306,6 +1444,11 @@ mod tests {
                     assert_ne!(v.start, Start::None, "{}", v.name);
                 }
                 Causality::Output => {
+                    assert_eq!(v.initial, Initial::Calculated, "{}", v.name);
+                    assert_eq!(v.start, Start::None, "{}", v.name);
+                }
+                Causality::CalculatedParameter => {
+                    assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
                     assert_eq!(v.initial, Initial::Calculated, "{}", v.name);
                     assert_eq!(v.start, Start::None, "{}", v.name);
                 }
