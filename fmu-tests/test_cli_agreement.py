@@ -2,10 +2,9 @@
 as written, at the same speed and settings, and agree on the ring speeds, the friction and the
 orbit within 0.5 %.
 
-The FMU takes communication steps of 0.5 to 1 ms (few forced landings: the integrator keeps its own step
-sequence) and its running outputs sample the probes every 10 us, as the CLI does, over a trailing
-window that covers the CLI's analysis window, so that both peak-to-peak values are taken over the
-same interval and sampling."""
+The FMU takes communication steps of 1 ms, the interval at which the CLI lands its integrator
+between the samples it interpolates; its running outputs sample the probes every 10 us, as the
+CLI does, over a trailing window from the probe's settle time on, the CLI's p-p interval."""
 
 import json
 import math
@@ -22,7 +21,7 @@ SAMPLE = 1e-5
 
 # model file, speed [rpm], duration [s], FMU communication step [s]
 CASES = {
-    "reference-turbo": (REPO / "resources" / "reference-turbo.toml", 100_000.0, 0.2, 5e-4),
+    "reference-turbo": (REPO / "resources" / "reference-turbo.toml", 100_000.0, 0.2, 1e-3),
     "rigid-rotor": (REPO / "examples" / "models" / "rigid-rotor-floating-bush.toml", 20_000.0, 0.6,
                     1e-3),
 }
@@ -64,9 +63,11 @@ def _relative(a: float, b: float) -> float:
 def test_cli_transient_and_fmu_agree(slave_factory, vrs, case):
     model, rpm, duration, step = CASES[case]
     cli = _cli(model, rpm, duration)
+    # Bearing means from the latest settle time of the probes on; a probe's p-p from its own.
     start = cli["analysed_from_s"]
-    window = duration - start
-    assert 0.2 * duration < window <= duration, cli["analysed_from_s"]
+    probe = cli["probes"][0]
+    window = duration - probe["settle_time_s"]
+    assert 0.2 * duration < duration - start <= window <= duration, (start, probe)
     fmu = _fmu(slave_factory, vrs, model, rpm, duration, step,
                math.ceil(window / SAMPLE) * SAMPLE)
     inside = fmu["times"] >= start
@@ -77,7 +78,6 @@ def test_cli_transient_and_fmu_agree(slave_factory, vrs, case):
         friction = fmu["rows"][inside, 2 + k].mean()
         assert _relative(ratio, bearing["ring_speed_ratio_mean"]) < TOLERANCE, (bearing, ratio)
         assert _relative(friction, bearing["friction_power_mean_w"]) < TOLERANCE, (bearing, friction)
-    probe = cli["probes"][0]
     for fmu_pp, cli_pp in zip(fmu["pp"], (probe["x_pp_m"], probe["y_pp_m"])):
         assert _relative(fmu_pp, cli_pp) < TOLERANCE, (case, fmu["pp"], probe)
 

@@ -8,12 +8,14 @@ use crate::analysis::{static_equilibrium, EquilibriumOptions};
 use crate::fe::Rotor;
 use crate::model::RotorModel;
 use crate::results::{analyse_orbit, AnalysisOptions, LimitCycle, OrbitAnalysis, Whirl, WhirlLine};
-use crate::transient::{SimSettings, Simulator, MAX_SHAFT_SPEED};
+use crate::transient::{SimSettings, Simulator, UniformSampler, MAX_SHAFT_SPEED};
 use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Fewest revolutions a run must cover for the start-up analysis (6 windows of 4 revolutions).
 pub const MIN_REVOLUTIONS: f64 = 24.0;
+/// Interval between the integrator's landing points in a sampled run [s] (the progress reports).
+const SAMPLING_CHUNK: f64 = 1e-3;
 /// Most samples one run may record.
 pub const MAX_SAMPLES: usize = 5_000_000;
 /// Fewest samples per revolution (resolves 1x and its harmonics up to 4x).
@@ -282,15 +284,31 @@ pub fn run_constant_speed_with_progress(
         n + 1,
     );
     series.push(0.0, settings.speed, sim.outputs());
-    let report_every = (n / 1000).max(1);
-    for k in 1..=n {
-        // Times from the index, not by accumulation, so the grid stays uniform.
-        let t = k as f64 * settings.sample;
-        sim.advance_to(t)?;
-        series.push(t, settings.speed, sim.outputs());
-        if k % report_every == 0 {
-            progress(k as f64 / n as f64);
+    // The integrator keeps its own steps; the samples are interpolated inside them, so the
+    // solution does not depend on the sampling. It lands only at the end of each chunk.
+    let mut sampler = UniformSampler::new(&sim, settings.sample)?;
+    let end = n as f64 * settings.sample;
+    // (A hair of tolerance: a duration of whole chunks must not leave a sliver of a last chunk.)
+    let chunks = (end / SAMPLING_CHUNK * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    let mut out = sim.outputs().clone();
+    for c in 1..=chunks {
+        let t_end = if c == chunks {
+            end
+        } else {
+            c as f64 * SAMPLING_CHUNK
+        };
+        for (t, y) in sampler.advance(&mut sim, t_end, None)? {
+            sim.outputs_at(*t, y, &mut out);
+            series.push(*t, settings.speed, &out);
         }
+        progress(c as f64 / chunks as f64);
+    }
+    if series.time.len() != n + 1 {
+        return Err(StudyError::Model(format!(
+            "internal: {} samples recorded, {} expected",
+            series.time.len(),
+            n + 1
+        )));
     }
     let analyses = model
         .probes

@@ -6,15 +6,18 @@
 //!
 //! Beside it: `oil` (the oil-temperature law of the films, `Simulator::set_oil`), `inputs`
 //! (inputs along straight lines over an interval, `Simulator::advance_inputs_to`) and `running`
-//! (trailing-window p-p amplitudes, orbit diameters and whirl, fed from the step observer).
+//! (trailing-window p-p amplitudes, orbit diameters and whirl, fed from the step observer) and
+//! `sampling` (states on a uniform grid, interpolated inside the integrator's steps).
 
 mod inputs;
 mod oil;
 pub mod running;
+mod sampling;
 mod simulator;
 
 pub use inputs::{InputLine, InputLines, InputsReached};
 pub use oil::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
+pub use sampling::UniformSampler;
 
 pub use simulator::{
     BearingOutput, ProbeOutput, RubOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,

@@ -111,6 +111,45 @@ impl SimSettings {
     }
 }
 
+/// The outputs of state `y` at time `t` and shaft speed `w` (no allocation once the vectors have
+/// their length).
+fn fill_outputs(sys: &RotorBearingSystem, w: f64, t: f64, y: &[f64], out: &mut SimOutputs) {
+    out.probes.resize(sys.probe_count(), ProbeOutput::default());
+    for (i, p) in out.probes.iter_mut().enumerate() {
+        let (x, y) = sys.probe_position(i, y);
+        *p = ProbeOutput { x, y };
+    }
+    out.bearings
+        .resize(sys.bearing_count(), BearingOutput::default());
+    out.total_friction_power = 0.0;
+    for (i, b) in out.bearings.iter_mut().enumerate() {
+        // The integrator has already evaluated this state; a failure here only blanks outputs.
+        let r = sys.bearing_report(i, t, y).unwrap_or_default();
+        *b = BearingOutput {
+            ring_speed: r.ring_speed,
+            ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
+            inner_eccentricity: r.inner_eccentricity,
+            outer_eccentricity: r.outer_eccentricity,
+            inner_min_film: r.inner_min_film,
+            outer_min_film: r.outer_min_film,
+            force_x: r.housing_force[0],
+            force_y: r.housing_force[1],
+            friction_power: r.friction_power,
+        };
+        out.total_friction_power += r.friction_power;
+    }
+    out.rubs.resize(sys.rub_count(), RubOutput::default());
+    for (i, o) in out.rubs.iter_mut().enumerate() {
+        let r = sys.rub_report(i, t, y);
+        *o = RubOutput {
+            force_x: r.force[0],
+            force_y: r.force[1],
+            penetration: r.penetration,
+            friction_power: r.friction_power,
+        };
+    }
+}
+
 /// Error of the transient layer; the system's and the integrator's errors are kept as sources.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum SimError {
@@ -591,43 +630,19 @@ impl Simulator {
     /// Refresh the outputs in place (no allocation once the vectors have their length).
     fn update_outputs(&mut self) {
         let st = &mut self.state;
-        let w = st.shaft_speed;
-        let out = &mut st.outputs;
-        let sys = &self.system;
-        out.probes.resize(sys.probe_count(), ProbeOutput::default());
-        for (i, p) in out.probes.iter_mut().enumerate() {
-            let (x, y) = sys.probe_position(i, &st.y);
-            *p = ProbeOutput { x, y };
-        }
-        out.bearings
-            .resize(sys.bearing_count(), BearingOutput::default());
-        out.total_friction_power = 0.0;
-        for (i, b) in out.bearings.iter_mut().enumerate() {
-            // The integrator has already evaluated this state; a failure here only blanks outputs.
-            let r = sys.bearing_report(i, st.time, &st.y).unwrap_or_default();
-            *b = BearingOutput {
-                ring_speed: r.ring_speed,
-                ring_speed_ratio: if w > 0.0 { r.ring_speed / w } else { 0.0 },
-                inner_eccentricity: r.inner_eccentricity,
-                outer_eccentricity: r.outer_eccentricity,
-                inner_min_film: r.inner_min_film,
-                outer_min_film: r.outer_min_film,
-                force_x: r.housing_force[0],
-                force_y: r.housing_force[1],
-                friction_power: r.friction_power,
-            };
-            out.total_friction_power += r.friction_power;
-        }
-        out.rubs.resize(sys.rub_count(), RubOutput::default());
-        for (i, o) in out.rubs.iter_mut().enumerate() {
-            let r = sys.rub_report(i, st.time, &st.y);
-            *o = RubOutput {
-                force_x: r.force[0],
-                force_y: r.force[1],
-                penetration: r.penetration,
-                friction_power: r.friction_power,
-            };
-        }
+        fill_outputs(
+            &self.system,
+            st.shaft_speed,
+            st.time,
+            &st.y,
+            &mut st.outputs,
+        );
+    }
+
+    /// The outputs at state `y` of time `t` (a state the integrator passed, or one interpolated
+    /// between two of its steps: `UniformSampler`), at the current shaft speed.
+    pub fn outputs_at(&self, t: f64, y: &[f64], out: &mut SimOutputs) {
+        fill_outputs(&self.system, self.state.shaft_speed, t, y, out);
     }
 
     pub fn outputs(&self) -> &SimOutputs {
