@@ -83,8 +83,13 @@ def test_units_types_and_structure(fmu_path):
     unknowns = root.find("ModelStructure").find("Outputs").findall("Unknown")
     assert [int(u.get("index")) for u in unknowns] == outputs
     assert all(u.get("dependencies") == "" for u in unknowns), "outputs have no direct feedthrough"
+    # FMI 2.0 section 3.2.2: the initial unknowns are the calculated outputs and the calculated
+    # parameters, in index order.
+    calculated = [i + 1 for i, v in enumerate(variables)
+                  if v.get("causality") in ("output", "calculatedParameter")]
+    assert len(calculated) > len(outputs)
     initial = root.find("ModelStructure").find("InitialUnknowns").findall("Unknown")
-    assert [int(u.get("index")) for u in initial] == outputs
+    assert [int(u.get("index")) for u in initial] == calculated
     categories = [c.get("name") for c in root.find("LogCategories")]
     assert "logStatusError" in categories and "logEvents" in categories
     # Value references unique per base type.

@@ -128,13 +128,24 @@ def test_bad_input_values_are_rejected_and_leave_the_value_unchanged(slave_facto
     assert any("shaft.speed" in m["message"] for m in errors_logged("fmi2SetReal"))
 
 
-@pytest.mark.parametrize("name,value", [("compressor_bearing.ring_speed_ratio", 0.0),
-                                        ("turbine_bearing.ring_speed_ratio", 1.0),
+@pytest.mark.parametrize("name,value", [("compressor_bearing.ring_speed_ratio", -0.1),
+                                        ("turbine_bearing.ring_speed_ratio", 1.5),
                                         ("gravity", math.nan), ("alford_scale", -1.0),
                                         ("solver.relative_tolerance", 0.0)])
 def test_bad_parameter_values_are_rejected(slave_factory, vrs, name, value):
     s = slave_factory()
     expect_error(s, "fmi2SetReal", uints(vrs[name]), 1, reals(value))
+
+
+def test_a_prescribed_ratio_with_torque_balance_is_refused_by_name(slave_factory, vrs):
+    s = slave_factory()
+    s.fmu.setBoolean([vrs["turbine_bearing.ring_torque_balance"]], [True])
+    s.fmu.setReal([vrs["turbine_bearing.ring_speed_ratio"]], [0.3])
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    expect_error(s, "fmi2ExitInitializationMode")
+    assert any("turbine_bearing.ring_speed_ratio" in m["message"] and "ring_torque_balance" in m["message"]
+               for m in errors_logged("fmi2ExitInitializationMode"))
 
 
 def test_rejected_multi_value_set_changes_nothing(slave_factory, vrs):

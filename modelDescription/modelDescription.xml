@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="c3851dab-514a-e69e-77a8-acf117c8ba51"
+  guid="2cac6203-f33b-95b0-624b-eeda9902572f"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -150,12 +150,12 @@
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="compressor_bearing.ring_speed_ratio" valueReference="4" causality="parameter" variability="fixed" initial="exact"
-        description="Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1); 0 keeps the model file&apos;s ring speed (its ratio or its torque balance)">
+        description="Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1] (1: the ring turns with the journal); 0 keeps the model file&apos;s ring speed (its ratio or its torque balance)">
       <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="turbine_bearing.ring_speed_ratio" valueReference="5" causality="parameter" variability="fixed" initial="exact"
-        description="Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1); 0 keeps the model file&apos;s ring speed (its ratio or its torque balance)">
+        description="Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1] (1: the ring turns with the journal); 0 keeps the model file&apos;s ring speed (its ratio or its torque balance)">
       <Real declaredType="Ratio" unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- 10 -->

@@ -370,7 +370,17 @@ fn apply(fmu: &mut Fmu, m: &mut Model, op: &Op) -> Result<(), TestCaseError> {
                 let known = vrs
                     .iter()
                     .all(|vr| variable(BaseType::Boolean, *vr).is_some());
-                (s, Some(readable && known))
+                // A calculated parameter needs the model, which may fail to load (as outputs).
+                let needs_model = vrs.iter().any(|vr| {
+                    variable(BaseType::Boolean, *vr)
+                        .is_some_and(|v| v.causality == Causality::CalculatedParameter)
+                });
+                let expected = match (readable && known, needs_model) {
+                    (false, _) => Some(false),
+                    (true, true) => None,
+                    (true, false) => Some(true),
+                };
+                (s, expected)
             }
             Op::SetString(vr, text) => {
                 let owned = text.map(|t| CString::new(t).unwrap());

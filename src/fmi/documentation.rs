@@ -61,7 +61,7 @@ it must have exactly two floating-bush bearings (bearing 1 in axial order = comp
 bearing 2 = turbine_bearing) and at least five probes (the first five are probe[1..5]). \
 The rotor runs as its model file says: every parameter that mirrors a setting of the file keeps \
 the file's value at its start value, and changes it only when set. ring_speed_ratio 0 keeps the \
-ring speed of the file (its ratio, or its torque balance), a ratio in (0, 1) prescribes one; \
+ring speed of the file (its ratio, or its torque balance), a ratio in (0, 1] prescribes one; \
 ring_torque_balance true makes the ring spin a torque-balance state (ring_speed_ratio must then \
 be 0); seized true seizes the ring (false keeps the file's flag, so a ring the file seizes stays \
 seized); a clearance of 0 keeps the file's; phase_shift adds to the file's unbalance phase. The \

@@ -254,13 +254,6 @@ pub fn apply_parameters(
                 ),
             });
         }
-        if ratio >= 1.0 {
-            return Err(FmuError::InvalidValue {
-                name: format!("{prefix}.ring_speed_ratio"),
-                value: ratio.to_string(),
-                expected: "0 (the model file's ring speed) or a ratio in (0, 1)".into(),
-            });
-        }
         if let BearingKind::FloatingBush(fb) = &mut model.bearings[layout.index[slot]].kind {
             // Every setting keeps the model file's value unless its parameter asks for another.
             fb.seized |= p.seized[slot];
@@ -419,17 +412,6 @@ mod tests {
             "{e}"
         );
         assert!(e.contains("ring_torque_balance"), "{e}");
-        let one = Parameters {
-            ring_speed_ratio: [1.0, 0.0],
-            ..Parameters::default()
-        };
-        let e = apply_parameters(&model, layout, &one)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.contains("compressor_bearing.ring_speed_ratio") && e.contains("(0, 1)"),
-            "{e}"
-        );
     }
 
     #[test]

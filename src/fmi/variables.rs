@@ -677,7 +677,7 @@ pub static VARIABLES: &[Variable] = &[
         0.0,
         1.0,
         false,
-        "Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1); 0 keeps the model file's ring speed (its ratio or its torque balance)",
+        "Prescribed ring speed / shaft speed of the compressor bearing, in (0, 1] (1: the ring turns with the journal); 0 keeps the model file's ring speed (its ratio or its torque balance)",
         Setting::RingSpeedRatio(C),
     ),
     real_parameter(
@@ -688,7 +688,7 @@ pub static VARIABLES: &[Variable] = &[
         0.0,
         1.0,
         false,
-        "Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1); 0 keeps the model file's ring speed (its ratio or its torque balance)",
+        "Prescribed ring speed / shaft speed of the turbine bearing, in (0, 1] (1: the ring turns with the journal); 0 keeps the model file's ring speed (its ratio or its torque balance)",
         Setting::RingSpeedRatio(T),
     ),
     boolean_parameter(

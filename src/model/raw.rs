@@ -1,5 +1,5 @@
 //! The model file's tables exactly as written (quantities still text with units). Each struct
-//! denies unknown keys; `parse.rs` converts and validates them into the SI `RotorModel`.
+//! denies unknown keys; `parse` converts and validates them into the SI `RotorModel`.
 
 use serde::de::{self, Deserializer, Visitor};
 use serde::Deserialize;

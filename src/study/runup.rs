@@ -7,7 +7,7 @@ use super::run::{check_run, LineSummary};
 use super::StudyError;
 use crate::model::RotorModel;
 use crate::results::{dominant_subsynchronous, whirl_lines, whirl_spectrum, LineOptions, Whirl};
-use crate::transient::{SimSettings, Simulator};
+use crate::transient::{SimSettings, Simulator, UniformSampler};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -136,8 +136,10 @@ pub fn run_up_with_progress(
     let per_block = (block_time / s.sample).round() as usize;
     let skip = (per_block as f64 * s.skip_fraction).round() as usize;
     let samples = per_block * s.blocks;
-    let report_every = (samples / 1000).max(1);
     let mut sim = Simulator::new(model, &s.sim, 0.0)?;
+    let mut sampler = UniformSampler::new(&sim, s.sample)?;
+    // Samples per landing of the integrator: about a millisecond.
+    let chunk = ((1e-3 / s.sample).round() as usize).max(1);
     let mut blocks = Vec::with_capacity(s.blocks);
     let mut frequency_hz = Vec::new();
     let mut k_total = 0usize;
@@ -160,20 +162,30 @@ pub fn run_up_with_progress(
         };
         let start = sim.time();
         let (mut x, mut y) = (Vec::with_capacity(per_block), Vec::with_capacity(per_block));
-        for k in 1..=per_block {
-            let t = (k_total + k) as f64 * s.sample;
-            match s.profile {
-                SpeedProfile::Stepped => sim.advance_to(t)?,
-                SpeedProfile::Ramp => sim.advance_ramp_to(t, ramp_speed(t))?,
+        // Samples interpolated inside the integrator's steps (no landing on each sample); it
+        // lands at the speed steps and at the ends of the chunks.
+        let mut k = 0;
+        while k < per_block {
+            let k_end = (k + chunk).min(per_block);
+            let t = (k_total + k_end) as f64 * s.sample;
+            let speed_end = match s.profile {
+                SpeedProfile::Stepped => None,
+                SpeedProfile::Ramp => Some(ramp_speed(t)),
+            };
+            for (_, state) in sampler.advance(&mut sim, t, speed_end)? {
+                k += 1;
+                if k > skip {
+                    let (px, py) = sim.system().probe_position(probe, state);
+                    x.push(px);
+                    y.push(py);
+                }
             }
-            if k > skip {
-                let p = sim.outputs().probes[probe];
-                x.push(p.x);
-                y.push(p.y);
+            if k != k_end {
+                return Err(StudyError::Model(format!(
+                    "internal: {k} samples of block {b} recorded, {k_end} expected"
+                )));
             }
-            if (k_total + k) % report_every == 0 {
-                progress((k_total + k) as f64 / samples as f64);
-            }
+            progress((k_total + k) as f64 / samples as f64);
         }
         k_total += per_block;
         let running_hz = speed / (2.0 * PI);

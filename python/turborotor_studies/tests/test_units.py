@@ -12,7 +12,7 @@ import pytest
 from turborotor_studies.units import Quantity, UnitError, from_si, parse_quantity, unit_names
 
 FIXTURE = Path(__file__).parent / "data" / "quantities.tsv"
-RUST_UNITS = Path(__file__).resolve().parents[3] / "src" / "units.rs"
+RUST_UNITS = Path(__file__).resolve().parents[3] / "src" / "units" / "table.rs"
 
 
 def _quantity(rust_name: str) -> Quantity:

@@ -1,6 +1,6 @@
 """Quantities with units, read with the same rules as TurboRotor's model files.
 
-This mirrors the crate's ``units`` module (``src/units.rs``): a number followed by a unit
+This mirrors the crate's ``units`` module (``src/units/``): a number followed by a unit
 expression (``"1.0 mil"``, ``"100000rpm"``, ``"4.82 mPa*s"``, ``"3 lbf-s/in"``), factors joined by
 ``*``, ``.``, ``·`` or ``-`` (between names) and ``/`` (left-associative), integer exponents after
 ``^`` (at most 12 in magnitude), parentheses, ``1`` as a factor, a leading ``/``. Unit names come

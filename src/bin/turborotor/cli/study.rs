@@ -253,6 +253,7 @@ pub fn run_transient(a: &TransientArgs) -> Result<Report, CliError> {
         a.common.progress() && o.duration >= PROGRESS_FROM_DURATION,
         "transient",
     );
+    let started = std::time::Instant::now();
     let run = run_constant_speed_with_progress(
         &model,
         &RunSettings {
@@ -268,13 +269,16 @@ pub fn run_transient(a: &TransientArgs) -> Result<Report, CliError> {
         &mut |f: f64| progress.set(f),
     )
     .map_err(study_error)?;
+    let wall = started.elapsed().as_secs_f64();
     drop(progress);
     if let Some(path) = &o.csv {
         std::fs::write(path, run.series.to_csv()).map_err(|e| {
             CliError::Output(format!("cannot write the time series to '{path}': {e}"))
         })?;
     }
-    Ok(transient_report(&run, &model, o.study))
+    let mut report = transient_report(&run, &model, o.study);
+    report.text.push_str(&real_time_line(o.duration, wall));
+    Ok(report)
 }
 
 fn line_cell(l: &LineSummary) -> String {
@@ -604,6 +608,7 @@ pub fn run_runup(a: &RunupArgs) -> Result<Report, CliError> {
     let o = runup_options(a)?;
     let model = simulated_model(&a.common, a.study, &a.overrides)?;
     let progress = Progress::new(a.common.progress(), "runup");
+    let started = std::time::Instant::now();
     let result = run_up_with_progress(
         &model,
         &RunupSettings {
@@ -622,8 +627,19 @@ pub fn run_runup(a: &RunupArgs) -> Result<Report, CliError> {
         &mut |f: f64| progress.set(f),
     )
     .map_err(study_error)?;
+    let wall = started.elapsed().as_secs_f64();
     drop(progress);
-    Ok(runup_report(&result, &model, o.study))
+    let mut report = runup_report(&result, &model, o.study);
+    report.text.push_str(&real_time_line(o.duration, wall));
+    Ok(report)
+}
+
+/// The run's wall time and real-time factor, for the end of a report.
+fn real_time_line(simulated: f64, wall: f64) -> String {
+    format!(
+        "\nComputed in {wall:.2} s of wall time: {:.1}x real time (integration and analysis)\n",
+        simulated / wall.max(1e-9)
+    )
 }
 
 pub fn runup_report(r: &RunupResult, model: &RotorModel, study: Option<Study>) -> Report {
