@@ -37,7 +37,7 @@ fn check_default(names: &[&str], limit: f64) {
 }
 
 /// The reference turbo in the source paper's studies, prescribed and torque-balance rings (the
-/// seized-turbine study is in the open group below).
+/// seized-turbine study below).
 #[test]
 fn default_stepping_holds_2_percent_on_the_reference_turbo_studies() {
     check_default(
@@ -64,11 +64,10 @@ fn default_stepping_holds_2_percent_on_the_rigid_rotor_at_three_loads() {
     );
 }
 
-/// With the turbine bush seized (a plain bearing on the outer film) the default is off (friction 21-24 % low, orbit 5-11 %, after 40 % rejected steps):
-/// docs/performance.md, "Accuracy across regimes". Kept so the fix has its check:
-/// `cargo test --release --test regime_accuracy -- --ignored`.
+/// With the turbine bush seized (a plain bearing on the outer film) the default takes
+/// Rosenbrock 4(3) at rtol 3e-4 (`SimSettings::for_system`): the Rosenbrock-W default was 21-24 %
+/// low in friction there (docs/performance.md, "Accuracy across regimes").
 #[test]
-#[ignore = "open: the default stepping misses 2 % with the turbine bush seized (docs/performance.md)"]
 fn default_stepping_holds_2_percent_with_the_turbine_bush_seized() {
     check_default(
         &["turbo-seized-turbine-ratio", "turbo-seized-turbine-torque"],

@@ -69,7 +69,9 @@ calculated parameters *.in_effect.* report the settings the rotor runs with, rea
 initialization mode on. alford_scale and unbalance_scale multiply the model's Alford \
 stiffnesses and unbalances. All parameters are fixed: set them before \
 fmi2ExitInitializationMode. The solver uses the smaller of solver.relative_tolerance and the \
-tolerance given in fmi2SetupExperiment.";
+tolerance given in fmi2SetupExperiment; with a seized bush it is Rosenbrock 4(3) at that \
+tolerance or 3e-4, whichever is smaller (the accuracy of the default method does not hold \
+there).";
 
 const RUNNING_NOTES: &str = "Running outputs. After every accepted integrator step (steps are \
 at most 0.1 ms or 1/12 revolution long; the communication points are the only forced landings, \

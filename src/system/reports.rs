@@ -25,6 +25,11 @@ impl RotorBearingSystem {
         self.bearings.len()
     }
 
+    /// Whether a floating bush runs with its ring seized (a plain bearing on its outer film).
+    pub fn has_seized_bush(&self) -> bool {
+        self.bearings.iter().any(|b| b.seized_bush)
+    }
+
     /// Bearing reports at state y and time t.
     pub fn bearing_reports(&self, t: f64, y: &[f64]) -> Result<Vec<BearingReport>, SystemError> {
         (0..self.bearings.len())

@@ -79,6 +79,10 @@ impl Default for SimSettings {
 /// Default relative tolerance (see `SimSettings::relative_tolerance`).
 pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 3e-3;
 
+/// Relative tolerance `SolverKind::Auto` uses at most on a rotor with a seized bush (with
+/// Rosenbrock 4(3); see `SimSettings::for_system`).
+pub const SEIZED_BUSH_RELATIVE_TOLERANCE: f64 = 3e-4;
+
 /// `SolverKind::Auto` takes the Rosenbrock method from this relative tolerance up.
 pub const AUTO_IMPLICIT_RTOL: f64 = 1e-4;
 
@@ -98,6 +102,21 @@ impl SimSettings {
             SolverKind::Auto => SolverKind::Explicit,
             s => s,
         }
+    }
+
+    /// The settings a simulator of `system` runs with: `Auto` on a rotor with a seized bush
+    /// takes Rosenbrock 4(3) at `SEIZED_BUSH_RELATIVE_TOLERANCE` or tighter. There the outer
+    /// film alone carries the journal at high eccentricity, and the Rosenbrock-W pair's error
+    /// estimate misses the error of its steps (friction 21-24 % low at rtol 3e-3, 40 % of the
+    /// steps rejected), while Rosenbrock 4(3) at 3e-4 is within 0.3 % of the converged run and
+    /// takes fewer steps (docs/performance.md, "Accuracy across regimes").
+    pub fn for_system(&self, system: &RotorBearingSystem) -> SimSettings {
+        let mut s = self.clone();
+        if s.solver == SolverKind::Auto && system.has_seized_bush() {
+            s.solver = SolverKind::Rosenbrock4;
+            s.relative_tolerance = s.relative_tolerance.min(SEIZED_BUSH_RELATIVE_TOLERANCE);
+        }
+        s
     }
 
     /// The default model with bounded work per communication step (see `SolverKind::FixedStep`).
@@ -293,6 +312,8 @@ impl Simulator {
             ..SystemOptions::default()
         };
         let mut system = RotorBearingSystem::new(model, &opts)?;
+        let resolved = settings.for_system(&system);
+        let settings = &resolved;
         system.set_speed(0.0, 0.0, start_time);
         let y = system.initial_state();
         let ring_guess = system.ring_guess().collect();

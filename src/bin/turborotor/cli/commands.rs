@@ -98,7 +98,7 @@ pub enum CommandArgs {
         the static equilibrium, --start equilibrium) at a constant speed, for the model as given\n\
         (or one of the source paper's studies, --study). The start-up transient is detected\n\
         and excluded; pp is the maximum orbit diameter (widest peak-to-peak over all probe angles).\n\
-        Whirl frequencies are signed: + forward, - backward. Seized studies run much slower."
+        Whirl frequencies are signed: + forward, - backward. Seized studies take a few times longer."
     )]
     Transient(TransientArgs),
     /// stepped run-up: short-time whirl spectra over speed (waterfall), 1x and sub-synchronous lines
