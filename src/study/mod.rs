@@ -10,7 +10,8 @@ mod series;
 pub use presets::{Study, PAPER_UNBALANCE};
 pub use run::{
     run_constant_speed, run_constant_speed_with_progress, BearingSummary, LineSummary,
-    ProbeSummary, RubSummary, RunSettings, RunSummary, StartPoint, TransientRun, MIN_REVOLUTIONS,
+    ProbeSummary, RingSpinSettling, RubSummary, RunSettings, RunSummary, StartPoint, TransientRun,
+    MIN_REVOLUTIONS, RING_SETTLED_FRACTION, RING_SETTLE_BAND,
 };
 pub use runup::{
     run_up, run_up_with_progress, RunupBlock, RunupResult, RunupSettings, SpeedProfile,

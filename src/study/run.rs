@@ -6,7 +6,7 @@ use super::series::TimeSeries;
 use super::{StudyError, M_PER_MIL, N_PER_LBF};
 use crate::analysis::{static_equilibrium, EquilibriumOptions};
 use crate::fe::Rotor;
-use crate::model::RotorModel;
+use crate::model::{BearingKind, RingSpeed, RotorModel};
 use crate::results::{analyse_orbit, AnalysisOptions, LimitCycle, OrbitAnalysis, Whirl, WhirlLine};
 use crate::transient::{SimSettings, Simulator, UniformSampler, MAX_SHAFT_SPEED};
 use serde::Serialize;
@@ -109,6 +109,9 @@ pub struct ProbeSummary {
 pub struct BearingSummary {
     pub name: String,
     pub ring_speed_ratio_mean: f64,
+    /// A torque-balance ring's spin: when it settled and whether it did (None for a prescribed
+    /// or seized ring).
+    pub ring_spin: Option<RingSpinSettling>,
     /// Largest magnitude of the force transmitted to the housing.
     pub max_force_n: f64,
     pub max_force_lbf: f64,
@@ -118,6 +121,24 @@ pub struct BearingSummary {
     pub max_inner_eccentricity: f64,
     pub max_outer_eccentricity: f64,
 }
+
+/// Settling of a torque-balance ring's spin, the slowest state of the rotor: it counts as
+/// settled when, from its settle time on, its speed ratio (averaged over each revolution) stays
+/// within `RING_SETTLE_BAND` of its final value for at least `RING_SETTLED_FRACTION` of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RingSpinSettling {
+    pub settled: bool,
+    /// From here on the revolution-averaged ratio stays within the band of its final value [s].
+    pub settle_time_s: f64,
+    /// Relative change of the mean ratio from the first to the second half of the bearing
+    /// analysis window.
+    pub drift: f64,
+}
+
+/// Relative band around its final value a settled ring speed ratio stays in.
+pub const RING_SETTLE_BAND: f64 = 0.005;
+/// Least fraction of the run a settled ring spends in its band.
+pub const RING_SETTLED_FRACTION: f64 = 1.0 / 3.0;
 
 /// Rub results after the start-up transient of all probes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -144,7 +165,8 @@ pub struct RunSummary {
     pub sample_s: f64,
     pub samples: usize,
     pub revolutions: f64,
-    /// Bearing statistics start here: the latest settle time over the probes [s].
+    /// Bearing statistics start here: the latest settle time over the probes and the
+    /// torque-balance ring spins [s].
     pub analysed_from_s: f64,
     pub probes: Vec<ProbeSummary>,
     pub bearings: Vec<BearingSummary>,
@@ -153,6 +175,12 @@ pub struct RunSummary {
     pub total_friction_power_mean_w: f64,
     /// All probes reached a bounded stationary orbit.
     pub limit_cycle_reached: bool,
+    /// Every torque-balance ring spin settled (true when there is none).
+    pub ring_spins_settled: bool,
+    /// The orbit at every probe and every ring spin settled.
+    pub settled: bool,
+    /// When not settled: a duration estimated to be long enough [s].
+    pub suggested_duration_s: Option<f64>,
     /// Revolutions until the last probe settled (when reached).
     pub limit_cycle_revolutions: Option<f64>,
     /// Name of the probe nearest the compressor end (smallest z), whose lines are repeated in
@@ -366,11 +394,30 @@ fn summarise(
             limit_cycle: a.limit_cycle,
         })
         .collect();
-    let from = analyses
+    let orbit_from = analyses
         .iter()
         .map(|a| a.settling.start_index)
         .max()
         .unwrap_or(0)
+        .min(series.len().saturating_sub(1));
+    let per_revolution = ((2.0 * PI / settings.speed) / settings.sample)
+        .round()
+        .max(1.0) as usize;
+    let rings: Vec<Option<(usize, f64)>> = model
+        .bearings
+        .iter()
+        .zip(&series.bearings)
+        .map(|(mb, b)| {
+            let free_torque_balance = matches!(&mb.kind, BearingKind::FloatingBush(fb)
+                if fb.ring_speed == RingSpeed::TorqueBalance && !fb.seized);
+            free_torque_balance.then(|| ring_settle(&b.ring_speed_ratio, per_revolution))
+        })
+        .collect();
+    let from = rings
+        .iter()
+        .flatten()
+        .map(|&(i, _)| i)
+        .fold(orbit_from, usize::max)
         .min(series.len().saturating_sub(1));
     let mean = |v: &[f64]| {
         let s = &v[from.min(v.len())..];
@@ -387,11 +434,21 @@ fn summarise(
         .bearing_names
         .iter()
         .zip(&series.bearings)
-        .map(|(name, b)| {
+        .zip(&rings)
+        .map(|((name, b), ring)| {
             let force = largest_magnitude(&b.force_x, &b.force_y, from);
+            let ring_spin = ring.map(|(i, _)| {
+                let window = series.len().saturating_sub(i);
+                RingSpinSettling {
+                    settled: window as f64 >= RING_SETTLED_FRACTION * series.len() as f64,
+                    settle_time_s: series.time.get(i).copied().unwrap_or(0.0),
+                    drift: half_drift(&b.ring_speed_ratio[from.min(b.ring_speed_ratio.len())..]),
+                }
+            });
             BearingSummary {
                 name: name.clone(),
                 ring_speed_ratio_mean: mean(&b.ring_speed_ratio),
+                ring_spin,
                 max_force_n: force,
                 max_force_lbf: force / N_PER_LBF,
                 friction_power_mean_w: mean(&b.friction_power),
@@ -421,6 +478,30 @@ fn summarise(
         })
         .collect();
     let reached = analyses.iter().all(|a| a.limit_cycle.reached);
+    let ring_spins_settled = bearings
+        .iter()
+        .all(|b| b.ring_spin.is_none_or(|r| r.settled));
+    let settled = reached && ring_spins_settled;
+    let suggested_duration_s = (!settled).then(|| {
+        let ring_need = rings
+            .iter()
+            .flatten()
+            .map(|&(_, need)| need * settings.sample)
+            .fold(0.0, f64::max);
+        // An orbit that did not settle: twice as long; a drifting ring: its estimate.
+        let orbit_need = if reached {
+            0.0
+        } else {
+            2.0 * settings.duration
+        };
+        let ring_need = if ring_need.is_finite() {
+            ring_need
+        } else {
+            4.0 * settings.duration
+        };
+        let need = ring_need.max(orbit_need).max(1.5 * settings.duration);
+        (need * 10.0).ceil() / 10.0
+    });
     let reference = probes
         .iter()
         .enumerate()
@@ -442,6 +523,9 @@ fn summarise(
         rubs,
         total_friction_power_mean_w: mean(&series.total_friction_power),
         limit_cycle_reached: reached,
+        ring_spins_settled,
+        settled,
+        suggested_duration_s,
         limit_cycle_revolutions: if reached {
             analyses
                 .iter()
@@ -461,4 +545,69 @@ fn summarise(
         subsynchronous: probes.get(reference).and_then(|p| p.subsynchronous),
         probes,
     }
+}
+
+/// Settle index of a ring speed ratio series and the run length estimated to let it settle
+/// [samples]. The series is averaged over each revolution (the whirl ripples it); the settle index is
+/// the first sample from which the average stays within `RING_SETTLE_BAND` of its final value.
+/// The estimate fits an exponential approach to the means of the last three quarters of the run
+/// in thirds: the ring settles once the band holds over `RING_SETTLED_FRACTION` of the run.
+fn ring_settle(ratio: &[f64], per_revolution: usize) -> (usize, f64) {
+    let n = ratio.len();
+    if n < 2 * per_revolution {
+        return (n.saturating_sub(1), f64::INFINITY);
+    }
+    let smooth: Vec<f64> = (0..n)
+        .map(|i| {
+            let a = i.saturating_sub(per_revolution / 2);
+            let b = (a + per_revolution).min(n);
+            ratio[a..b].iter().sum::<f64>() / (b - a) as f64
+        })
+        .collect();
+    let last = smooth[n - 1];
+    let band = RING_SETTLE_BAND * last.abs();
+    let settle = smooth
+        .iter()
+        .rposition(|r| (r - last).abs() > band)
+        .map_or(0, |i| i + 1)
+        .min(n - 1);
+    (settle, needed_duration(&smooth, band, last))
+}
+
+/// Run length [samples] after which the exponential approach seen in `smooth` stays within
+/// `band` of its limit over the last third of the run (infinite when no such approach is seen).
+fn needed_duration(smooth: &[f64], band: f64, last: f64) -> f64 {
+    let n = smooth.len();
+    let start = n / 4;
+    let third = (n - start) / 3;
+    if third < 2 {
+        return f64::INFINITY;
+    }
+    let m = |k: usize| {
+        let s = &smooth[start + k * third..start + (k + 1) * third];
+        s.iter().sum::<f64>() / s.len() as f64
+    };
+    let (m1, m2, m3) = (m(0), m(1), m(2));
+    let r = (m3 - m2) / (m2 - m1);
+    if !(r > 0.0 && r < 1.0) {
+        return f64::INFINITY;
+    }
+    // m(k) = m_inf - A r^k: the distance to the limit at the end of the run, and the time
+    // constant in samples.
+    let tau = third as f64 / (1.0 / r).ln();
+    let remaining = ((m3 - m2) * r / (1.0 - r)).abs() + (last - m3).abs().min(band);
+    // The band must hold from 2/3 of the new run on: remaining * exp(-(2/3 T' - n) / tau) <= band.
+    let extra = (tau * (remaining / band).ln()).max(0.0);
+    1.5 * (n as f64 + extra)
+}
+
+/// |mean of the second half - mean of the first half| / |mean of the second half|.
+fn half_drift(v: &[f64]) -> f64 {
+    let h = v.len() / 2;
+    if h == 0 {
+        return 0.0;
+    }
+    let mean = |s: &[f64]| s.iter().sum::<f64>() / s.len() as f64;
+    let (a, b) = (mean(&v[..h]), mean(&v[h..]));
+    ((b - a) / b).abs()
 }

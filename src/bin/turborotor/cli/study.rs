@@ -357,7 +357,7 @@ pub fn transient_report(run: &TransientRun, model: &RotorModel, study: Option<St
     }
     text.push_str(&t.render());
     text.push_str(&format!(
-        "\nBearings from {:.4} s (the latest settle time of the probes):\n",
+        "\nBearings from {:.4} s (the latest settle time of the probes and of the torque-balance ring spins):\n",
         s.analysed_from_s
     ));
     let mut b = Table::new(&[
@@ -413,6 +413,23 @@ pub fn transient_report(run: &TransientRun, model: &RotorModel, study: Option<St
         _ => "Stationary orbit NOT reached at every probe within the run (see the orbit column)\n"
             .into(),
     });
+    for r in &s.bearings {
+        if let Some(spin) = r.ring_spin {
+            text.push_str(&format!(
+                "Ring spin of '{}' {} (within {:.1} % of its final ratio from {:.4} s on; mean drift {:.2} % across the window)\n",
+                r.name,
+                if spin.settled { "settled" } else { "NOT settled" },
+                100.0 * turborotor::study::RING_SETTLE_BAND,
+                spin.settle_time_s,
+                100.0 * spin.drift
+            ));
+        }
+    }
+    if let Some(d) = s.suggested_duration_s {
+        text.push_str(&format!(
+            "The run is too short to settle: try --duration {d}s or longer\n"
+        ));
+    }
     text.push_str(&format!(
         "\nWhirl lines at {} (+ forward, - backward):\n",
         s.reference_probe
