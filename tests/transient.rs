@@ -404,3 +404,133 @@ fn speed_ramp_agrees_across_solvers_and_integrates_the_angle_exactly() {
         }
     }
 }
+
+/// The generalised force the right-hand side applies at the zero state of a full-order system
+/// with gravity off: every other term (shaft, bearings, gyroscopic, Alford) vanishes there, so
+/// M * (the state's acceleration) is the unbalances' load vector. Returns it with the rotor's
+/// DOF map. The rotor angle is the last state (no ring states on linear bearings).
+fn unbalance_load_vector(
+    model: &RotorModel,
+    omega: f64,
+    omega_dot: f64,
+    t: f64,
+    theta: f64,
+) -> (Rotor, Vec<f64>) {
+    use turborotor::ode::OdeSystem;
+    use turborotor::system::{RotorBearingSystem, SystemOptions};
+    let opts = SystemOptions {
+        gravity: 0.0,
+        modes: None,
+        ..SystemOptions::default()
+    };
+    let mut sys = RotorBearingSystem::new(model, &opts).unwrap();
+    let rotor = Rotor::assemble(model).unwrap();
+    let n = rotor.n_dof();
+    assert_eq!(sys.state_len(), 2 * n + 1);
+    sys.set_speed(omega, omega_dot, 0.0);
+    let mut y = vec![0.0; 2 * n + 1];
+    y[2 * n] = theta;
+    let mut dy = vec![0.0; 2 * n + 1];
+    sys.rhs(t, &y, &mut dy).unwrap();
+    // The rotor angle's rate is the prescribed speed: the last state is the angle.
+    assert!((dy[2 * n] - (omega + omega_dot * t)).abs() <= 1e-12 * omega);
+    let acc = &dy[n..2 * n];
+    let f = (0..n)
+        .map(|r| (0..n).map(|c| rotor.mass[(r, c)] * acc[c]).sum())
+        .collect();
+    (rotor, f)
+}
+
+/// Physics.md D1 / validation data S10: the unbalance force is the reaction of the unbalance
+/// mass's acceleration, F = -m d^2/dt^2 (e [cos(theta + phase), sin(theta + phase)]) with
+/// theta(t) = theta0 + Omega0 t + Omega' t^2 / 2. The reference differentiates the mass position
+/// by a central second difference in time; the speed ramp is steep enough (Omega' comparable to
+/// Omega^2) that the Omega' terms carry half the force.
+#[test]
+fn unbalance_force_under_a_speed_ramp_is_the_reaction_of_the_mass_acceleration() {
+    let mut model = linear_model();
+    let (u, phase) = (3.6e-6, 0.7); // kg m, rad
+    let z = model.unbalances[0].z;
+    model.unbalances = vec![turborotor::model::Unbalance {
+        z,
+        magnitude: u,
+        phase,
+    }];
+    let (omega0, omega_dot, theta0) = (300.0, 1.0e5, 0.3);
+    let angle = |t: f64| theta0 + omega0 * t + 0.5 * omega_dot * t * t + phase;
+    for t in [0.0, 1.0e-3, 2.5e-3] {
+        let (rotor, f) = unbalance_load_vector(
+            &model,
+            omega0,
+            omega_dot,
+            t,
+            theta0 + omega0 * t + 0.5 * omega_dot * t * t,
+        );
+        let h = 1.0e-6;
+        let second = |p: &dyn Fn(f64) -> f64| (p(t + h) - 2.0 * p(t) + p(t - h)) / (h * h);
+        let want = [
+            -u * second(&|s| angle(s).cos()),
+            -u * second(&|s| angle(s).sin()),
+        ];
+        let scale = want[0].hypot(want[1]);
+        let s = rotor.station_at(z).unwrap();
+        let (ix, iy) = (rotor.dof(s, Dof::X), rotor.dof(s, Dof::Y));
+        for (got, want) in [(f[ix], want[0]), (f[iy], want[1])] {
+            assert!(
+                (got - want).abs() <= 1e-6 * scale,
+                "t = {t}: force {got} N, mass acceleration gives {want} N"
+            );
+        }
+        // The Omega' part is a real share of the force at these instants.
+        let omega = omega0 + omega_dot * t;
+        assert!(u * omega_dot > 0.3 * u * omega * omega);
+        for (i, fi) in f.iter().enumerate() {
+            if i != ix && i != iy {
+                assert!(fi.abs() <= 1e-9 * scale, "DOF {i} carries {fi} N");
+            }
+        }
+    }
+}
+
+/// Validation data S10: the reference unbalance 0.005 oz in (U[kg m] = U[oz in] x 7.20078e-4)
+/// gives a rotating load of 134.3 lbf (597.3 N) at 123,000 rpm and 133.8 lbf at 122,800 rpm, at
+/// the compressor and at the turbine wheel, 90 degrees apart; checked to half a unit in the last
+/// printed digit.
+#[test]
+fn reference_unbalance_is_a_134_3_lbf_rotating_load_at_123000_rpm() {
+    let model = linear_model();
+    assert_eq!(model.unbalances.len(), 2);
+    let oz_in = 0.028349523125 * 0.0254;
+    for u in &model.unbalances {
+        assert!((u.magnitude - 0.005 * oz_in).abs() <= 1e-12 * u.magnitude);
+    }
+    let lbf = 4.4482216152605;
+    for (rpm, want_lbf, want_n) in [(123_000.0, 134.3, Some(597.3)), (122_800.0, 133.8, None)] {
+        let omega = rpm * std::f64::consts::PI / 30.0;
+        let theta = 0.4;
+        let (rotor, f) = unbalance_load_vector(&model, omega, 0.0, 0.0, theta);
+        let mut directions = vec![];
+        for u in &model.unbalances {
+            let s = rotor.station_at(u.z).unwrap();
+            let (fx, fy) = (f[rotor.dof(s, Dof::X)], f[rotor.dof(s, Dof::Y)]);
+            let load = fx.hypot(fy);
+            assert!(
+                (load / lbf - want_lbf).abs() <= 0.05,
+                "{rpm} rpm: {} lbf",
+                load / lbf
+            );
+            if let Some(n) = want_n {
+                assert!((load - n).abs() <= 0.05, "{rpm} rpm: {load} N");
+            }
+            directions.push(fy.atan2(fx));
+        }
+        // The load points along the mass: theta + phase.
+        let wrap = |a: f64| (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI);
+        assert!((wrap(directions[0] - theta) - std::f64::consts::PI).abs() < 1e-9);
+        assert!(
+            (wrap(directions[1] - theta - std::f64::consts::FRAC_PI_2) - std::f64::consts::PI)
+                .abs()
+                < 1e-9
+        );
+    }
+}
