@@ -260,3 +260,200 @@ fn error_names_the_item_not_at_a_station() {
         "{text}"
     );
 }
+
+/// Validation data S9: the closed-form Timoshenko element of Friswell et al. (2010), section 5.4
+/// (translational and rotary mass, stiffness with phi = 12 E I / (kappa G A L^2), gyroscopic
+/// matrix), written out as full 8x8 matrices in the DOF order [x1, y1, a1, b1, x2, y2, a2, b2]
+/// (a = -dy/dz, b = +dx/dz, ROSS's lateral order), with Cowper's kappa.
+struct ClosedFormElement {
+    mass: [[f64; 8]; 8],
+    stiffness: [[f64; 8]; 8],
+    gyroscopic: [[f64; 8]; 8],
+    phi: f64,
+}
+
+fn closed_form_timoshenko(sec: &Section, l: f64) -> ClosedFormElement {
+    use std::f64::consts::PI;
+    let (d_o, d_i, d_s) = (
+        sec.outer_diameter,
+        sec.inner_diameter,
+        sec.stiffness_diameter,
+    );
+    let (e, g, rho) = (sec.youngs_modulus, sec.shear_modulus, sec.density);
+    // Mass from the outer and inner diameters, bending and shear from the stiffness diameter.
+    let area = PI / 4.0 * (d_o * d_o - d_i * d_i);
+    let ie = PI / 64.0 * (d_o.powi(4) - d_i.powi(4));
+    let area_s = PI / 4.0 * (d_s * d_s - d_i * d_i);
+    let i_s = PI / 64.0 * (d_s.powi(4) - d_i.powi(4));
+    let nu = e / (2.0 * g) - 1.0;
+    let r2 = (d_i / d_s).powi(2);
+    let kappa = 6.0 * (1.0 + nu) * (1.0 + r2).powi(2)
+        / ((7.0 + 6.0 * nu) * (1.0 + r2).powi(2) + (20.0 + 12.0 * nu) * r2);
+    let phi = 12.0 * e * i_s / (kappa * g * area_s * l * l);
+    let p2 = phi * phi;
+    let l2 = l * l;
+
+    let (m01, m02, m03) = (
+        156.0 + 294.0 * phi + 140.0 * p2,
+        (22.0 + 38.5 * phi + 17.5 * p2) * l,
+        54.0 + 126.0 * phi + 70.0 * p2,
+    );
+    let (m04, m05, m06) = (
+        (13.0 + 31.5 * phi + 17.5 * p2) * l,
+        (4.0 + 7.0 * phi + 3.5 * p2) * l2,
+        (3.0 + 7.0 * phi + 3.5 * p2) * l2,
+    );
+    let mt = [
+        [m01, 0.0, 0.0, m02, m03, 0.0, 0.0, -m04],
+        [0.0, m01, -m02, 0.0, 0.0, m03, m04, 0.0],
+        [0.0, -m02, m05, 0.0, 0.0, -m04, -m06, 0.0],
+        [m02, 0.0, 0.0, m05, m04, 0.0, 0.0, -m06],
+        [m03, 0.0, 0.0, m04, m01, 0.0, 0.0, -m02],
+        [0.0, m03, -m04, 0.0, 0.0, m01, m02, 0.0],
+        [0.0, m04, -m06, 0.0, 0.0, m02, m05, 0.0],
+        [-m04, 0.0, 0.0, -m06, -m02, 0.0, 0.0, m05],
+    ];
+    let ct = rho * area * l / (420.0 * (1.0 + phi).powi(2));
+
+    let (r1, r2c) = (36.0, (3.0 - 15.0 * phi) * l);
+    let (r3, r4) = (
+        (4.0 + 5.0 * phi + 10.0 * p2) * l2,
+        (-1.0 - 5.0 * phi + 5.0 * p2) * l2,
+    );
+    let mr = [
+        [r1, 0.0, 0.0, r2c, -r1, 0.0, 0.0, r2c],
+        [0.0, r1, -r2c, 0.0, 0.0, -r1, -r2c, 0.0],
+        [0.0, -r2c, r3, 0.0, 0.0, r2c, r4, 0.0],
+        [r2c, 0.0, 0.0, r3, -r2c, 0.0, 0.0, r4],
+        [-r1, 0.0, 0.0, -r2c, r1, 0.0, 0.0, -r2c],
+        [0.0, -r1, r2c, 0.0, 0.0, r1, r2c, 0.0],
+        [0.0, -r2c, r4, 0.0, 0.0, r2c, r3, 0.0],
+        [r2c, 0.0, 0.0, r4, -r2c, 0.0, 0.0, r3],
+    ];
+    let cr = rho * ie / (30.0 * l * (1.0 + phi).powi(2));
+
+    let (k1, k2, k3, k4) = (12.0, 6.0 * l, (4.0 + phi) * l2, (2.0 - phi) * l2);
+    let k = [
+        [k1, 0.0, 0.0, k2, -k1, 0.0, 0.0, k2],
+        [0.0, k1, -k2, 0.0, 0.0, -k1, -k2, 0.0],
+        [0.0, -k2, k3, 0.0, 0.0, k2, k4, 0.0],
+        [k2, 0.0, 0.0, k3, -k2, 0.0, 0.0, k4],
+        [-k1, 0.0, 0.0, -k2, k1, 0.0, 0.0, -k2],
+        [0.0, -k1, k2, 0.0, 0.0, k1, k2, 0.0],
+        [0.0, -k2, k4, 0.0, 0.0, k2, k3, 0.0],
+        [k2, 0.0, 0.0, k4, -k2, 0.0, 0.0, k3],
+    ];
+    let ck = e * i_s / (l.powi(3) * (1.0 + phi));
+
+    // Gyroscopic: the polar inertia 2 Ie couples the planes.
+    let gm = [
+        [0.0, r1, -r2c, 0.0, 0.0, -r1, -r2c, 0.0],
+        [-r1, 0.0, 0.0, -r2c, r1, 0.0, 0.0, -r2c],
+        [r2c, 0.0, 0.0, r3, -r2c, 0.0, 0.0, r4],
+        [0.0, r2c, -r3, 0.0, 0.0, -r2c, -r4, 0.0],
+        [0.0, -r1, r2c, 0.0, 0.0, r1, r2c, 0.0],
+        [r1, 0.0, 0.0, r2c, -r1, 0.0, 0.0, r2c],
+        [r2c, 0.0, 0.0, r4, -r2c, 0.0, 0.0, r3],
+        [0.0, r2c, -r4, 0.0, 0.0, -r2c, -r3, 0.0],
+    ];
+    let cg = rho * ie / (15.0 * l * (1.0 + phi).powi(2));
+
+    let mut out = ClosedFormElement {
+        mass: [[0.0; 8]; 8],
+        stiffness: [[0.0; 8]; 8],
+        gyroscopic: [[0.0; 8]; 8],
+        phi,
+    };
+    for i in 0..8 {
+        for j in 0..8 {
+            out.mass[i][j] = ct * mt[i][j] + cr * mr[i][j];
+            out.stiffness[i][j] = ck * k[i][j];
+            out.gyroscopic[i][j] = cg * gm[i][j];
+        }
+    }
+    out
+}
+
+fn assert_entrywise(what: &str, got: &[[f64; 8]; 8], want: &[[f64; 8]; 8], rel: f64) {
+    for i in 0..8 {
+        for j in 0..8 {
+            let (g, w) = (got[i][j], want[i][j]);
+            assert!(
+                (g - w).abs() <= rel * w.abs(),
+                "{what}[{i}][{j}] = {g:e}, closed form {w:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn s9_element_matrices_equal_the_closed_form_timoshenko_element() {
+    let hollow_hub = Section {
+        outer_diameter: 0.06,
+        inner_diameter: 0.02,
+        stiffness_diameter: 0.05,
+        ..s9_section()
+    };
+    for (sec, l) in [(s9_section(), 0.25), (hollow_hub, 0.04)] {
+        let e = timoshenko_element(&sec, l);
+        let want = closed_form_timoshenko(&sec, l);
+        assert!((e.phi - want.phi).abs() <= 1e-12 * want.phi);
+        assert_entrywise("M", &e.mass, &want.mass, 1e-12);
+        assert_entrywise("K", &e.stiffness, &want.stiffness, 1e-12);
+        assert_entrywise("G", &e.gyroscopic, &want.gyroscopic, 1e-12);
+    }
+}
+
+/// Validation data S9: ROSS's printed 8x8 lateral matrices of the S9 element (M, K / 1e7 and
+/// G x 1e3, 5 decimals; `ross/tests/test_shaft_element.py`), to half a unit in the last digit.
+#[test]
+fn s9_element_matrices_match_ross_printed_values() {
+    #[rustfmt::skip]
+    let m_ross: [[f64; 8]; 8] = [
+        [ 1.42051,  0.0,      0.0,      0.04932,  0.49635,  0.0,      0.0,     -0.03055],
+        [ 0.0,      1.42051, -0.04932,  0.0,      0.0,      0.49635,  0.03055,  0.0    ],
+        [ 0.0,     -0.04932,  0.00231,  0.0,      0.0,     -0.03055, -0.00178,  0.0    ],
+        [ 0.04932,  0.0,      0.0,      0.00231,  0.03055,  0.0,      0.0,     -0.00178],
+        [ 0.49635,  0.0,      0.0,      0.03055,  1.42051,  0.0,      0.0,     -0.04932],
+        [ 0.0,      0.49635, -0.03055,  0.0,      0.0,      1.42051,  0.04932,  0.0    ],
+        [ 0.0,      0.03055, -0.00178,  0.0,      0.0,      0.04932,  0.00231,  0.0    ],
+        [-0.03055,  0.0,      0.0,     -0.00178, -0.04932,  0.0,      0.0,      0.00231],
+    ];
+    #[rustfmt::skip]
+    let k_ross: [[f64; 8]; 8] = [
+        [ 4.56964,  0.0,      0.0,      0.57121, -4.56964,  0.0,      0.0,      0.57121],
+        [ 0.0,      4.56964, -0.57121,  0.0,      0.0,     -4.56964, -0.57121,  0.0    ],
+        [ 0.0,     -0.57121,  0.09729,  0.0,      0.0,      0.57121,  0.04551,  0.0    ],
+        [ 0.57121,  0.0,      0.0,      0.09729, -0.57121,  0.0,      0.0,      0.04551],
+        [-4.56964,  0.0,      0.0,     -0.57121,  4.56964,  0.0,      0.0,     -0.57121],
+        [ 0.0,     -4.56964,  0.57121,  0.0,      0.0,      4.56964,  0.57121,  0.0    ],
+        [ 0.0,     -0.57121,  0.04551,  0.0,      0.0,      0.57121,  0.09729,  0.0    ],
+        [ 0.57121,  0.0,      0.0,      0.04551, -0.57121,  0.0,      0.0,      0.09729],
+    ];
+    #[rustfmt::skip]
+    let g_ross: [[f64; 8]; 8] = [
+        [  0.0,      19.43344, -0.22681,  0.0,      0.0,    -19.43344, -0.22681,  0.0    ],
+        [-19.43344,   0.0,      0.0,     -0.22681, 19.43344,  0.0,      0.0,     -0.22681],
+        [  0.22681,   0.0,      0.0,      0.1524,  -0.22681,  0.0,      0.0,     -0.04727],
+        [  0.0,       0.22681, -0.1524,   0.0,      0.0,     -0.22681,  0.04727,  0.0    ],
+        [  0.0,     -19.43344,  0.22681,  0.0,      0.0,     19.43344,  0.22681,  0.0    ],
+        [ 19.43344,   0.0,      0.0,      0.22681, -19.43344, 0.0,      0.0,      0.22681],
+        [  0.22681,   0.0,      0.0,     -0.04727, -0.22681,  0.0,      0.0,      0.1524 ],
+        [  0.0,       0.22681,  0.04727,  0.0,      0.0,     -0.22681, -0.1524,   0.0    ],
+    ];
+    let e = timoshenko_element(&s9_section(), 0.25);
+    for i in 0..8 {
+        for j in 0..8 {
+            for (what, got, printed) in [
+                ("M", e.mass[i][j], m_ross[i][j]),
+                ("K / 1e7", e.stiffness[i][j] / 1e7, k_ross[i][j]),
+                ("G x 1e3", e.gyroscopic[i][j] * 1e3, g_ross[i][j]),
+            ] {
+                assert!(
+                    (got - printed).abs() <= 5e-6,
+                    "{what}[{i}][{j}] = {got}, ROSS prints {printed}"
+                );
+            }
+        }
+    }
+}
