@@ -1,8 +1,10 @@
 """Bearing and unbalance parameters: film clearances, ring spin from the torque balance, unbalance
-phase shifts. Each is checked through an exact relation of the outputs, and parameters the model
-cannot take are refused with a logged message."""
+phase shifts. Each is checked through an exact relation of the outputs or against the CLI on the
+same model, and parameters the model cannot take are refused with a logged message."""
 
+import json
 import math
+import subprocess
 
 import numpy as np
 
@@ -11,9 +13,22 @@ from conftest import REPO, errors_logged
 SPEED = 100_000 / 60 * 2 * math.pi
 H = 5e-5
 MIL = 25.4e-6
+REFERENCE = REPO / "resources" / "reference-turbo.toml"
+CLI = REPO / "target" / "release" / "turborotor"
 
 
-def _run(slave_factory, vrs, outputs, reals=None, booleans=None, strings=None, n=200):
+def _cli_transient(model, *options):
+    """`turborotor transient --json` on `model` at SPEED."""
+    assert CLI.exists(), f"{CLI} is missing: build it with `cargo build --release`"
+    out = subprocess.run(
+        [str(CLI), "transient", "--model", str(model), "--speed", f"{SPEED}rad/s", *options,
+         "--json"],
+        check=True, capture_output=True, text=True, timeout=300,
+    )
+    return json.loads(out.stdout)
+
+
+def _run(slave_factory, vrs, outputs, reals=None, booleans=None, strings=None, n=200, step=H):
     s = slave_factory()
     if strings:
         s.fmu.setString([vrs[k] for k in strings], list(strings.values()))
@@ -22,7 +37,7 @@ def _run(slave_factory, vrs, outputs, reals=None, booleans=None, strings=None, n
     values = {vrs["shaft.speed"]: SPEED}
     values.update({vrs[k]: v for k, v in (reals or {}).items()})
     s.init(reals=values)
-    return s.run([vrs[x] for x in outputs], 0.0, H, n), s
+    return s.run([vrs[x] for x in outputs], 0.0, step, n), s
 
 
 def test_clearance_parameters_set_the_radial_film_clearances(slave_factory, vrs):
@@ -51,17 +66,31 @@ def test_clearance_parameters_set_the_radial_film_clearances(slave_factory, vrs)
 
 
 def test_torque_balance_parameter_lets_the_ring_spin_find_its_speed(slave_factory, vrs):
+    # The rings spin up from rest to their steady torque balance; the steady ratios are those of
+    # `turborotor transient --ring-speed torque-balance` on the same model, started from the static
+    # equilibrium (ring spins from the torque balance there) and averaged over its analysis
+    # window: another start, another path through the library, the same limit cycle.
     out = ["compressor_bearing.ring_speed_ratio_actual", "turbine_bearing.ring_speed_ratio_actual"]
     rows, _ = _run(slave_factory, vrs, out, n=100)
     assert np.all(rows[-1] == 0.2)
     flags = {"compressor_bearing.ring_torque_balance": True,
              "turbine_bearing.ring_torque_balance": True}
-    rows, s = _run(slave_factory, vrs, out, booleans=flags, n=400)
+    step, duration = 1e-3, 2.0
+    rows, s = _run(slave_factory, vrs, out, booleans=flags, strings={"model_file": str(REFERENCE)},
+                   step=step, n=round(duration / step))
     assert s.fmu.getBoolean([vrs[k] for k in flags]) == [True, True]
-    # A state now: it moves, stays between the housing (0) and the shaft (1).
-    for k in range(2):
-        assert np.ptp(rows[:, k]) > 1e-4, rows[:, k]
-        assert 0.05 < rows[-1, k] < 0.9, rows[-1, k]
+    cli = _cli_transient(REFERENCE, "--ring-speed", "torque-balance", "--start", "equilibrium",
+                         "--duration", f"{duration}s")
+    assert [b["name"] for b in cli["bearings"]] == ["compressor_bearing", "turbine_bearing"]
+    assert cli["start"] == "static-equilibrium"
+    half = len(rows) // 2
+    for k, bearing in enumerate(cli["bearings"]):
+        # A state: it spins up from rest, then holds still over the second half of the run.
+        assert rows[0, k] < 0.1 * rows[-1, k], rows[:, k]
+        late = rows[half:, k]
+        assert abs(late[: half // 2].mean() - late[half // 2:].mean()) < 1e-4 * late.mean()
+        want = bearing["ring_speed_ratio_mean"]
+        assert abs(late.mean() - want) < 0.01 * want, (bearing["name"], late.mean(), want)
 
 
 def test_unbalance_phase_shift_of_pi_mirrors_the_orbit(slave_factory, vrs):
