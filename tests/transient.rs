@@ -445,7 +445,7 @@ fn unbalance_load_vector(
 /// mass's acceleration, F = -m d^2/dt^2 (e [cos(theta + phase), sin(theta + phase)]) with
 /// theta(t) = theta0 + Omega0 t + Omega' t^2 / 2. The reference differentiates the mass position
 /// by a central second difference in time; the speed ramp is steep enough (Omega' comparable to
-/// Omega^2) that the Omega' terms carry half the force.
+/// Omega^2: Omega' / Omega^2 = 1.1, 0.63 and 0.33 at the three instants).
 #[test]
 fn unbalance_force_under_a_speed_ramp_is_the_reaction_of_the_mass_acceleration() {
     let mut model = linear_model();
