@@ -65,7 +65,7 @@ fn default_stepping_holds_2_percent_on_the_rigid_rotor_at_three_loads() {
 }
 
 /// With the turbine bush seized (a plain bearing on the outer film) the default takes
-/// Rosenbrock 4(3) at rtol 3e-4 (`SimSettings::for_system`): the Rosenbrock-W default was 21-24 %
+/// Rosenbrock 4(3) at rtol 1e-4 (`SimSettings::for_system`): the Rosenbrock-W default was 21-24 %
 /// low in friction there (docs/performance.md, "Accuracy across regimes").
 #[test]
 fn default_stepping_holds_2_percent_with_the_turbine_bush_seized() {

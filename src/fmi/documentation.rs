@@ -70,7 +70,7 @@ initialization mode on. alford_scale and unbalance_scale multiply the model's Al
 stiffnesses and unbalances. All parameters are fixed: set them before \
 fmi2ExitInitializationMode. The solver uses the smaller of solver.relative_tolerance and the \
 tolerance given in fmi2SetupExperiment; with a seized bush it is Rosenbrock 4(3) at that \
-tolerance or 3e-4, whichever is smaller (the accuracy of the default method does not hold \
+tolerance or 1e-4, whichever is smaller (the accuracy of the default method does not hold \
 there).";
 
 const RUNNING_NOTES: &str = "Running outputs. After every accepted integrator step (steps are \

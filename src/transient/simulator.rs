@@ -81,7 +81,7 @@ pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 3e-3;
 
 /// Relative tolerance `SolverKind::Auto` uses at most on a rotor with a seized bush (with
 /// Rosenbrock 4(3); see `SimSettings::for_system`).
-pub const SEIZED_BUSH_RELATIVE_TOLERANCE: f64 = 3e-4;
+pub const SEIZED_BUSH_RELATIVE_TOLERANCE: f64 = 1e-4;
 
 /// `SolverKind::Auto` takes the Rosenbrock method from this relative tolerance up.
 pub const AUTO_IMPLICIT_RTOL: f64 = 1e-4;
@@ -108,8 +108,10 @@ impl SimSettings {
     /// takes Rosenbrock 4(3) at `SEIZED_BUSH_RELATIVE_TOLERANCE` or tighter. There the outer
     /// film alone carries the journal at high eccentricity, and the Rosenbrock-W pair's error
     /// estimate misses the error of its steps (friction 21-24 % low at rtol 3e-3, 40 % of the
-    /// steps rejected), while Rosenbrock 4(3) at 3e-4 is within 0.3 % of the converged run and
-    /// takes fewer steps (docs/performance.md, "Accuracy across regimes").
+    /// steps rejected), while Rosenbrock 4(3) at 1e-4 agrees with the converged runs and takes
+    /// fewer steps; with a wheel rubbing its housing (the seized-compressor study) 3e-4 still
+    /// lands on the wrong one of two contact regimes (docs/performance.md, "Accuracy across
+    /// regimes").
     pub fn for_system(&self, system: &RotorBearingSystem) -> SimSettings {
         let mut s = self.clone();
         if s.solver == SolverKind::Auto && system.has_seized_bush() {
