@@ -474,3 +474,49 @@ fn transient_runs_the_model_file_as_written_unless_a_preset_is_asked_for() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The default stepping on a seized bush with a rubbing wheel against a converged run (Rosenbrock
+/// 4(3) at rtol 1e-5, ten times tighter than the default there): the same contact regime (the
+/// wheel rubs all the time after the start-up), peak rub force and bearing friction within 2 %,
+/// nut p-p within 3 %. Looser stepping (rtol 3e-4) lands in an intermittent-contact regime with a
+/// tenfold peak force, which this would catch.
+#[test]
+fn seized_compressor_rub_at_the_default_settings_matches_a_converged_run() {
+    let model = Study::SeizedCompressor.apply(&reference_model()).unwrap();
+    let run_with = |sim: SimSettings| {
+        run_constant_speed(
+            &model,
+            &RunSettings {
+                speed: 100_000.0 * RPM,
+                duration: 0.2,
+                sample: 1e-5,
+                sim,
+                analysis: Default::default(),
+                start: StartPoint::Centred,
+            },
+        )
+        .unwrap()
+        .summary
+    };
+    let default = run_with(SimSettings::default());
+    let converged = run_with(SimSettings {
+        solver: turborotor::transient::SolverKind::Rosenbrock4,
+        relative_tolerance: 1e-5,
+        ..SimSettings::default()
+    });
+    let (d, c) = (&default.rubs[0], &converged.rubs[0]);
+    assert!(c.contact_fraction > 0.9, "converged {c:?}");
+    assert!(
+        (d.contact_fraction - c.contact_fraction).abs() < 0.05,
+        "{d:?} vs {c:?}"
+    );
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    assert!(rel(d.max_force_n, c.max_force_n) < 0.02, "{d:?} vs {c:?}");
+    let friction = rel(
+        default.total_friction_power_mean_w,
+        converged.total_friction_power_mean_w,
+    );
+    assert!(friction < 0.02, "bearing friction {friction}");
+    let pp = rel(default.probes[0].pp_m, converged.probes[0].pp_m);
+    assert!(pp < 0.03, "nut p-p {pp}");
+}
