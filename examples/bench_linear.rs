@@ -48,8 +48,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rotor = Rotor::assemble(&model)?;
     let k = 25_000.0 * LBF_PER_IN;
     let c = 200.0;
-    let sys = isotropic_bearing_system(&rotor, k, c, true)?;
     let rpm = std::f64::consts::PI / 30.0;
+    // The Alford coupling as at 100,000 rpm, held over the sweep.
+    let sys = isotropic_bearing_system(&rotor, k, c, Some(100_000.0 * rpm))?;
     let speeds: Vec<f64> = (0..100)
         .map(|i| (1000.0 + 1500.0 * i as f64) * rpm)
         .collect();

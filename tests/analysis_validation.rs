@@ -321,7 +321,7 @@ fn reference_turbo_critical_speeds_and_energies() {
 fn critical_speeds_are_fixed_points_of_the_damped_eigen_whirl() {
     let rotor = Rotor::assemble(&reference_turbo(K_REF)).unwrap();
     let cs = critical_speeds(&rotor, K_REF, 3).unwrap();
-    let sys = isotropic_bearing_system(&rotor, K_REF, 0.0, false).unwrap();
+    let sys = isotropic_bearing_system(&rotor, K_REF, 0.0, None).unwrap();
     for c in &cs.modes {
         let dm = damped_modes(&sys, c.speed_rad_s, EigenOptions::default()).unwrap();
         // Undamped and conservative: every mode must come out neutral (tests solver accuracy).
@@ -475,9 +475,9 @@ fn reduced_eigen_matches_full() {
 fn alford_destabilises_forward_modes() {
     let model = reference_turbo_refined(1, K_REF, 200.0);
     let rotor = Rotor::assemble(&model).unwrap();
-    let with = isotropic_bearing_system(&rotor, K_REF, 200.0, true).unwrap();
-    let without = isotropic_bearing_system(&rotor, K_REF, 200.0, false).unwrap();
     let speed = 50_000.0 * RPM;
+    let with = isotropic_bearing_system(&rotor, K_REF, 200.0, Some(speed)).unwrap();
+    let without = isotropic_bearing_system(&rotor, K_REF, 200.0, None).unwrap();
     let a = damped_modes(
         &with,
         speed,
@@ -510,7 +510,7 @@ fn alford_destabilises_forward_modes() {
 fn campbell_synchronous_crossings_match_critical_speeds() {
     let rotor = Rotor::assemble(&reference_turbo(K_REF)).unwrap();
     let cs = critical_speeds(&rotor, K_REF, 2).unwrap();
-    let sys = isotropic_bearing_system(&rotor, K_REF, 0.0, false).unwrap();
+    let sys = isotropic_bearing_system(&rotor, K_REF, 0.0, None).unwrap();
     let speeds: Vec<f64> = (0..=60).map(|i| 1000.0 * RPM * i as f64).collect();
     let opts = CampbellOptions {
         n_modes: 6,

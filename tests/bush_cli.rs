@@ -303,7 +303,11 @@ fn every_override_reaches_every_command() {
             ));
         }
         for (a, m) in s["alford"].as_array().unwrap().iter().zip(&given.alford) {
-            assert!(close(a["k_n_per_m"].as_f64().unwrap(), 0.5 * m.k, 1e-12));
+            assert!(close(
+                a["k_n_per_m"].as_f64().unwrap(),
+                0.5 * m.law.k,
+                1e-12
+            ));
         }
     }
 }
@@ -390,4 +394,31 @@ fn bad_overrides_are_refused_alike_on_every_command() {
             &["--oil-temperature", "no [oil] section", "--viscosity-scale"],
         );
     }
+}
+
+#[test]
+fn equilibrium_at_2000_rpm_carries_the_rotor_weight() {
+    // The reference turbo's Alford coupling scales with speed squared: at 2,000 rpm it is
+    // 4e-4 of its 100,000 rpm value and the journals carry the weight as statics says.
+    let rotor = turborotor::fe::Rotor::assemble(&turborotor::model::reference_model()).unwrap();
+    let n = rotor.n_stations();
+    let weight = 9.80665
+        * (0..n)
+            .map(|s| {
+                (0..n)
+                    .map(|t| rotor.mass[(4 * s + 1, 4 * t + 1)])
+                    .sum::<f64>()
+            })
+            .sum::<f64>();
+    let v = json(&["equilibrium", "--speed", "2000rpm"]);
+    let (mut sx, mut sy) = (0.0, 0.0);
+    for b in v["bearings"].as_array().unwrap() {
+        sx += b["load"][0].as_f64().unwrap();
+        sy += b["load"][1].as_f64().unwrap();
+    }
+    assert!(
+        (sy + weight).abs() < 1e-3 * weight,
+        "loads {sy} N, weight {weight} N"
+    );
+    assert!(sx.abs() < 1e-3 * weight, "sideways {sx} N");
 }

@@ -255,8 +255,8 @@ fn reference_turbo_equilibrium_balances_weight_and_alford_forces() {
         let (mut ax, mut ay) = (0.0, 0.0);
         for a in &rotor.alford {
             let p = eq.shaft_position(a.station).unwrap();
-            ax -= a.k * p[1];
-            ay += a.k * p[0];
+            ax -= a.law.stiffness(speed) * p[1];
+            ay += a.law.stiffness(speed) * p[0];
         }
         let lx: f64 = eq.bearings.iter().map(|b| b.load[0]).sum();
         let ly: f64 = eq.bearings.iter().map(|b| b.load[1]).sum();

@@ -319,7 +319,7 @@ fn assert_valid(m: &RotorModel, input: &str) {
         );
     }
     for a in &m.alford {
-        assert!(at_station(a.z) && a.k.is_finite(), "{}", ctx());
+        assert!(at_station(a.z) && a.law.k.is_finite(), "{}", ctx());
     }
     for r in &m.regions {
         assert!(r.from < r.to, "{}", ctx());

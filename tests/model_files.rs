@@ -89,7 +89,7 @@ fn reference_model_has_hand_checked_si_values() {
     assert_eq!(m.unbalances[0].phase, 0.0);
     assert_rel!(m.unbalances[1].phase, std::f64::consts::FRAC_PI_2, 1e-15);
     assert_eq!(m.alford.len(), 2);
-    assert_rel!(m.alford[0].k, 17512.7, 1e-5); // 100 lbf/in
+    assert_rel!(m.alford[0].law.k, 17512.7, 1e-5); // 100 lbf/in
     assert_eq!(m.regions.len(), 3);
     assert_rel!(m.regions[2].to, 0.127, 1e-12);
     assert_eq!(m.probes.len(), 5);

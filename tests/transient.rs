@@ -56,8 +56,8 @@ fn full_order_unbalance_response(
     for a in &model.alford {
         let s = rotor.station_at(a.z).unwrap();
         let (ix, iy) = (rotor.dof(s, Dof::X), rotor.dof(s, Dof::Y));
-        z[(ix, iy)] += c64::new(a.k, 0.0);
-        z[(iy, ix)] -= c64::new(a.k, 0.0);
+        z[(ix, iy)] += c64::new(a.law.stiffness(omega), 0.0);
+        z[(iy, ix)] -= c64::new(a.law.stiffness(omega), 0.0);
     }
     // F_x = U w^2 cos(wt + psi) = Re(U w^2 e^{i psi} e^{iwt}), F_y = Re(-i U w^2 e^{i psi} e^{iwt}).
     let mut f = Mat::<c64>::zeros(n, 1);
@@ -102,8 +102,8 @@ fn gravity_sag_matches_full_order_static_solution() {
     for a in &model.alford {
         let s = rotor.station_at(a.z).unwrap();
         let (ix, iy) = (rotor.dof(s, Dof::X), rotor.dof(s, Dof::Y));
-        k[(ix, iy)] += a.k;
-        k[(iy, ix)] -= a.k;
+        k[(ix, iy)] += a.law.stiffness(0.0);
+        k[(iy, ix)] -= a.law.stiffness(0.0);
     }
     let mut one_y = Mat::<f64>::zeros(n, 1);
     for s in 0..rotor.n_stations() {

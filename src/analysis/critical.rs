@@ -112,7 +112,7 @@ pub fn critical_speeds(
     let (kp, bp) = synchronous_plane(rotor, k);
     let (mu, w) = reverse_symmetric_eigen(&kp, &bp, true)?;
     let w = w.ok_or_else(|| AnalysisError::new("internal: no eigenvectors".into()))?;
-    let sys = isotropic_bearing_system(rotor, k, 0.0, false)?;
+    let sys = isotropic_bearing_system(rotor, k, 0.0, None)?;
     let region_names: Vec<String> = rotor.regions.iter().map(|r| r.name.clone()).collect();
     let n_st = rotor.n_stations();
     let mut modes = Vec::new();

@@ -32,7 +32,8 @@ pub struct FilmSweepModel<'a> {
     assembly: Assembly,
     /// FE DOFs x reduced coordinates.
     t: Mat<f64>,
-    /// T^T M T (with seized rings on their journals), T^T (K + K_alford) T, T^T G T.
+    /// T^T M T (with seized rings on their journals), T^T K T, T^T G T (the Alford coupling is
+    /// added at each speed).
     mass: Mat<f64>,
     stiffness: Mat<f64>,
     gyroscopic: Mat<f64>,
@@ -80,14 +81,12 @@ impl<'a> FilmSweepModel<'a> {
             &translational,
         )
         .map_err(crate::system::SystemError::from)?;
-        // A constant coupling: the speed does not enter.
-        let alford = assembly.alford_matrix(n, 0.0);
         let t = red.t;
-        let stiffness = &red.stiffness + t.transpose() * (&alford * &t);
+        let stiffness = red.stiffness;
         let journal = (0..assembly.supports.len())
             .map(|i| red.boundary[2 * i])
             .collect();
-        let condensation = StaticCondensation::new(rotor, &assembly);
+        let condensation = StaticCondensation::new(rotor, &assembly, 0.0);
         Ok(FilmSweepModel {
             rotor,
             assembly,
@@ -136,7 +135,8 @@ impl<'a> FilmSweepModel<'a> {
             })
         };
         let mut mass = grow(&self.mass);
-        let mut stiffness = grow(&self.stiffness);
+        let alford = self.assembly.alford_matrix(n_fe, eq.speed_rad_s);
+        let mut stiffness = grow(&(&self.stiffness + self.t.transpose() * (&alford * &self.t)));
         let mut damping = Mat::<f64>::zeros(nr, nr);
         let gyroscopic = grow(&self.gyroscopic);
         // Films and linear bearings, in reduced coordinates (journal and ring DOFs are physical).

@@ -380,18 +380,18 @@ pub fn linear_system_at_speed(
         b.add_bearing(&sb.name, [4 * sb.station, 4 * sb.station + 1], k, c)?;
     }
     for a in &rotor.alford {
-        b.add_cross_coupling(a.station, a.k)?;
+        b.add_cross_coupling(a.station, a.law.stiffness(speed))?;
     }
     Ok(b.build())
 }
 
 /// Rotor on isotropic bearings (stiffness k, damping c in x and y) at every bearing station, with
-/// the rotor's Alford cross-coupling if `with_alford`.
+/// the rotor's Alford cross-coupling at the speed `alford_at` [rad/s] if given.
 pub fn isotropic_bearing_system(
     rotor: &Rotor,
     k: f64,
     c: f64,
-    with_alford: bool,
+    alford_at: Option<f64>,
 ) -> Result<LinearSystem, AnalysisError> {
     let mut b = LinearSystemBuilder::new(rotor);
     for sb in &rotor.bearings {
@@ -402,9 +402,9 @@ pub fn isotropic_bearing_system(
             [[c, 0.0], [0.0, c]],
         )?;
     }
-    if with_alford {
+    if let Some(speed) = alford_at {
         for a in &rotor.alford {
-            b.add_cross_coupling(a.station, a.k)?;
+            b.add_cross_coupling(a.station, a.law.stiffness(speed))?;
         }
     }
     Ok(b.build())

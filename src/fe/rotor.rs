@@ -4,7 +4,7 @@ use faer::Mat;
 
 use super::disk::disk_matrices;
 use super::element::{timoshenko_element, Mat8, Section};
-use crate::model::{Region, RotorModel};
+use crate::model::{AlfordLaw, Region, RotorModel};
 
 /// Node degree of freedom. DOF index = 4 * station + {X: 0, Y: 1, Alpha: 2, Beta: 3}.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -88,8 +88,9 @@ pub struct StationBearing {
 #[derive(Debug, Clone, PartialEq)]
 pub struct StationAlford {
     pub station: usize,
-    /// Cross-coupled stiffness [N/m], K = [[0, +k], [-k, 0]].
-    pub k: f64,
+    /// Cross-coupled stiffness [N/m] against speed, K = [[0, +k], [-k, 0]].
+    pub law: AlfordLaw,
+    pub acts_on_static_offset: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -299,12 +300,28 @@ impl Rotor {
         for (i, a) in model.alford.iter().enumerate() {
             let item = format!("alford[{i}]");
             let st = rotor.require_station(&item, a.z)?;
-            if !a.k.is_finite() {
-                return Err(fe_error(item, format!("k = {} must be finite", a.k)));
+            let law = a.law;
+            if !law.k.is_finite() {
+                return Err(fe_error(item, format!("k = {} must be finite", law.k)));
+            }
+            if let Some(w) = law.reference_speed {
+                if !(w.is_finite() && w > 0.0) {
+                    return Err(fe_error(
+                        item,
+                        format!("reference_speed = {w} rad/s must be finite and > 0"),
+                    ));
+                }
+            }
+            if !(law.exponent.is_finite() && law.exponent >= 0.0) {
+                return Err(fe_error(
+                    item,
+                    format!("exponent = {} must be finite and >= 0", law.exponent),
+                ));
             }
             rotor.alford.push(StationAlford {
                 station: st,
-                k: a.k,
+                law,
+                acts_on_static_offset: a.acts_on_static_offset,
             });
         }
         for (i, u) in model.unbalances.iter().enumerate() {

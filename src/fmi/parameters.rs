@@ -271,7 +271,7 @@ pub fn apply_parameters(
         }
     }
     for a in &mut model.alford {
-        a.k *= p.alford_scale;
+        a.law.k *= p.alford_scale;
     }
     for u in &mut model.unbalances {
         u.magnitude *= p.unbalance_scale;
@@ -339,7 +339,7 @@ mod tests {
         assert_eq!(turbine.inner_clearance, original(0).inner_clearance);
         assert_eq!(turbine.outer_clearance, 6e-5);
         for (a, b) in applied.alford.iter().zip(&model.alford) {
-            assert_eq!(a.k, 2.0 * b.k);
+            assert_eq!(a.law.k, 2.0 * b.law.k);
         }
         for ((a, b), shift) in applied
             .unbalances

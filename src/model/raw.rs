@@ -284,4 +284,7 @@ pub struct RawUnbalance {
 pub struct RawAlford {
     pub z: QText,
     pub k: QText,
+    pub reference_speed: Option<QText>,
+    pub exponent: Option<QText>,
+    pub acts_on_static_offset: Option<QText>,
 }

@@ -162,8 +162,69 @@ pub struct Unbalance {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Alford {
     pub z: f64,
-    /// Cross-coupled stiffness [N/m].
+    /// How the cross-coupled stiffness follows the shaft speed.
+    pub law: AlfordLaw,
+    /// Whether the coupling acts on the rotor's static offset (the whole-rotor static
+    /// equilibrium carries its force) or on the motion about that equilibrium only.
+    pub acts_on_static_offset: bool,
+}
+
+impl Alford {
+    /// A constant coupling `k` [N/m] acting on the whole displacement.
+    pub fn constant(z: f64, k: f64) -> Alford {
+        Alford {
+            z,
+            law: AlfordLaw::constant(k),
+            acts_on_static_offset: true,
+        }
+    }
+}
+
+/// Cross-coupled stiffness against shaft speed: k(Omega) = k_ref |Omega / Omega_ref|^n with a
+/// reference speed (aerodynamic cross-coupling scales with the stage torque, about Omega^2, and
+/// vanishes at rest), or the constant k_ref without one. The only place the law is written.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AlfordLaw {
+    /// Cross-coupled stiffness at the reference speed, or at every speed [N/m].
     pub k: f64,
+    /// Reference speed [rad/s] (> 0), or None for a constant coupling.
+    pub reference_speed: Option<f64>,
+    /// Exponent n (2 by default with a reference speed).
+    pub exponent: f64,
+}
+
+impl AlfordLaw {
+    /// Default exponent with a reference speed: the stage torque's speed squared.
+    pub const DEFAULT_EXPONENT: f64 = 2.0;
+
+    pub fn constant(k: f64) -> AlfordLaw {
+        AlfordLaw {
+            k,
+            reference_speed: None,
+            exponent: 0.0,
+        }
+    }
+
+    /// k(Omega) at shaft speed `speed` [rad/s].
+    #[inline]
+    pub fn stiffness(&self, speed: f64) -> f64 {
+        match self.reference_speed {
+            None => self.k,
+            Some(w_ref) => {
+                let r = (speed / w_ref).abs();
+                if self.exponent == 2.0 {
+                    self.k * r * r
+                } else {
+                    self.k * r.powf(self.exponent)
+                }
+            }
+        }
+    }
+
+    /// Whether k changes with speed.
+    pub fn depends_on_speed(&self) -> bool {
+        self.reference_speed.is_some() && self.exponent != 0.0
+    }
 }
 
 /// Rotor-to-housing rub at a station (wheel tip, seal): no force while the radial displacement is

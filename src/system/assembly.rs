@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::SystemError;
 use crate::bearing::{Film, FloatingBushBearing, LinearTable, RingSpeedMode};
 use crate::fe::{Dof, Rotor, StationItem, StationUnbalance};
-use crate::model::{BearingKind, RotorModel};
+use crate::model::{AlfordLaw, BearingKind, RotorModel};
 
 /// What a bearing is, as far as the analyses are concerned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -93,14 +93,18 @@ impl Support {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AlfordCoupling {
     pub station: usize,
-    /// Cross-coupled stiffness of the model [N/m].
-    pub k: f64,
+    /// Cross-coupled stiffness of the model [N/m] against speed.
+    pub law: AlfordLaw,
+    /// Whether the static equilibrium carries the coupling's force (else it acts on the motion
+    /// about that equilibrium only: the linearised analyses and the transient's perturbation).
+    pub acts_on_static_offset: bool,
 }
 
 impl AlfordCoupling {
-    /// Cross-coupled stiffness at shaft speed `speed` [rad/s]: the model's constant k.
-    pub fn stiffness(&self, _speed: f64) -> f64 {
-        self.k
+    /// Cross-coupled stiffness at shaft speed `speed` [rad/s].
+    #[inline]
+    pub fn stiffness(&self, speed: f64) -> f64 {
+        self.law.stiffness(speed)
     }
 }
 
@@ -212,7 +216,8 @@ impl Assembly {
             .iter()
             .map(|a| AlfordCoupling {
                 station: a.station,
-                k: a.k,
+                law: a.law,
+                acts_on_static_offset: a.acts_on_static_offset,
             })
             .collect();
         let mut rubs = Vec::with_capacity(model.rubs.len());
@@ -281,6 +286,19 @@ impl Assembly {
         for a in &self.alford {
             stamp_cross_coupling(k, 4 * a.station + Dof::X.offset(), a.stiffness(speed));
         }
+    }
+
+    /// As [`Assembly::stamp_alford`], only the couplings that act on the static offset: the
+    /// stiffness the whole-rotor static equilibrium sees.
+    pub fn stamp_static_alford(&self, k: &mut Mat<f64>, speed: f64) {
+        for a in self.alford.iter().filter(|a| a.acts_on_static_offset) {
+            stamp_cross_coupling(k, 4 * a.station + Dof::X.offset(), a.stiffness(speed));
+        }
+    }
+
+    /// Whether any coupling changes with speed.
+    pub fn alford_depends_on_speed(&self) -> bool {
+        self.alford.iter().any(|a| a.law.depends_on_speed())
     }
 
     /// The Alford cross-coupling alone over `n` FE DOFs at `speed`.
@@ -367,10 +385,7 @@ mod tests {
     #[test]
     fn alford_stamp_is_skew() {
         let mut model = reference_model();
-        model.alford = vec![crate::model::Alford {
-            z: model.bearings[0].z,
-            k: 3.0e5,
-        }];
+        model.alford = vec![crate::model::Alford::constant(model.bearings[0].z, 3.0e5)];
         let (rotor, a) = Assembly::of_model(&model).unwrap();
         let k = a.alford_matrix(rotor.n_dof(), 1000.0);
         let ix = rotor.dof(a.alford[0].station, Dof::X);

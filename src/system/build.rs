@@ -6,7 +6,7 @@ use faer::Mat;
 use super::assembly::{Assembly, RingLayout, SupportElement, SupportKind};
 use super::reduction::{self, Reduction};
 use super::{
-    iteration_matrix, rub, BearingReport, BearingSlot, PreparedJacobian, RingSpin,
+    iteration_matrix, rub, AlfordSlot, BearingReport, BearingSlot, PreparedJacobian, RingSpin,
     RotorBearingSystem, RubSlot, SystemError, SystemOptions, UnbalanceSlot,
 };
 use crate::bearing::RingSpeedMode;
@@ -103,10 +103,6 @@ impl RotorBearingSystem {
         }
         // A seized ring moves with the journal: its mass joins the journal node.
         assembly.add_journal_masses(&mut mass);
-        // Alford cross-coupling joins the (non-symmetric) stiffness after reduction; keep it
-        // apart so the reduction sees the symmetric shaft only. (A constant coupling: the
-        // speed does not enter.)
-        let alford = assembly.alford_matrix(n, 0.0);
 
         let translational: Vec<bool> = (0..n).map(|i| i % 4 < 2).collect();
         let red: Reduction = match opts.modes {
@@ -118,12 +114,14 @@ impl RotorBearingSystem {
         let nr = red.t.ncols();
         let t = &red.t;
         let static_fit = static_fit(t, &mass, &boundary, &red.boundary)?;
-        let k_total = &red.stiffness + t.transpose() * &alford * t;
+        // The Alford couplings change with speed: point forces of the right-hand side
+        // (`AlfordSlot`), not part of M^-1 K.
+        let k_total = &red.stiffness;
         let m_llt = red.mass.llt(faer::Side::Lower).map_err(|_| {
             SystemError::Model("reduced mass matrix is not positive definite".into())
         })?;
         use faer::linalg::solvers::Solve;
-        let a_k = m_llt.solve(&k_total);
+        let a_k = m_llt.solve(k_total);
         let a_g = m_llt.solve(&red.gyroscopic);
         // Gravity: f = -g M 1_y (consistent mass) in physical coordinates.
         let mut one_y = Mat::<f64>::zeros(n, 1);
@@ -210,6 +208,24 @@ impl RotorBearingSystem {
                 }
             })
             .collect();
+        let alford: Vec<AlfordSlot> = assembly
+            .alford
+            .iter()
+            .map(|a| {
+                let s = a.station;
+                let (col_x, col_y) = station_cols(s);
+                AlfordSlot {
+                    law: a.law,
+                    row_x: t_row(rotor.dof(s, Dof::X)),
+                    row_y: t_row(rotor.dof(s, Dof::Y)),
+                    col_x,
+                    col_y,
+                    station: s,
+                    reference: [0.0; 2],
+                    acts_on_static_offset: a.acts_on_static_offset,
+                }
+            })
+            .collect();
         let rubs = assembly
             .rubs
             .iter()
@@ -257,9 +273,10 @@ impl RotorBearingSystem {
                     .iter()
                     .flat_map(|u| u.col_x.iter().chain(&u.col_y)),
             )
+            .chain(alford.iter().flat_map(|a| a.col_x.iter().chain(&a.col_y)))
             .copied()
             .collect();
-        let load_weights = vec![0.0; boundary_cols.len() + 2 * unbalances.len()];
+        let load_weights = vec![0.0; boundary_cols.len() + 2 * unbalances.len() + 2 * alford.len()];
         let mut sys = RotorBearingSystem {
             nr,
             n_state,
@@ -273,6 +290,7 @@ impl RotorBearingSystem {
             boundary_cols,
             bearings,
             unbalances,
+            alford,
             rubs,
             probe_rows,
             theta,

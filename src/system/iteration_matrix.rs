@@ -29,7 +29,7 @@
 
 use super::assembly::SupportElement;
 use super::SystemError;
-use super::{RingSpin, RotorBearingSystem};
+use super::{AlfordSlot, RingSpin, RotorBearingSystem};
 use crate::numeric::linalg::{
     lu_factor_in_place, lu_inverse_diagonal, lu_solve_in_place, lu_solve_in_place_recip,
 };
@@ -358,6 +358,7 @@ impl RotorBearingSystem {
             nr: self.nr,
             a_k: &self.a_k,
             a_g: &self.a_g,
+            alford: &self.alford,
             boundary_cols: &self.boundary_cols,
         };
         rotor.factor_into(&mut self.iteration, hd)
@@ -370,6 +371,8 @@ struct RotorPart<'a> {
     nr: usize,
     a_k: &'a [f64],
     a_g: &'a [f64],
+    /// The Alford couplings (their speed-dependent part of M^-1 K).
+    alford: &'a [AlfordSlot],
     boundary_cols: &'a [Vec<f64>],
 }
 
@@ -441,7 +444,11 @@ impl RotorPart<'_> {
         let e = &mut it.entries[i];
         for r in 0..nr {
             for c in 0..nr {
-                let (k, g) = (self.a_k[r * nr + c], self.a_g[r * nr + c]);
+                let (mut k, g) = (self.a_k[r * nr + c], self.a_g[r * nr + c]);
+                for a in self.alford {
+                    let ka = a.law.stiffness(omega);
+                    k += ka * (a.col_x[r] * a.row_y[c] - a.col_y[r] * a.row_x[c]);
+                }
                 let aq = k + omega_dot * g;
                 e.aq[c * nr + r] = aq;
                 let id = if r == c { 1.0 } else { 0.0 };

@@ -34,6 +34,13 @@ impl RotorBearingSystem {
                 row[c] = -rk[c] - omega_dot * rg[c];
                 row[nr + c] = -omega * rg[c];
             }
+            for a in &self.alford {
+                let k = a.law.stiffness(omega);
+                let (kx, ky) = (k * a.col_x[r], k * a.col_y[r]);
+                for c in 0..nr {
+                    row[c] += ky * a.row_x[c] - kx * a.row_y[c];
+                }
+            }
         }
         for (ib, b) in self.bearings.iter().enumerate() {
             self.bearing_jacobian(ib, b, y, omega, jac)?;

@@ -123,6 +123,40 @@ struct BearingSlot {
     seized_bush: bool,
 }
 
+/// An Alford coupling as the right-hand side applies it: a point force at its station,
+/// F = k(Omega) [-(y - y_ref), x - x_ref] (F = -K (q - q_ref), K = [[0, k], [-k, 0]]). Its
+/// columns are in `load_cols` after the unbalances'.
+#[derive(Debug, Clone)]
+struct AlfordSlot {
+    law: crate::model::AlfordLaw,
+    /// Rows of T giving the physical x and y at the station.
+    row_x: Vec<f64>,
+    row_y: Vec<f64>,
+    /// M_r^-1 T^T e_x and e_y at the station.
+    col_x: Vec<f64>,
+    col_y: Vec<f64>,
+    /// FE station index.
+    station: usize,
+    /// The station displacement (x, y) the coupling acts about [m]: zero when it acts on the
+    /// static offset, else the static equilibrium's (`set_alford_reference`).
+    reference: [f64; 2],
+    acts_on_static_offset: bool,
+}
+
+impl AlfordSlot {
+    /// The force on the rotor at reduced coordinates q and speed omega.
+    #[inline]
+    fn force(&self, q: &[f64], omega: f64) -> [f64; 2] {
+        let k = self.law.stiffness(omega);
+        let (mut x, mut y) = (-self.reference[0], -self.reference[1]);
+        for ((qc, rx), ry) in q.iter().zip(&self.row_x).zip(&self.row_y) {
+            x += rx * qc;
+            y += ry * qc;
+        }
+        [-k * y, k * x]
+    }
+}
+
 #[derive(Debug, Clone)]
 struct UnbalanceSlot {
     /// M_r^-1 T^T e_x and e_y at the unbalance station.
@@ -192,7 +226,7 @@ pub struct RotorBearingSystem {
     /// Row-major n_r x n_fe map of a static FE displacement onto the reduced coordinates
     /// (`state_at_rest`).
     static_fit: Vec<f64>,
-    /// Row-major n_r x n_r: M^-1 K (incl. Alford) and M^-1 G.
+    /// Row-major n_r x n_r: M^-1 K (the shaft; Alford is in `alford`) and M^-1 G.
     a_k: Vec<f64>,
     a_g: Vec<f64>,
     /// The same, column-major (the right-hand side's column sweeps).
@@ -204,6 +238,7 @@ pub struct RotorBearingSystem {
     boundary_cols: Vec<Vec<f64>>,
     bearings: Vec<BearingSlot>,
     unbalances: Vec<UnbalanceSlot>,
+    alford: Vec<AlfordSlot>,
     rubs: Vec<RubSlot>,
     /// Rows of T giving the physical x and y of every probe.
     probe_rows: Vec<(Vec<f64>, Vec<f64>)>,

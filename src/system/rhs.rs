@@ -127,7 +127,8 @@ impl RotorBearingSystem {
         let (omega, omega_dot) = self.speed_at(t);
         let (q, v) = (&y[..nr], &y[nr..2 * nr]);
         let mut acc = std::mem::take(&mut self.acc);
-        // acc = M^-1 (f_grav - (K + Omega' G) q - Omega G q'), column by column (vectorises).
+        // acc = M^-1 (f_grav - (K + Omega' G) q - Omega G q'), column by column (vectorises);
+        // the point loads (journals, unbalances, Alford) follow in one sweep.
         acc.copy_from_slice(&self.a_grav);
         let mut gyro = std::mem::take(&mut self.gyro_rate);
         for ((g, &qc), &vc) in gyro.iter_mut().zip(q).zip(v) {
@@ -194,6 +195,10 @@ impl RotorBearingSystem {
             let (s, c) = u.angle(theta);
             w[nb2 + 2 * iu] = u.magnitude * (omega * omega * c + omega_dot * s);
             w[nb2 + 2 * iu + 1] = u.magnitude * (omega * omega * s - omega_dot * c);
+        }
+        let na = nb2 + 2 * self.unbalances.len();
+        for (ia, a) in self.alford.iter().enumerate() {
+            [w[na + 2 * ia], w[na + 2 * ia + 1]] = a.force(q, omega);
         }
         add_scaled_columns(&mut acc, &self.load_cols, &w, 1.0);
         self.load_weights = w;

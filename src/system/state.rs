@@ -133,4 +133,28 @@ impl RotorBearingSystem {
     pub fn speed(&self, t: f64) -> f64 {
         self.speed_at(t).0
     }
+
+    /// Let every Alford coupling that does not act on the static offset act about the static
+    /// FE displacement `displacement` (its station's x and y there): a run started from the
+    /// static equilibrium then feels the coupling on its motion about that point only. Couplings
+    /// that act on the static offset keep acting on the whole displacement.
+    pub fn set_alford_reference(&mut self, displacement: &[f64]) -> Result<(), SystemError> {
+        self.check_alford_reference(displacement)?;
+        for a in self.alford.iter_mut().filter(|a| !a.acts_on_static_offset) {
+            a.reference = [displacement[4 * a.station], displacement[4 * a.station + 1]];
+        }
+        self.prepared.valid = false;
+        Ok(())
+    }
+
+    fn check_alford_reference(&self, displacement: &[f64]) -> Result<(), SystemError> {
+        if displacement.len() != self.n_fe {
+            return Err(SystemError::InvalidInput(format!(
+                "static displacement: {} values, expected {}",
+                displacement.len(),
+                self.n_fe
+            )));
+        }
+        Ok(())
+    }
 }

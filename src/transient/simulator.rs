@@ -682,7 +682,8 @@ impl Simulator {
 
     /// Put the rotor at rest at a static point (see `RotorBearingSystem::state_at_rest`) at the
     /// current time: e.g. the static equilibrium at the running speed, so the run starts from
-    /// the loaded journals instead of the centred rotor.
+    /// the loaded journals instead of the centred rotor. Alford couplings that do not act on the
+    /// static offset act about this point from now on.
     pub fn place_at_rest(
         &mut self,
         displacement: &[f64],
@@ -692,6 +693,7 @@ impl Simulator {
         let y = self
             .system
             .state_at_rest(displacement, rings, ring_speeds)?;
+        self.system.set_alford_reference(displacement)?;
         self.state.y = y;
         self.state.control = StepControl {
             accepted: self.state.control.accepted,

@@ -11,6 +11,19 @@ pub const LB_PER_IN3: f64 = 27679.9047102;
 pub const LB_IN2: f64 = 2.9263965e-4;
 pub const LBF_PER_IN: f64 = 175.126835;
 
+/// The reference turbo's Alford coupling: `k` at 100,000 rpm, scaled with speed squared.
+pub fn scaled_alford(z: f64, k: f64) -> Alford {
+    Alford {
+        z,
+        law: AlfordLaw {
+            k,
+            reference_speed: Some(100_000.0 * std::f64::consts::PI / 30.0),
+            exponent: 2.0,
+        },
+        acts_on_static_offset: true,
+    }
+}
+
 pub fn steel_psi() -> Material {
     Material {
         name: "steel".into(),
@@ -109,14 +122,8 @@ pub fn reference_turbo_refined(refine: usize, k: f64, c: f64) -> RotorModel {
             },
         ],
         alford: vec![
-            Alford {
-                z: 1.17 * IN,
-                k: 100.0 * LBF_PER_IN,
-            },
-            Alford {
-                z: 4.70 * IN,
-                k: 100.0 * LBF_PER_IN,
-            },
+            scaled_alford(1.17 * IN, 100.0 * LBF_PER_IN),
+            scaled_alford(4.70 * IN, 100.0 * LBF_PER_IN),
         ],
         regions: vec![
             Region {

@@ -6,17 +6,27 @@ use faer::Mat;
 use crate::fe::{Dof, Rotor};
 use crate::system::Assembly;
 
-/// Shaft stiffness plus the Alford cross-coupling, K + K_alford (FE DOFs). A constant coupling:
-/// the speed does not enter.
-pub(super) fn structural_stiffness(rotor: &Rotor, assembly: &Assembly) -> Mat<f64> {
+/// Shaft stiffness plus the Alford cross-coupling that acts on the static offset, at `speed`
+/// [rad/s]: K + K_alford (FE DOFs).
+pub(super) fn structural_stiffness(rotor: &Rotor, assembly: &Assembly, speed: f64) -> Mat<f64> {
     let mut k = rotor.stiffness.clone();
-    assembly.stamp_alford(&mut k, 0.0);
+    assembly.stamp_static_alford(&mut k, speed);
     k
 }
 
+/// Whether the static stiffness changes with speed (a speed-dependent Alford coupling acting on
+/// the static offset).
+fn static_stiffness_depends_on_speed(assembly: &Assembly) -> bool {
+    assembly
+        .alford
+        .iter()
+        .any(|a| a.acts_on_static_offset && a.law.depends_on_speed())
+}
+
 /// The FE rotor condensed onto its journals: the films act only on the journal DOFs, so the
-/// interior DOFs follow exactly from K_ii q_i = f_i - K_ib q_b. Factorised once (it does not depend
-/// on speed), it turns each Newton step into a solve on the journals and rings only.
+/// interior DOFs follow exactly from K_ii q_i = f_i - K_ib q_b. Factorised once (once per speed
+/// with a speed-dependent Alford coupling), it turns each Newton step into a solve on the
+/// journals and rings only.
 #[derive(Debug, Clone)]
 pub struct StaticCondensation {
     /// FE indices of the journal x, y DOFs (bearing order) and of all other DOFs.
@@ -26,11 +36,14 @@ pub struct StaticCondensation {
     /// K_ii^-1 K_ib and K_bi K_ii^-1 K_ib.
     pub(super) x: Mat<f64>,
     pub(super) kbi_x: Mat<f64>,
+    /// The speed it holds at, or None at every speed.
+    speed: Option<f64>,
 }
 
 impl StaticCondensation {
     /// None when the journals do not hold the rotor (fewer than two bearing stations).
-    pub fn new(rotor: &Rotor, assembly: &Assembly) -> Option<StaticCondensation> {
+    /// At `speed` [rad/s] (the stiffness of every speed when no coupling depends on it).
+    pub fn new(rotor: &Rotor, assembly: &Assembly, speed: f64) -> Option<StaticCondensation> {
         let n = rotor.n_dof();
         let mut boundary = vec![];
         for sb in &rotor.bearings {
@@ -46,7 +59,7 @@ impl StaticCondensation {
         if nb < 4 || ni == 0 {
             return None;
         }
-        let k = structural_stiffness(rotor, assembly);
+        let k = structural_stiffness(rotor, assembly, speed);
         let kii = Mat::from_fn(ni, ni, |r, c| k[(interior[r], interior[c])]);
         let kib = Mat::from_fn(ni, nb, |r, c| k[(interior[r], boundary[c])]);
         let kbi = Mat::from_fn(nb, ni, |r, c| k[(boundary[r], interior[c])]);
@@ -68,10 +81,11 @@ impl StaticCondensation {
             lu,
             x,
             kbi_x,
+            speed: static_stiffness_depends_on_speed(assembly).then_some(speed),
         })
     }
 
-    pub(super) fn fits(&self, n_fe: usize) -> bool {
-        self.boundary.len() + self.interior.len() == n_fe
+    pub(super) fn fits(&self, n_fe: usize, speed: f64) -> bool {
+        self.boundary.len() + self.interior.len() == n_fe && self.speed.is_none_or(|s| s == speed)
     }
 }

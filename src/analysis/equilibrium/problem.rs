@@ -28,7 +28,7 @@ pub(super) struct Problem<'a> {
     pub(super) rotor: &'a Rotor,
     pub(super) assembly: &'a Assembly,
     pub(super) supports: Vec<Support>,
-    /// K + K_alford over the FE DOFs.
+    /// K + K_alford (the couplings acting on the static offset, at the speed) over the FE DOFs.
     pub(super) stiffness: Mat<f64>,
     /// Its nonzero entries per row (the beam stiffness is banded): the residual's K u.
     stiffness_rows: Vec<Vec<(usize, f64)>>,
@@ -100,7 +100,7 @@ impl<'a> Problem<'a> {
             )));
         }
 
-        let stiffness = structural_stiffness(rotor, assembly);
+        let stiffness = structural_stiffness(rotor, assembly, speed);
         // Gravity on the consistent mass (plus seized rings, which move with their journals):
         // f = -g M 1_y, 1_y the rigid translation along y.
         let mut gravity_load = vec![0.0; n_fe];
@@ -458,10 +458,10 @@ impl<'a> Problem<'a> {
         condensation: Option<&StaticCondensation>,
     ) -> Result<(Vec<f64>, usize, f64), AnalysisError> {
         let own;
-        let condensation = match condensation.filter(|c| c.fits(self.n_fe)) {
+        let condensation = match condensation.filter(|c| c.fits(self.n_fe, self.speed)) {
             Some(c) => Some(c),
             None => {
-                own = StaticCondensation::new(self.rotor, self.assembly);
+                own = StaticCondensation::new(self.rotor, self.assembly, self.speed);
                 own.as_ref()
             }
         };

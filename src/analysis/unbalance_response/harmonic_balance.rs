@@ -11,16 +11,21 @@ use crate::bearing::coefficients::Coefficients;
 use crate::bearing::{Film, FilmKinematics, FilmOptions, FilmResponse, LinearTable};
 use crate::fe::Rotor;
 use crate::model::RotorModel;
-use crate::system::assembly::{starting_ring_speed_ratio, RingLayout, Support, SupportElement};
+use crate::system::assembly::{
+    stamp_cross_coupling, starting_ring_speed_ratio, AlfordCoupling, RingLayout, Support,
+    SupportElement,
+};
 use crate::system::Assembly;
 
 /// The harmonic-balance problem of a model: build once, solve at any speed.
 #[derive(Debug, Clone)]
 pub struct HarmonicBalance {
     pub(super) rotor: Rotor,
-    /// Shaft matrices incl. Alford and seized-ring masses.
+    /// Shaft matrices, the mass with the seized rings; the Alford couplings apart (their
+    /// stiffness follows the speed).
     pub(super) stiffness: Mat<f64>,
     pub(super) mass: Mat<f64>,
+    alford: Vec<AlfordCoupling>,
     /// Free rings: Re U_r at `ring` (Im follows), the spin (torque-balance mode) after all rings.
     pub(super) supports: Vec<Support>,
     /// (station, magnitude, phase) of every unbalance, already scaled.
@@ -137,10 +142,8 @@ impl HarmonicBalance {
             )));
         }
         let n_c = 2 * rotor.n_stations();
-        let mut stiffness = rotor.stiffness.clone();
+        let stiffness = rotor.stiffness.clone();
         let mut mass = rotor.mass.clone();
-        // A constant coupling: the speed does not enter.
-        assembly.stamp_alford(&mut stiffness, 0.0);
         assembly.add_journal_masses(&mut mass);
         let (supports, n) = assembly.place_rings(RingLayout {
             base: 2 * n_c,
@@ -165,6 +168,7 @@ impl HarmonicBalance {
             rotor,
             stiffness,
             mass,
+            alford: assembly.alford.clone(),
             supports,
             unbalances,
             n_c,
@@ -190,12 +194,16 @@ impl HarmonicBalance {
         let nd = self.rotor.n_dof();
         let g = &self.rotor.gyroscopic;
         let w2 = omega * omega;
+        let mut stiffness = self.stiffness.clone();
+        for a in &self.alford {
+            stamp_cross_coupling(&mut stiffness, 4 * a.station, a.stiffness(omega));
+        }
         let mut z = vec![C64::default(); nc * nc];
         for s_row in 0..nc / 2 {
             for (a_off, row) in [(0, 4 * s_row), (1, 4 * s_row + 3)] {
                 let a = 2 * s_row + a_off;
                 for col in 0..nd {
-                    let zr = self.stiffness[(row, col)] - w2 * self.mass[(row, col)];
+                    let zr = stiffness[(row, col)] - w2 * self.mass[(row, col)];
                     let zi = w2 * g[(row, col)];
                     if zr == 0.0 && zi == 0.0 {
                         continue;

@@ -281,7 +281,7 @@ pub fn unbalance_response(
         },
         scale: opts.unbalance_scale,
         previous: None,
-        condensation: StaticCondensation::new(&hb.rotor, &assembly),
+        condensation: StaticCondensation::new(&hb.rotor, &assembly, 0.0),
     };
     let mut points = Vec::with_capacity(speeds.len());
     let mut solutions: Vec<HarmonicSolution> = Vec::with_capacity(speeds.len());

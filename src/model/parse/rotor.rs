@@ -28,6 +28,8 @@ const TOP_LEVEL_KEYS: [&str; 11] = [
 ];
 /// Friction coefficient of a rub when the file gives none (dry steel on aluminium, about 0.2).
 const DEFAULT_RUB_FRICTION: f64 = 0.2;
+/// Largest Alford speed exponent accepted (the stage torque goes with about speed squared).
+const MAX_ALFORD_EXPONENT: f64 = 4.0;
 
 impl Builder<'_> {
     pub(super) fn build(&self, root: &Value) -> Result<RotorModel> {
@@ -236,7 +238,46 @@ impl Builder<'_> {
                 Quantity::Stiffness,
                 Range::Any,
             )?;
-            model.alford.push(Alford { z, k });
+            let reference_speed = match &raw.reference_speed {
+                Some(t) => Some(self.quantity(
+                    &format!("{path}.reference_speed"),
+                    t,
+                    Quantity::AngularSpeed,
+                    Range::Positive,
+                )?),
+                None => None,
+            };
+            let exponent = match (&raw.exponent, reference_speed) {
+                (Some(t), Some(_)) => self.number_in(
+                    &format!("{path}.exponent"),
+                    t,
+                    0.0,
+                    MAX_ALFORD_EXPONENT,
+                    (false, false),
+                )?,
+                (Some(_), None) => {
+                    return Err(self.err(
+                        ModelErrorKind::Schema,
+                        &format!("{path}.exponent"),
+                        "an exponent needs a reference_speed (k = k_ref |speed / reference_speed|^exponent); without one k is constant",
+                    ))
+                }
+                (None, Some(_)) => AlfordLaw::DEFAULT_EXPONENT,
+                (None, None) => 0.0,
+            };
+            let acts_on_static_offset = match &raw.acts_on_static_offset {
+                Some(t) => self.boolean(&format!("{path}.acts_on_static_offset"), t)?,
+                None => true,
+            };
+            model.alford.push(Alford {
+                z,
+                law: AlfordLaw {
+                    k,
+                    reference_speed,
+                    exponent,
+                },
+                acts_on_static_offset,
+            });
         }
 
         for (i, v) in list(top, "rub", self)?.iter().enumerate() {

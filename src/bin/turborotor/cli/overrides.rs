@@ -312,7 +312,7 @@ impl ModelOverrides {
         }
         if let Some(k) = self.alford_scale {
             for a in &mut model.alford {
-                a.k *= k;
+                a.law.k *= k;
             }
         }
         if let Some(t) = &self.oil_temperature {

@@ -5,6 +5,7 @@ use serde_json::{json, Value};
 
 use turborotor::model::{BearingKind, RingSpeed, RotorModel};
 use turborotor::study::M_PER_MIL;
+use turborotor::units::RPM;
 
 /// kg m per oz*in.
 const KG_M_PER_OZ_IN: f64 = 0.028_349_523_125 * 0.0254;
@@ -49,10 +50,24 @@ pub fn text(model: &RotorModel) -> String {
         ));
     }
     for a in &model.alford {
+        let law = match a.law.reference_speed {
+            Some(w) => format!(
+                " at {:.0} rpm, scaled with (speed / {:.0} rpm)^{}",
+                w / RPM,
+                w / RPM,
+                a.law.exponent
+            ),
+            None => " at every speed".to_string(),
+        };
+        let offset = if a.acts_on_static_offset {
+            ""
+        } else {
+            ", not on the static offset"
+        };
         s.push_str(&format!(
-            "  Alford at z = {:.1} mm: {:.4e} N/m\n",
+            "  Alford at z = {:.1} mm: {:.4e} N/m{law}{offset}\n",
             1e3 * a.z,
-            a.k
+            a.law.k
         ));
     }
     s
@@ -96,7 +111,15 @@ pub fn json(model: &RotorModel) -> Value {
     let alford: Vec<Value> = model
         .alford
         .iter()
-        .map(|a| json!({"z_m": a.z, "k_n_per_m": a.k}))
+        .map(|a| {
+            json!({
+                "z_m": a.z,
+                "k_n_per_m": a.law.k,
+                "reference_speed_rpm": a.law.reference_speed.map(|w| w / RPM),
+                "exponent": a.law.exponent,
+                "acts_on_static_offset": a.acts_on_static_offset,
+            })
+        })
         .collect();
     json!({"bearings": bearings, "unbalances": unbalances, "alford": alford})
 }
