@@ -1,13 +1,14 @@
 """Study throughput: runs per minute on 1 and 2 Dask workers, and the overhead per run against the
 bare FMU run of the same sample.
 
-    .venv/bin/python examples/studies/bench_study.py [--samples 12] [--duration "0.1 s"]
+    .venv/bin/python examples/studies/bench_study.py [--samples 40] [--duration "0.5 s"]
 
 The bare run of a sample is the worker's own compute time for its task (Dask's task stream: the
 fmpy step loop of that sample on the worker's warm FMU instance), measured in the same run as the
 study's wall time, so machine load moves both alike. Each cluster is started and warmed up (one
 run per worker: imports, FMU extraction, instantiation) before the clock starts; that one-time cost
-is printed apart. Keep the sample count small on a shared machine.
+is printed apart. The defaults keep each run (about 0.1 s of wall time) well above Dask's
+per-task cost and the whole benchmark near 20 s; much shorter runs measure the scheduler.
 """
 
 from __future__ import annotations
@@ -74,8 +75,8 @@ def measure(study: Study, workers: int, out: Path) -> dict[str, float]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--samples", type=int, default=12)
-    ap.add_argument("--duration", default="0.1 s")
+    ap.add_argument("--samples", type=int, default=40)
+    ap.add_argument("--duration", default="0.5 s")
     args = ap.parse_args()
     tools = Tools.locate()
     with tempfile.TemporaryDirectory() as tmp:
