@@ -48,8 +48,8 @@ fn main() {
             continue;
         }
         let (previous, settings) = (ros4(1e-5), ros4(1e-6));
-        let a = run_study(study, previous);
-        let b = run_study(study, settings);
+        let a = run_study(study, previous.clone());
+        let b = run_study(study, settings.clone());
         println!(
             "{study}: rtol 1e-5 -> 1e-6 moves p-p {:.3} %, 1x {:.3} %, sub {:.3} %, friction {:.3} %; {b:?}",
             100.0 * rel(Some(a.nut_pp_mil), Some(b.nut_pp_mil)),
