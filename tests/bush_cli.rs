@@ -124,17 +124,8 @@ fn stability_map_and_campbell_run_on_the_default_model() {
         "--modes",
         "6",
     ]);
-    let points = v["points"].as_array().unwrap();
-    assert_eq!(points.len(), 6);
-    for p in points {
-        let min = p["min_log_dec"].as_f64().unwrap();
-        let modes = p["modes"].as_array().unwrap();
-        let least = modes
-            .iter()
-            .map(|m| m["log_dec"].as_f64().unwrap())
-            .fold(f64::INFINITY, f64::min);
-        assert_eq!(min, least);
-    }
+    // The points' figures against full-order eigenvalues: tests/eigen_table.rs.
+    assert_eq!(v["points"].as_array().unwrap().len(), 6);
     // Unstable from the first speed: the onset is reported as the sweep's first speed.
     assert_eq!(v["onset_speed_rpm"].as_f64().unwrap(), 20000.0);
     let c = json(&[

@@ -3,6 +3,7 @@
 //! and the speeds where the rotor loses (or regains) linear stability.
 
 use super::campbell::{campbell_with, CampbellMode, CampbellOptions};
+use super::eigen::{damped_modes, damped_modes_reduced, DampedModes, EigenOptions, ModalBasis};
 use super::equilibrium::{EquilibriumOptions, RotorEquilibrium};
 use super::film_sweep::FilmSweepModel;
 use super::linearise::{all_bearings_linear, linear_system_of_model};
@@ -48,13 +49,16 @@ impl StabilityPoint {
     }
 }
 
-/// Where the smallest log decrement changes sign between two sampled speeds (linear interpolation).
+/// Where the smallest log decrement changes sign between two sampled speeds: by linear
+/// interpolation (`stability_transitions`), refined by bisection on the map's own model
+/// (`stability_map`, to `TRANSITION_TOLERANCE` of the speed).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StabilityTransition {
     pub speed_rad_s: f64,
     /// true: stable below, unstable above (onset); false: unstable below, stable above.
     pub onset: bool,
-    /// Whirl frequency of the least stable mode at the nearer sampled speed [rad/s].
+    /// Whirl frequency of the least stable mode there [rad/s] (at the nearer sampled speed before
+    /// refinement, at the last bisection point after it).
     pub whirl_rad_s: f64,
 }
 
@@ -79,7 +83,11 @@ impl StabilityMap {
     }
 }
 
-/// Sign changes of the smallest log decrement between consecutive points.
+/// Relative width of the speed bracket a stability transition is bisected down to.
+pub const TRANSITION_TOLERANCE: f64 = 1e-5;
+
+/// Sign changes of the smallest log decrement between consecutive points, by linear
+/// interpolation between them.
 pub fn stability_transitions(points: &[StabilityPoint]) -> Vec<StabilityTransition> {
     let mut out = vec![];
     for w in points.windows(2) {
@@ -122,14 +130,17 @@ pub fn stability_map(
         directions: true,
         orders: vec![],
     };
-    let (campbell, ratios) = match opts.reduction_modes {
-        // Fluid films in a Craig-Bampton basis with the journals physical (exact coupling).
-        Some(m) if !all_bearings_linear(model) => {
-            let sweep = FilmSweepModel::new(rotor, model, m)?;
+    // Fluid films in a Craig-Bampton basis with the journals physical (exact coupling).
+    let sweep = match opts.reduction_modes {
+        Some(m) if !all_bearings_linear(model) => Some(FilmSweepModel::new(rotor, model, m)?),
+        _ => None,
+    };
+    let (campbell, ratios) = match &sweep {
+        Some(sweep) => {
             let (c, eqs) = sweep.campbell(speeds, &opts.equilibrium, &campbell_opts)?;
             (c, eqs.iter().map(ratio_list).collect::<Vec<_>>())
         }
-        _ => {
+        None => {
             let mut ratios: Vec<Vec<(String, f64)>> = Vec::with_capacity(speeds.len());
             let c = campbell_with(
                 |w| {
@@ -162,8 +173,77 @@ pub fn stability_map(
             }
         })
         .collect();
+    // The modes at any speed, as the map computed them at its points.
+    let eo = EigenOptions {
+        n_modes: opts.n_modes,
+        shapes: true,
+    };
+    let modes_at = |w: f64| -> Result<DampedModes, AnalysisError> {
+        match &sweep {
+            Some(sweep) => Ok(sweep.modes_at(w, &opts.equilibrium, eo)?.0),
+            None => {
+                let (sys, _) = linear_system_of_model(rotor, model, w, &opts.equilibrium)?;
+                match opts.reduction_modes {
+                    Some(m) => damped_modes_reduced(&sys, &ModalBasis::new(&sys, m)?, w, eo),
+                    None => damped_modes(&sys, w, eo),
+                }
+            }
+        }
+    };
+    let mut transitions = stability_transitions(&points);
+    for (t, w) in transitions.iter_mut().zip(bracket_pairs(&points)) {
+        *t = bisect_transition(&modes_at, w, *t)?;
+    }
     Ok(StabilityMap {
-        transitions: stability_transitions(&points),
+        transitions,
         points,
+    })
+}
+
+/// The (speed, least log dec) pairs around each sign change, in the order of
+/// `stability_transitions`.
+fn bracket_pairs(points: &[StabilityPoint]) -> Vec<[(f64, f64); 2]> {
+    points
+        .windows(2)
+        .filter_map(|w| {
+            let (a, b) = (w[0].min_log_dec()?, w[1].min_log_dec()?);
+            ((a >= 0.0) != (b >= 0.0)).then_some([(w[0].speed_rad_s, a), (w[1].speed_rad_s, b)])
+        })
+        .collect()
+}
+
+/// Least log dec and the whirl of that mode.
+fn least_stable(dm: &DampedModes) -> Option<(f64, f64)> {
+    dm.modes
+        .iter()
+        .min_by(|a, b| a.log_dec.total_cmp(&b.log_dec))
+        .map(|m| (m.log_dec, m.whirl_rad_s))
+}
+
+/// Bisect the bracket [lo, hi] of a sign change of the least log dec to
+/// `TRANSITION_TOLERANCE`, then interpolate linearly inside the last bracket.
+fn bisect_transition(
+    modes_at: &dyn Fn(f64) -> Result<DampedModes, AnalysisError>,
+    [(mut lo, mut a), (mut hi, mut b)]: [(f64, f64); 2],
+    coarse: StabilityTransition,
+) -> Result<StabilityTransition, AnalysisError> {
+    let mut whirl = coarse.whirl_rad_s;
+    while hi - lo > TRANSITION_TOLERANCE * hi {
+        let mid = 0.5 * (lo + hi);
+        let Some((d, wd)) = least_stable(&modes_at(mid)?) else {
+            break;
+        };
+        whirl = wd;
+        if (d >= 0.0) == (a >= 0.0) {
+            (lo, a) = (mid, d);
+        } else {
+            (hi, b) = (mid, d);
+        }
+    }
+    let t = if a != b { a / (a - b) } else { 0.5 };
+    Ok(StabilityTransition {
+        speed_rad_s: lo + t * (hi - lo),
+        whirl_rad_s: whirl,
+        ..coarse
     })
 }
