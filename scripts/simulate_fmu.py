@@ -2,13 +2,15 @@
 
 Usage: .venv/bin/python scripts/simulate_fmu.py [stop_time_s] [speed_rpm]
 """
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-fmu = Path(__file__).resolve().parent.parent / "target" / "fmu" / "TurboRotor.fmu"
+default_fmu = Path(__file__).resolve().parent.parent / "target" / "fmu" / "TurboRotor.fmu"
+fmu = Path(os.environ.get("TURBOROTOR_FMU", default_fmu))
 stop = float(sys.argv[1]) if len(sys.argv) > 1 else None
 rpm = float(sys.argv[2]) if len(sys.argv) > 2 else None
 
