@@ -9,7 +9,47 @@ mod regime;
 use regime::{case, errors, load_reference, run, ERROR_NAMES};
 use turborotor::transient::{SimSettings, SolverKind};
 
-/// Default settings against the reference of each case: every figure within `limit`.
+/// The default settings' errors published in docs/performance.md ("Accuracy across regimes"), in
+/// percent (None: "-", a prescribed ring), by case name.
+fn published_errors(name: &str) -> [Option<f64>; 4] {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/performance.md"))
+        .expect("docs/performance.md");
+    let label = |name: &str| -> String {
+        let kind = if name.ends_with("-ratio") {
+            "ratio 0.2"
+        } else {
+            "torque balance"
+        };
+        match name {
+            "rigid-rotor" => "rigid rotor, 3 kg".into(),
+            "rigid-rotor-light" => "rigid rotor, 0.5 kg (light)".into(),
+            "rigid-rotor-heavy" => "rigid rotor, 12 kg (heavy)".into(),
+            n if n.starts_with("turbo-baseline") => format!("turbo baseline, {kind}"),
+            n if n.starts_with("turbo-clearance-3-6") => format!("turbo 3/6 mil, {kind}"),
+            n if n.starts_with("turbo-seized-turbine") => format!("turbo seized turbine, {kind}"),
+            n if n.starts_with("turbo-balanced") => format!("turbo balanced, {kind}"),
+            n => panic!("no published row for {n}"),
+        }
+    };
+    let row = text
+        .lines()
+        .skip_while(|l| !l.starts_with("| case | default: errors |"))
+        .find(|l| l.starts_with(&format!("| {} |", label(name))))
+        .unwrap_or_else(|| panic!("docs/performance.md has no row for {name}"));
+    let cell = row.split('|').nth(2).expect("errors cell");
+    let figures: Vec<Option<f64>> = cell
+        .trim()
+        .trim_end_matches("(*)")
+        .trim()
+        .trim_end_matches('%')
+        .split('/')
+        .map(|f| f.trim().parse().ok())
+        .collect();
+    figures.try_into().expect("four errors")
+}
+
+/// Default settings against the reference of each case: every figure within `limit`, and within
+/// 0.1 percentage point of the error the performance page publishes for it.
 fn check_default(names: &[&str], limit: f64) {
     let mut failures = vec![];
     for name in names {
@@ -27,9 +67,17 @@ fn check_default(names: &[&str], limit: f64) {
         );
         let f = run(&c, &SimSettings::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
         let e = errors(&f, &reference.figures);
-        for (err, what) in e.iter().zip(ERROR_NAMES) {
+        for ((err, what), published) in e.iter().zip(ERROR_NAMES).zip(published_errors(name)) {
             if !(*err <= limit) {
                 failures.push(format!("{name}: {what} {:.2} % off", 100.0 * err));
+            }
+            if let Some(p) = published {
+                if !(100.0 * err <= p + 0.1) {
+                    failures.push(format!(
+                        "{name}: {what} {:.3} % off, published {p} %",
+                        100.0 * err
+                    ));
+                }
             }
         }
     }
