@@ -19,8 +19,13 @@
 //! `BENCH_EXPLORE=1` adds a fixed-step and tolerance sweep; `BENCH_QUICK=1` keeps only the old
 //! default (the ratio baseline) and the FMU's settings.
 
+// The experiment and the tight reference are shared with the test that pins the default row's
+// errors (`tests/regime_accuracy.rs`, reference `tests/reference/bench-realtime.json`).
+#[path = "../tests/support/regime.rs"]
+mod regime;
+
 use std::time::Instant;
-use turborotor::model::{reference_model, BearingKind, RingSpeed, RotorModel};
+use turborotor::model::RotorModel;
 use turborotor::results::{dominant_subsynchronous, whirl_lines, LineOptions};
 use turborotor::transient::{SimSettings, Simulator, SolverKind};
 
@@ -30,17 +35,11 @@ fn comm_step() -> f64 {
     std::env::var("BENCH_COMM_STEP")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(5e-5)
+        .unwrap_or(regime::bench_realtime_case().comm)
 }
 
 fn model() -> RotorModel {
-    let mut m = reference_model();
-    for b in &mut m.bearings {
-        if let BearingKind::FloatingBush(fb) = &mut b.kind {
-            fb.ring_speed = RingSpeed::TorqueBalance;
-        }
-    }
-    m
+    regime::bench_realtime_case().model
 }
 
 struct Run {
@@ -144,8 +143,9 @@ fn main() {
             .and_then(|s| s.parse().ok())
             .unwrap_or(d)
     };
-    let (warmup, window) = (arg(1, 0.3), arg(2, 0.2));
-    let rpm = 100_000.0;
+    let experiment = regime::bench_realtime_case();
+    let (warmup, window) = (arg(1, experiment.warmup), arg(2, experiment.window));
+    let rpm = experiment.rpm;
     let omega = rpm * std::f64::consts::PI / 30.0;
     let f_sync = rpm / 60.0;
     println!("reference turbo, {rpm} rpm, torque-balance ring spin, comm step {} s, warm-up {warmup} s, window {window} s", comm_step());
@@ -160,13 +160,7 @@ fn main() {
         );
     }
 
-    let reference = SimSettings {
-        modes: Some(24),
-        relative_tolerance: 1e-8,
-        solver: SolverKind::Explicit,
-        quasi_static_ring: false,
-        ..SimSettings::default()
-    };
+    let reference = regime::bench_realtime_reference(regime::BENCH_REALTIME_REFERENCE_RTOL);
     let t = Instant::now();
     let r = run(&reference, warmup, window, omega).expect("reference integrates");
     let m_ref = metrics(&r, f_sync);

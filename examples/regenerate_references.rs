@@ -4,12 +4,21 @@
 //! `convergence`; the tolerance sequence default, 1e-4, 1e-5, 1e-6 is printed with
 //! `REGIME_SEQUENCE=1`).
 //!
+//! Also `tests/reference/bench-realtime.json`: the experiment of `examples/bench_realtime.rs`
+//! with the benchmark's own tight reference (24 modes, explicit Dormand-Prince 5(4), rtol 1e-8),
+//! checked against the same at rtol 1e-7 (`REGIME_SEQUENCE=1` also prints the default and the
+//! run at rtol 1e-9).
+//!
 //! cargo run --release --example regenerate_references [-- CASE ...]
+//! (CASE: a regime case or `bench-realtime`)
 
 #[path = "../tests/support/regime.rs"]
 mod regime;
 
-use regime::{cases, errors, reference_path, run, Reference};
+use regime::{
+    bench_realtime_case, bench_realtime_reference, cases, errors, reference_path, run, Reference,
+    BENCH_REALTIME_REFERENCE_RTOL,
+};
 use turborotor::transient::{SimSettings, SolverKind};
 
 fn ros4(rtol: f64) -> SimSettings {
@@ -44,27 +53,49 @@ fn main() {
     let only: Vec<String> = std::env::args().skip(1).collect();
     let commit = commit();
     let sequence = std::env::var_os("REGIME_SEQUENCE").is_some();
-    for case in cases() {
+    // (case, converged settings, the run 10x looser that confirms them, further settings printed
+    // with REGIME_SEQUENCE)
+    let mut jobs: Vec<_> = cases()
+        .into_iter()
+        .map(|c| {
+            (
+                c,
+                ros4(1e-6),
+                ros4(1e-5),
+                vec![
+                    ("default", SimSettings::default()),
+                    ("ros4 1e-4", ros4(1e-4)),
+                ],
+            )
+        })
+        .collect();
+    jobs.push((
+        bench_realtime_case(),
+        bench_realtime_reference(BENCH_REALTIME_REFERENCE_RTOL),
+        bench_realtime_reference(1e-7),
+        vec![
+            ("default", SimSettings::default()),
+            ("rtol 1e-9", bench_realtime_reference(1e-9)),
+        ],
+    ));
+    for (case, settings, previous, extra) in jobs {
         if !only.is_empty() && !only.iter().any(|n| n == case.name) {
             continue;
         }
         if sequence {
-            for (label, s) in [
-                ("default", SimSettings::default()),
-                ("ros4 1e-4", ros4(1e-4)),
-            ] {
+            for (label, s) in extra {
                 let f = run(&case, &s).expect("run");
                 println!("{} {label}: {:?}", case.name, f);
             }
         }
-        let previous = ros4(1e-5);
-        let settings = ros4(1e-6);
         let a = run(&case, &previous).unwrap_or_else(|e| panic!("{}: {e}", case.name));
         let b = run(&case, &settings).unwrap_or_else(|e| panic!("{}: {e}", case.name));
         let convergence = errors(&a, &b);
         println!(
-            "{}: rtol 1e-5 -> 1e-6 changes [ring, p-p, whirl, friction] by {:.4?} %; {:?}",
+            "{}: rtol {:e} -> {:e} changes [ring, p-p, whirl, friction] by {:.4?} %; {:?}",
             case.name,
+            previous.relative_tolerance,
+            settings.relative_tolerance,
             convergence.map(|e| 100.0 * e),
             b
         );

@@ -8,8 +8,10 @@
 //!     (library line search; None when no line below 0.95 x running reaches 3 % of the strongest),
 //!   * mean total friction power.
 //!
-//! Shared by `tests/regime_accuracy.rs` (default settings against `tests/reference/*.json`) and
-//! `examples/regenerate_references.rs` (the converged runs) via `#[path]`.
+//! Shared by `tests/regime_accuracy.rs` (default settings against `tests/reference/*.json`),
+//! `examples/regenerate_references.rs` (the converged runs) and `examples/bench_realtime.rs` (its
+//! experiment and tight reference, `bench_realtime_case` and `bench_realtime_reference`) via
+//! `#[path]`.
 #![allow(dead_code)]
 
 use serde::{Deserialize, Serialize};
@@ -17,7 +19,7 @@ use std::time::Instant;
 use turborotor::model::{load_model_file, reference_model, BearingKind, RingSpeed, RotorModel};
 use turborotor::results::{dominant_subsynchronous, whirl_lines, LineOptions};
 use turborotor::study::Study;
-use turborotor::transient::{SimSettings, Simulator};
+use turborotor::transient::{SimSettings, Simulator, SolverKind};
 
 /// One operating case.
 pub struct Case {
@@ -194,6 +196,43 @@ pub fn cases() -> Vec<Case> {
             12.0,
         ),
     ]
+}
+
+/// Name of the `bench_realtime` experiment's reference file (`tests/reference/bench-realtime.json`).
+pub const BENCH_REALTIME: &str = "bench-realtime";
+
+/// The experiment of `examples/bench_realtime.rs`: the reference turbo with the ring spin of
+/// both bushes from the films' torque balance, at 100,000 rpm, started centred, 0.3 s warm-up,
+/// 0.2 s window, 50 us communication step. Not a case of the regime matrix (`cases`): its
+/// reference is the benchmark's own (`bench_realtime_reference`), not Rosenbrock 4(3) on 12 modes.
+pub fn bench_realtime_case() -> Case {
+    Case {
+        name: BENCH_REALTIME,
+        description: "the bench_realtime experiment: reference turbo, torque-balance rings, \
+                      100,000 rpm, 0.3 s warm-up, 0.2 s window, 50 us communication step; \
+                      reference at the benchmark's own tight settings (24 modes, explicit \
+                      Dormand-Prince 5(4), rtol 1e-8)",
+        model: with_ring_speed(reference_model(), true),
+        rpm: 100_000.0,
+        warmup: 0.3,
+        window: 0.2,
+        comm: 5e-5,
+    }
+}
+
+/// Relative tolerance of the `bench_realtime` benchmark's tight reference.
+pub const BENCH_REALTIME_REFERENCE_RTOL: f64 = 1e-8;
+
+/// The `bench_realtime` benchmark's tight reference at `rtol`: 24 shaft modes, explicit
+/// Dormand-Prince 5(4), dynamic ring (the benchmark runs it at `BENCH_REALTIME_REFERENCE_RTOL`).
+pub fn bench_realtime_reference(rtol: f64) -> SimSettings {
+    SimSettings {
+        modes: Some(24),
+        relative_tolerance: rtol,
+        solver: SolverKind::Explicit,
+        quasi_static_ring: false,
+        ..SimSettings::default()
+    }
 }
 
 impl Case {
