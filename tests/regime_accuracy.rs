@@ -1,19 +1,22 @@
 //! Accuracy of the default stepping across the regime matrix (`tests/support/regime.rs`), against
 //! the project's own converged runs stored in `tests/reference/*.json`
-//! (`cargo run --release --example regenerate_references` rebuilds them), and the rigid-rotor
+//! (`cargo run --release --example regenerate_references` rebuilds them), the default row of the
+//! `bench_realtime` table against that benchmark's own tight reference, and the rigid-rotor
 //! validation case against its pinned converged result and an independent implementation.
 
 #[path = "support/regime.rs"]
 mod regime;
 
-use regime::{case, errors, load_reference, run, ERROR_NAMES};
+use regime::{
+    bench_realtime_case, bench_realtime_reference, case, errors, load_reference, run,
+    BENCH_REALTIME, BENCH_REALTIME_REFERENCE_RTOL, ERROR_NAMES,
+};
 use turborotor::transient::{SimSettings, SolverKind};
 
 /// The default settings' errors published in docs/performance.md ("Accuracy across regimes"), in
 /// percent (None: "-", a prescribed ring), by case name.
 fn published_errors(name: &str) -> [Option<f64>; 4] {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/performance.md"))
-        .expect("docs/performance.md");
+    let text = performance_page();
     let label = |name: &str| -> String {
         let kind = if name.ends_with("-ratio") {
             "ratio 0.2"
@@ -46,6 +49,159 @@ fn published_errors(name: &str) -> [Option<f64>; 4] {
         .map(|f| f.trim().parse().ok())
         .collect();
     figures.try_into().expect("four errors")
+}
+
+fn performance_page() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/performance.md"))
+        .expect("docs/performance.md")
+}
+
+/// A published error: a percentage, or "none in either" (no sub-synchronous line in the run nor
+/// in the reference).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Published {
+    Percent(f64),
+    NoLineInEither,
+}
+
+fn percent(cell: &str) -> f64 {
+    cell.trim()
+        .trim_end_matches('%')
+        .trim()
+        .parse()
+        .unwrap_or_else(|e| panic!("{cell:?} is not a percentage: {e}"))
+}
+
+/// The default row of the `bench_realtime` table of docs/performance.md ("Transient and FMU
+/// stepping: bench_realtime"): p-p, whirl, the two ring speed ratios (compressor, turbine) and
+/// friction, found by the table's column headers.
+fn published_bench_realtime_default() -> (Published, Published, [Published; 2], Published) {
+    let text = performance_page();
+    let mut rows = text
+        .lines()
+        .skip_while(|l| !l.starts_with("| setting | RTF |"))
+        .take_while(|l| l.starts_with('|'));
+    let cells = |l: &str| -> Vec<String> {
+        l.trim()
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect()
+    };
+    let header = cells(
+        rows.next()
+            .expect("docs/performance.md: the bench_realtime table"),
+    );
+    let column = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("bench_realtime table: no column {name:?} in {header:?}"))
+    };
+    let (pp, whirl, ring, friction) = (
+        column("p-p"),
+        column("whirl"),
+        column("ring speed ratios"),
+        column("friction"),
+    );
+    let row = rows
+        .find(|l| l.starts_with("| **default: Rosenbrock-W 2(3), 12 modes, rtol 3e-3**"))
+        .expect("bench_realtime table: the default row");
+    let row = cells(row);
+    let whirl = match row[whirl].as_str() {
+        "none in either" => Published::NoLineInEither,
+        w => Published::Percent(percent(w)),
+    };
+    let rings: Vec<Published> = row[ring]
+        .split('/')
+        .map(|r| Published::Percent(percent(r)))
+        .collect();
+    (
+        Published::Percent(percent(&row[pp])),
+        whirl,
+        rings.try_into().expect("two ring speed ratios"),
+        Published::Percent(percent(&row[friction])),
+    )
+}
+
+/// The default row of the `bench_realtime` table (docs/performance.md): the default settings on
+/// the benchmark's experiment against its tight reference (24 modes, explicit Dormand-Prince
+/// 5(4), rtol 1e-8; `tests/reference/bench-realtime.json`). Fails when the p-p, either ring speed
+/// ratio or the friction power is off by more than the published error plus 0.1 percentage
+/// point, or when the run or the reference has a sub-synchronous line where the row says there is
+/// none in either.
+#[test]
+fn the_bench_realtime_default_row_holds_against_the_benchmarks_tight_reference() {
+    let reference = load_reference(BENCH_REALTIME);
+    let c = bench_realtime_case();
+    assert_eq!(
+        (c.rpm, c.warmup, c.window, c.comm_step()),
+        (
+            reference.rpm,
+            reference.warmup_s,
+            reference.window_s,
+            reference.comm_step_s
+        ),
+        "the bench_realtime experiment changed since its reference was made; regenerate it"
+    );
+    let tight = bench_realtime_reference(BENCH_REALTIME_REFERENCE_RTOL);
+    assert_eq!(
+        (
+            reference.settings.modes,
+            reference.settings.solver,
+            reference.settings.quasi_static_ring,
+            reference.settings.relative_tolerance
+        ),
+        (
+            tight.modes,
+            tight.solver,
+            tight.quasi_static_ring,
+            tight.relative_tolerance
+        ),
+        "the reference is not the benchmark's tight reference: {:?}",
+        reference.settings
+    );
+    // Converged: the run 10x looser moves no figure by 0.01 %.
+    assert!(
+        reference.convergence.iter().all(|&e| e < 1e-4),
+        "reference not converged: {:?} between {:?} and {:?}",
+        reference.convergence,
+        reference.previous,
+        reference.settings
+    );
+    let r = &reference.figures;
+    let f = run(&c, &SimSettings::default()).expect("the default settings integrate");
+    let d = |x: f64, y: f64| 100.0 * (x / y - 1.0).abs();
+    let ring = |i: usize| {
+        d(
+            f.ring_speed_ratio[i].unwrap(),
+            r.ring_speed_ratio[i].unwrap(),
+        )
+    };
+    let (pp, whirl, rings, friction) = published_bench_realtime_default();
+    let mut failures = vec![];
+    for (what, err, published) in [
+        ("p-p", d(f.orbit_pp, r.orbit_pp), pp),
+        ("compressor ring speed ratio", ring(0), rings[0]),
+        ("turbine ring speed ratio", ring(1), rings[1]),
+        ("friction", d(f.friction_power, r.friction_power), friction),
+    ] {
+        let Published::Percent(p) = published else {
+            panic!("{what}: published {published:?}")
+        };
+        println!("{what}: {err:.3} % off the reference, published {p} %");
+        if !(err <= p + 0.1) {
+            failures.push(format!("{what} {err:.3} % off, published {p} %"));
+        }
+    }
+    match (whirl, f.whirl_ratio, r.whirl_ratio) {
+        (Published::NoLineInEither, None, None) => {}
+        (Published::Percent(p), Some(a), Some(b)) if d(a, b) <= p + 0.1 => {}
+        (published, a, b) => failures.push(format!(
+            "whirl ratio {a:?} against {b:?}, published {published:?}"
+        )),
+    }
+    assert!(failures.is_empty(), "{failures:#?}\n{f:?}\nvs {r:?}");
 }
 
 /// Default settings against the reference of each case: every figure within `limit`, and within
