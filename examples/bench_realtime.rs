@@ -16,8 +16,8 @@
 //! (defaults 0.3 s warm-up, which lets the ring spin settle (time constant ~40 ms), and a 0.2 s
 //! window; the whole run takes a few minutes on a loaded 2-core machine). Cases are run three
 //! times (`BENCH_REPS`) and the fastest wall time is kept. `BENCH_COMM_STEP=1e-4` changes the communication interval;
-//! `BENCH_EXPLORE=1` adds a fixed-step and tolerance sweep; `BENCH_QUICK=1` keeps only the old
-//! default (the ratio baseline) and the FMU's settings.
+//! `BENCH_EXPLORE=1` adds a fixed-step and tolerance sweep; `BENCH_QUICK=1` keeps only the
+//! explicit baseline (the ratio baseline) and the FMU's settings.
 
 // The experiment and the tight reference are shared with the test that pins the default row's
 // errors (`tests/regime_accuracy.rs`, reference `tests/reference/bench-realtime.json`).
@@ -175,18 +175,21 @@ fn main() {
         m_ref.power
     );
 
+    // The explicit baseline at the default tolerance (its steps are held by the stiff ring's
+    // stability, not by the tolerance).
     let explicit = SimSettings {
         solver: SolverKind::Explicit,
+        relative_tolerance: 3e-3,
         quasi_static_ring: false,
         ..SimSettings::default()
     };
     let cases: Vec<(&str, SimSettings)> = vec![
         (
-            "old default (12 modes, DP5, rtol 1e-6, dynamic ring)",
+            "explicit baseline (12 modes, DP5, rtol 3e-3, dynamic ring)",
             explicit.clone(),
         ),
         (
-            "quasi-static ring (explicit DP5, rtol 1e-6)",
+            "quasi-static ring (explicit DP5, rtol 3e-3)",
             SimSettings {
                 quasi_static_ring: true,
                 ..explicit.clone()
@@ -231,10 +234,10 @@ fn main() {
     ];
     let mut cases = cases;
     if std::env::var_os("BENCH_QUICK").is_some() {
-        // The old default (the ratio baseline) and the FMU's settings: default (structured and
+        // The explicit baseline (the ratio baseline) and the FMU's settings: default (structured and
         // dense iteration matrix), accurate, fixed cost.
         cases.retain(|(label, _)| {
-            ["default", "accurate", "fixed cost", "old default"]
+            ["default", "accurate", "fixed cost", "explicit baseline"]
                 .iter()
                 .any(|k| label.starts_with(k))
         });
@@ -295,7 +298,7 @@ fn main() {
         let m = metrics(&r, f_sync);
         let base = *baseline_wall.get_or_insert(r.wall);
         println!(
-            "{label}: RTF {:.3} (x{:.1} vs old default), {} steps ({} rejected) in window; errors vs reference: p-p {:.2} %, whirl {} ({}), RSR {:.2} % / {:.2} %, friction {:.2} %",
+            "{label}: RTF {:.3} (x{:.1} vs explicit baseline), {} steps ({} rejected) in window; errors vs reference: p-p {:.2} %, whirl {} ({}), RSR {:.2} % / {:.2} %, friction {:.2} %",
             window / r.wall,
             base / r.wall,
             r.steps,
