@@ -72,10 +72,19 @@ fn percent(cell: &str) -> f64 {
         .unwrap_or_else(|e| panic!("{cell:?} is not a percentage: {e}"))
 }
 
-/// The default row of the `bench_realtime` table of docs/performance.md ("Transient and FMU
-/// stepping: bench_realtime"): p-p, whirl, the two ring speed ratios (compressor, turbine) and
-/// friction, found by the table's column headers.
-fn published_bench_realtime_default() -> (Published, Published, [Published; 2], Published) {
+/// One row of the `bench_realtime` table: its setting and published errors.
+struct BenchRow {
+    setting: String,
+    pp: Published,
+    whirl: Published,
+    /// Compressor, turbine bearing.
+    rings: [Published; 2],
+    friction: Published,
+}
+
+/// The rows of the `bench_realtime` table of docs/performance.md ("Transient and FMU stepping:
+/// bench_realtime"), their errors found by the table's column headers.
+fn published_bench_realtime_rows() -> Vec<BenchRow> {
     let text = performance_page();
     let mut rows = text
         .lines()
@@ -98,40 +107,81 @@ fn published_bench_realtime_default() -> (Published, Published, [Published; 2], 
             .position(|h| h == name)
             .unwrap_or_else(|| panic!("bench_realtime table: no column {name:?} in {header:?}"))
     };
-    let (pp, whirl, ring, friction) = (
+    let (setting, pp, whirl, ring, friction) = (
+        column("setting"),
         column("p-p"),
         column("whirl"),
         column("ring speed ratios"),
         column("friction"),
     );
-    let row = rows
-        .find(|l| l.starts_with("| **default: Rosenbrock-W 2(3), 12 modes, rtol 3e-3**"))
-        .expect("bench_realtime table: the default row");
-    let row = cells(row);
-    let whirl = match row[whirl].as_str() {
-        "none in either" => Published::NoLineInEither,
-        w => Published::Percent(percent(w)),
-    };
-    let rings: Vec<Published> = row[ring]
-        .split('/')
-        .map(|r| Published::Percent(percent(r)))
-        .collect();
-    (
-        Published::Percent(percent(&row[pp])),
-        whirl,
-        rings.try_into().expect("two ring speed ratios"),
-        Published::Percent(percent(&row[friction])),
-    )
+    rows.filter(|l| !l.starts_with("|---"))
+        .map(|l| {
+            let row = cells(l);
+            let whirl = match row[whirl].as_str() {
+                "none in either" => Published::NoLineInEither,
+                w => Published::Percent(percent(w)),
+            };
+            let rings: Vec<Published> = row[ring]
+                .split('/')
+                .map(|r| Published::Percent(percent(r)))
+                .collect();
+            BenchRow {
+                setting: row[setting].trim_matches('*').to_string(),
+                pp: Published::Percent(percent(&row[pp])),
+                whirl,
+                rings: rings.try_into().expect("two ring speed ratios"),
+                friction: Published::Percent(percent(&row[friction])),
+            }
+        })
+        .collect()
 }
 
-/// The default row of the `bench_realtime` table (docs/performance.md): the default settings on
+/// The settings a row of the `bench_realtime` table names (as `examples/bench_realtime.rs` runs
+/// them). A row the test does not know fails it.
+fn bench_realtime_row_settings(setting: &str) -> SimSettings {
+    let explicit = SimSettings {
+        solver: SolverKind::Explicit,
+        relative_tolerance: 3e-3,
+        quasi_static_ring: false,
+        ..SimSettings::default()
+    };
+    match setting {
+        "explicit DP5, 12 modes, rtol 3e-3, dynamic ring" => explicit,
+        "quasi-static ring, DP5, rtol 3e-3" => SimSettings {
+            quasi_static_ring: true,
+            ..explicit
+        },
+        "default: Rosenbrock-W 2(3), 12 modes, rtol 3e-3" => SimSettings::default(),
+        "default with the dense iteration matrix" => SimSettings {
+            dense_iteration_matrix: true,
+            ..SimSettings::default()
+        },
+        "Rosenbrock 4(3), rtol 3e-3" => SimSettings {
+            solver: SolverKind::Rosenbrock4,
+            ..SimSettings::default()
+        },
+        "Rosenbrock-W 2(3), 24 modes, rtol 3e-3" => SimSettings {
+            modes: Some(24),
+            ..SimSettings::default()
+        },
+        "accurate: Rosenbrock-W 2(3), rtol 1e-3" => SimSettings {
+            relative_tolerance: 1e-3,
+            ..SimSettings::default()
+        },
+        "fixed cost: Rosenbrock 4(3), equal steps <= 25 us" => SimSettings::fixed_cost(),
+        other => panic!("bench_realtime table: no settings known for the row {other:?}"),
+    }
+}
+
+const BENCH_DEFAULT_ROW: &str = "default: Rosenbrock-W 2(3), 12 modes, rtol 3e-3";
+
+/// The rows of the `bench_realtime` table (docs/performance.md) that `select` picks, each run on
 /// the benchmark's experiment against its tight reference (24 modes, explicit Dormand-Prince
 /// 5(4), rtol 1e-8; `tests/reference/bench-realtime.json`). Fails when the p-p, either ring speed
 /// ratio or the friction power is off by more than the published error plus 0.1 percentage
 /// point, or when the run or the reference has a sub-synchronous line where the row says there is
-/// none in either.
-#[test]
-fn the_bench_realtime_default_row_holds_against_the_benchmarks_tight_reference() {
+/// none in either. Returns the number of rows checked.
+fn check_bench_realtime_rows(select: impl Fn(&str) -> bool) -> usize {
     let reference = load_reference(BENCH_REALTIME);
     let c = bench_realtime_case();
     assert_eq!(
@@ -170,38 +220,63 @@ fn the_bench_realtime_default_row_holds_against_the_benchmarks_tight_reference()
         reference.settings
     );
     let r = &reference.figures;
-    let f = run(&c, &SimSettings::default()).expect("the default settings integrate");
     let d = |x: f64, y: f64| 100.0 * (x / y - 1.0).abs();
-    let ring = |i: usize| {
-        d(
-            f.ring_speed_ratio[i].unwrap(),
-            r.ring_speed_ratio[i].unwrap(),
-        )
-    };
-    let (pp, whirl, rings, friction) = published_bench_realtime_default();
     let mut failures = vec![];
-    for (what, err, published) in [
-        ("p-p", d(f.orbit_pp, r.orbit_pp), pp),
-        ("compressor ring speed ratio", ring(0), rings[0]),
-        ("turbine ring speed ratio", ring(1), rings[1]),
-        ("friction", d(f.friction_power, r.friction_power), friction),
-    ] {
-        let Published::Percent(p) = published else {
-            panic!("{what}: published {published:?}")
+    let rows: Vec<BenchRow> = published_bench_realtime_rows()
+        .into_iter()
+        .filter(|row| select(&row.setting))
+        .collect();
+    for row in &rows {
+        let name = &row.setting;
+        let f =
+            run(&c, &bench_realtime_row_settings(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let ring = |i: usize| {
+            d(
+                f.ring_speed_ratio[i].unwrap(),
+                r.ring_speed_ratio[i].unwrap(),
+            )
         };
-        println!("{what}: {err:.3} % off the reference, published {p} %");
-        if !(err <= p + 0.1) {
-            failures.push(format!("{what} {err:.3} % off, published {p} %"));
+        for (what, err, published) in [
+            ("p-p", d(f.orbit_pp, r.orbit_pp), row.pp),
+            ("compressor ring speed ratio", ring(0), row.rings[0]),
+            ("turbine ring speed ratio", ring(1), row.rings[1]),
+            (
+                "friction",
+                d(f.friction_power, r.friction_power),
+                row.friction,
+            ),
+        ] {
+            let Published::Percent(p) = published else {
+                panic!("{name}: {what}: published {published:?}")
+            };
+            println!("{name}: {what} {err:.3} % off the reference, published {p} %");
+            if !(err <= p + 0.1) {
+                failures.push(format!("{name}: {what} {err:.3} % off, published {p} %"));
+            }
+        }
+        match (row.whirl, f.whirl_ratio, r.whirl_ratio) {
+            (Published::NoLineInEither, None, None) => {}
+            (Published::Percent(p), Some(a), Some(b)) if d(a, b) <= p + 0.1 => {}
+            (published, a, b) => failures.push(format!(
+                "{name}: whirl ratio {a:?} against {b:?}, published {published:?}"
+            )),
         }
     }
-    match (whirl, f.whirl_ratio, r.whirl_ratio) {
-        (Published::NoLineInEither, None, None) => {}
-        (Published::Percent(p), Some(a), Some(b)) if d(a, b) <= p + 0.1 => {}
-        (published, a, b) => failures.push(format!(
-            "whirl ratio {a:?} against {b:?}, published {published:?}"
-        )),
-    }
-    assert!(failures.is_empty(), "{failures:#?}\n{f:?}\nvs {r:?}");
+    assert!(failures.is_empty(), "{failures:#?}\nreference {r:?}");
+    rows.len()
+}
+
+/// The default row of the `bench_realtime` table against the benchmark's tight reference.
+#[test]
+fn the_bench_realtime_default_row_holds_against_the_benchmarks_tight_reference() {
+    assert_eq!(check_bench_realtime_rows(|s| s == BENCH_DEFAULT_ROW), 1);
+}
+
+/// Every other row of the `bench_realtime` table (explicit and quasi-static baselines, dense
+/// iteration matrix, Rosenbrock 4(3), 24 modes, accurate, fixed cost) against the same reference.
+#[test]
+fn the_other_bench_realtime_rows_hold_against_the_benchmarks_tight_reference() {
+    assert_eq!(check_bench_realtime_rows(|s| s != BENCH_DEFAULT_ROW), 7);
 }
 
 /// Default settings against the reference of each case: every figure within `limit`, and within
