@@ -8,14 +8,14 @@
 mod regime;
 
 use regime::{
-    bench_realtime_case, bench_realtime_reference, case, errors, load_reference, run,
+    bench_realtime_case, bench_realtime_reference, case, cases, errors, load_reference, run,
     BENCH_REALTIME, BENCH_REALTIME_REFERENCE_RTOL, ERROR_NAMES,
 };
 use turborotor::transient::{SimSettings, SolverKind};
 
-/// The default settings' errors published in docs/performance.md ("Accuracy across regimes"), in
-/// percent (None: "-", a prescribed ring), by case name.
-fn published_errors(name: &str) -> [Option<f64>; 4] {
+/// The cell of `column` in the row of case `name` of the table in docs/performance.md
+/// ("Accuracy across regimes").
+fn published_cell(name: &str, column: &str) -> String {
     let text = performance_page();
     let label = |name: &str| -> String {
         let kind = if name.ends_with("-ratio") {
@@ -34,21 +34,57 @@ fn published_errors(name: &str) -> [Option<f64>; 4] {
             n => panic!("no published row for {n}"),
         }
     };
-    let row = text
+    let mut table = text
         .lines()
         .skip_while(|l| !l.starts_with("| case | default: errors |"))
+        .take_while(|l| l.starts_with('|'));
+    let cells = |l: &str| -> Vec<String> {
+        l.trim()
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect()
+    };
+    let header = cells(table.next().expect("docs/performance.md: the regime table"));
+    let index = header
+        .iter()
+        .position(|h| h == column)
+        .unwrap_or_else(|| panic!("regime table: no column {column:?} in {header:?}"));
+    let row = table
         .find(|l| l.starts_with(&format!("| {} |", label(name))))
         .unwrap_or_else(|| panic!("docs/performance.md has no row for {name}"));
-    let cell = row.split('|').nth(2).expect("errors cell");
-    let figures: Vec<Option<f64>> = cell
+    cells(row)[index].clone()
+}
+
+/// Four errors "a / b / c / d %" in percent (None: "-", a prescribed ring); None when the cell
+/// is not a list of errors (a failed run).
+fn four_errors(cell: &str) -> Option<[Option<f64>; 4]> {
+    let figures: Vec<&str> = cell
         .trim()
         .trim_end_matches("(*)")
         .trim()
         .trim_end_matches('%')
         .split('/')
-        .map(|f| f.trim().parse().ok())
+        .map(str::trim)
         .collect();
-    figures.try_into().expect("four errors")
+    if figures.len() != 4 {
+        return None;
+    }
+    let parsed: Option<Vec<Option<f64>>> = figures
+        .iter()
+        .map(|f| match *f {
+            "-" => Some(None),
+            f => f.parse().ok().map(Some),
+        })
+        .collect();
+    parsed?.try_into().ok()
+}
+
+/// The default settings' errors published in docs/performance.md ("Accuracy across regimes"), in
+/// percent (None: "-", a prescribed ring), by case name.
+fn published_errors(name: &str) -> [Option<f64>; 4] {
+    let cell = published_cell(name, "default: errors");
+    four_errors(&cell).unwrap_or_else(|| panic!("{name}: {cell:?} is not four errors"))
 }
 
 fn performance_page() -> String {
@@ -352,6 +388,38 @@ fn default_stepping_holds_2_percent_with_the_turbine_bush_seized() {
         &["turbo-seized-turbine-ratio", "turbo-seized-turbine-torque"],
         0.02,
     );
+}
+
+/// The fixed-cost mode (Rosenbrock 4(3), equal steps <= 25 us) on every case of the regime
+/// matrix against the column docs/performance.md publishes for it: every error at most the
+/// published one plus 0.1 percentage point, and a failed run where the column says the run
+/// diverges or fails (the seized turbine).
+#[test]
+fn fixed_cost_mode_holds_its_published_errors_across_regimes() {
+    let mut failures = vec![];
+    for c in cases() {
+        let name = c.name;
+        let cell = published_cell(name, "fixed cost: errors");
+        let result = run(&c, &SimSettings::fixed_cost());
+        match (four_errors(&cell), result) {
+            (Some(published), Ok(f)) => {
+                let e = errors(&f, &load_reference(name).figures);
+                for ((err, what), p) in e.iter().zip(ERROR_NAMES).zip(published) {
+                    let p = p.unwrap_or(0.0);
+                    if !(100.0 * err <= p + 0.1) {
+                        failures.push(format!(
+                            "{name}: {what} {:.3} % off, published {p} %",
+                            100.0 * err
+                        ));
+                    }
+                }
+            }
+            (None, Err(_)) if cell.starts_with("diverges") || cell.starts_with("fails") => {}
+            (None, Ok(f)) => failures.push(format!("{name}: published {cell:?}, ran: {f:?}")),
+            (_, Err(e)) => failures.push(format!("{name}: published {cell:?}, failed: {e}")),
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
 }
 
 /// Validation: the rigid rotor of `examples/models/rigid-rotor-floating-bush.toml` at 20,000 rpm.
