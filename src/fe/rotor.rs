@@ -126,6 +126,11 @@ pub struct Rotor {
     pub unbalances: Vec<StationUnbalance>,
     pub probes: Vec<StationItem>,
     pub regions: Vec<Region>,
+    /// Polar moment of inertia of the whole rotor about its axis [kg m^2]: the shaft elements'
+    /// rho J L (J the polar second moment of the mass-carrying section) plus every disk's polar
+    /// inertia, at full value (the disks' gyroscopic factor scales their gyroscopic matrices
+    /// only). The spin inertia of the free-shaft torque balance.
+    pub polar_moment: f64,
 }
 
 fn check_positive(item: &str, field: &str, value: f64) -> Result<(), FeError> {
@@ -201,6 +206,7 @@ impl Rotor {
 
         let mut elements = Vec::new();
         let mut station = 0;
+        let mut polar_moment = 0.0;
         for (si, s) in model.shaft.iter().enumerate() {
             let le = s.length / s.elements as f64;
             let section = Section {
@@ -212,6 +218,8 @@ impl Rotor {
                 density: s.material.density,
             };
             let em = timoshenko_element(&section, le);
+            // Polar second moment = 2 x the diametral one.
+            polar_moment += section.density * 2.0 * section.mass_inertia() * s.length;
             for _ in 0..s.elements {
                 let el = ShaftElement {
                     left_station: station,
@@ -250,6 +258,7 @@ impl Rotor {
             unbalances: Vec::new(),
             probes: Vec::new(),
             regions: Vec::new(),
+            polar_moment,
         };
 
         for d in &model.disks {
@@ -280,6 +289,7 @@ impl Rotor {
                     rotor.gyroscopic[(b + i, b + j)] += dm.gyroscopic[i][j];
                 }
             }
+            rotor.polar_moment += d.polar_inertia;
             rotor.disks.push(StationDisk {
                 name: d.name.clone(),
                 station: st,

@@ -294,6 +294,7 @@ impl RotorBearingSystem {
             rubs,
             probe_rows,
             theta,
+            polar_moment: rotor.polar_moment,
             gravity: opts.gravity,
             film_options: opts.film,
             omega: 0.0,

@@ -18,6 +18,7 @@ mod iteration_matrix;
 mod jacobian;
 pub mod reduction;
 mod reports;
+pub use reports::SpinLoss;
 mod rhs;
 mod ring_newton;
 pub mod rub;
@@ -197,6 +198,9 @@ pub struct RubReport {
     pub force: [f64; 2],
     pub penetration: f64,
     pub friction_power: f64,
+    /// Friction torque the rub puts on the spinning rotor, as a loss (>= 0 for positive spin)
+    /// [N m].
+    pub friction_torque: f64,
 }
 
 /// What one bearing does at a state (for outputs).
@@ -212,7 +216,7 @@ pub struct BearingReport {
     /// Force on the journal [N].
     pub journal_force: [f64; 2],
     pub friction_power: f64,
-    /// Drag torque of the films on the shaft (about +z) [N m].
+    /// Drag torque of the films on the shaft (about +z; negative for positive spin) [N m].
     pub shaft_torque: f64,
     pub in_contact: bool,
 }
@@ -243,6 +247,8 @@ pub struct RotorBearingSystem {
     /// Rows of T giving the physical x and y of every probe.
     probe_rows: Vec<(Vec<f64>, Vec<f64>)>,
     theta: usize,
+    /// Polar moment of inertia of the rotor [kg m^2] (`Rotor::polar_moment`).
+    polar_moment: f64,
     gravity: f64,
     film_options: FilmOptions,
     omega: f64,
@@ -308,6 +314,11 @@ impl RotorBearingSystem {
     }
     pub fn reduced_dofs(&self) -> usize {
         self.nr
+    }
+    /// Polar moment of inertia of the rotor about its axis [kg m^2]: shaft and disks at full
+    /// value, independent of the disks' gyroscopic factor (`Rotor::polar_moment`).
+    pub fn polar_moment(&self) -> f64 {
+        self.polar_moment
     }
     pub fn bearing_names(&self) -> Vec<String> {
         self.bearings.iter().map(|b| b.name.clone()).collect()

@@ -3,6 +3,21 @@
 use super::SystemError;
 use super::{BearingReport, RotorBearingSystem, RubReport};
 
+/// The torques that brake the shaft's spin (`RotorBearingSystem::spin_loss_torque`) [N m].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SpinLoss {
+    /// Sum over the bearings of the films' drag torque on the journals.
+    pub bearings: f64,
+    /// Sum over the rubs of the friction torque.
+    pub rubs: f64,
+}
+
+impl SpinLoss {
+    pub fn total(&self) -> f64 {
+        self.bearings + self.rubs
+    }
+}
+
 impl RotorBearingSystem {
     /// Report of bearing `i` at state y and time t.
     pub fn bearing_report(
@@ -80,7 +95,24 @@ impl RotorBearingSystem {
             force: f.force,
             penetration: f.penetration,
             friction_power: f.power,
+            friction_torque: f.torque,
         }
+    }
+
+    /// The torque that brakes the shaft's spin at state y and time t [N m] (positive for
+    /// positive spin): the films' drag on the journals (the inner films of the floating bushes,
+    /// with their rings spinning as configured) and the rubs' friction torques. Allocates
+    /// nothing; a bearing that cannot be evaluated is an error.
+    pub fn spin_loss_torque(&self, t: f64, y: &[f64]) -> Result<SpinLoss, SystemError> {
+        let mut loss = SpinLoss::default();
+        for i in 0..self.bearings.len() {
+            loss.bearings -= self.bearing_report(i, t, y)?.shaft_torque;
+        }
+        let omega = self.speed_at(t).0;
+        for rb in &self.rubs {
+            loss.rubs += self.rub_force(rb, y, omega).torque;
+        }
+        Ok(loss)
     }
 
     /// Physical (x, y) of every probe.

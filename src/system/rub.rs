@@ -35,6 +35,10 @@ pub struct RubForce {
     pub penetration: f64,
     /// Friction power [W].
     pub power: f64,
+    /// Friction torque on the spinning rotor as a loss, mu k d g(s) R [N m] (>= 0 for forward
+    /// slip; its power with the spin alone, torque x Omega, leaves out the whirl's share of the
+    /// slip).
+    pub torque: f64,
 }
 
 impl RubContact {
@@ -83,6 +87,7 @@ impl RubContact {
             jacobian,
             penetration: d,
             power: mu * k * d * g * s,
+            torque: mu * k * d * g * self.radius,
         }
     }
 }

@@ -9,12 +9,14 @@
 //! (trailing-window p-p amplitudes, orbit diameters and whirl, fed from the step observer) and
 //! `sampling` (states on a uniform grid, interpolated inside the integrator's steps).
 
+mod free_shaft;
 mod inputs;
 mod oil;
 pub mod running;
 mod sampling;
 mod simulator;
 
+pub use free_shaft::{FreeShaftLines, FreeShaftReached, ShaftBalance};
 pub use inputs::{InputLine, InputLines, InputsReached};
 pub use oil::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
 pub use sampling::UniformSampler;

@@ -156,6 +156,7 @@ fn fill_outputs(sys: &RotorBearingSystem, w: f64, t: f64, y: &[f64], out: &mut S
             force_x: r.housing_force[0],
             force_y: r.housing_force[1],
             friction_power: r.friction_power,
+            friction_torque: -r.shaft_torque,
         };
         out.total_friction_power += r.friction_power;
     }
@@ -167,6 +168,7 @@ fn fill_outputs(sys: &RotorBearingSystem, w: f64, t: f64, y: &[f64], out: &mut S
             force_y: r.force[1],
             penetration: r.penetration,
             friction_power: r.friction_power,
+            friction_torque: r.friction_torque,
         };
     }
 }
@@ -193,6 +195,14 @@ pub enum SimError {
     /// The solution is not usable (a non-finite state after a step...).
     #[error("solver error: {0}")]
     Solver(String),
+    /// Free-shaft mode: the torque balance drove the shaft speed out of its valid range.
+    #[error("free shaft: the speed {speed} rad/s reached at t = {time} s is outside the valid range (0, {max}] rad/s ({reason})")]
+    SpeedOutOfRange {
+        time: f64,
+        speed: f64,
+        max: f64,
+        reason: String,
+    },
 }
 
 /// Motion of one probe station.
@@ -225,6 +235,9 @@ pub struct BearingOutput {
     pub force_y: f64,
     /// Friction power dissipated in the films [W].
     pub friction_power: f64,
+    /// Drag torque of the films on the journal, as a loss (positive for positive spin) [N m].
+    #[serde(default)]
+    pub friction_torque: f64,
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -249,6 +262,9 @@ pub struct RubOutput {
     /// Penetration beyond the clearance (0: no contact) [m].
     pub penetration: f64,
     pub friction_power: f64,
+    /// Friction torque on the spinning rotor, as a loss [N m].
+    #[serde(default)]
+    pub friction_torque: f64,
 }
 
 /// Everything that evolves in time. Plain data: a snapshot is a clone.
@@ -266,6 +282,9 @@ pub struct SimState {
     /// snapshot continues bit for bit.
     #[serde(default)]
     pub ring_guess: Vec<f64>,
+    /// The shaft's torque balance at `time` (free-shaft mode) or the prescribed speed's rate.
+    #[serde(default)]
+    pub shaft: super::free_shaft::ShaftBalance,
 }
 
 pub struct Simulator {
@@ -343,6 +362,7 @@ impl Simulator {
                 control: StepControl::default(),
                 outputs: SimOutputs::default(),
                 ring_guess,
+                shaft: Default::default(),
             },
         };
         sim.update_outputs();
@@ -674,6 +694,10 @@ impl Simulator {
 
     pub fn state(&self) -> &SimState {
         &self.state
+    }
+
+    pub(super) fn state_mut(&mut self) -> &mut SimState {
+        &mut self.state
     }
 
     pub fn system(&self) -> &RotorBearingSystem {
