@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TurboRotor"
-  guid="2cac6203-f33b-95b0-624b-eeda9902572f"
+  guid="e485e158-8680-1c53-c76a-4ee5738d566a"
   description="Rotor dynamics of an automotive turbocharger on two floating-bush (full-floating ring) bearings: prescribed shaft speed and oil supply temperature in; probe displacements, running peak-to-peak amplitudes, sub-synchronous whirl, film eccentricities and thicknesses, transmitted forces and friction power out"
   author="TurboRotor contributors"
   version="0.1.0"
@@ -66,6 +66,17 @@
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="lbf.in" factor="8.850745791327185"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="rpm/s" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="1">
       <BaseUnit/>
     </Unit>
@@ -103,6 +114,15 @@
     </SimpleType>
     <SimpleType name="Angle">
       <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m" displayUnit="lbf.in"/>
+    </SimpleType>
+    <SimpleType name="AngularAcceleration">
+      <Real quantity="AngularAcceleration" unit="rad/s2" displayUnit="rpm/s"/>
+    </SimpleType>
+    <SimpleType name="MomentOfInertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -404,136 +424,191 @@
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- 59 -->
+    <ScalarVariable name="compressor_bearing.friction_torque" valueReference="209" causality="output" variability="continuous" initial="calculated"
+        description="Drag torque of the compressor bearing&apos;s inner film on the journal (its only film when seized), as a loss: positive when it brakes the spin">
+      <Real declaredType="Torque" unit="N.m" displayUnit="lbf.in"/>
+    </ScalarVariable>
+    <!-- 60 -->
     <ScalarVariable name="turbine_bearing.ring_speed" valueReference="300" causality="output" variability="continuous" initial="calculated"
         description="Ring spin speed of the turbine bearing">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 61 -->
     <ScalarVariable name="turbine_bearing.ring_speed_ratio_actual" valueReference="301" causality="output" variability="continuous" initial="calculated"
         description="Ring speed / shaft speed of the turbine bearing (0 at rest)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 62 -->
     <ScalarVariable name="turbine_bearing.inner_eccentricity" valueReference="302" causality="output" variability="continuous" initial="calculated"
         description="Inner film eccentricity ratio of the turbine bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 63 -->
     <ScalarVariable name="turbine_bearing.outer_eccentricity" valueReference="303" causality="output" variability="continuous" initial="calculated"
         description="Outer film eccentricity ratio of the turbine bearing">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 64 -->
     <ScalarVariable name="turbine_bearing.inner_min_film" valueReference="304" causality="output" variability="continuous" initial="calculated"
         description="Minimum inner film thickness of the turbine bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 65 -->
     <ScalarVariable name="turbine_bearing.outer_min_film" valueReference="305" causality="output" variability="continuous" initial="calculated"
         description="Minimum outer film thickness of the turbine bearing">
       <Real declaredType="FilmThickness" unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 66 -->
     <ScalarVariable name="turbine_bearing.force_x" valueReference="306" causality="output" variability="continuous" initial="calculated"
         description="Horizontal force transmitted by the turbine bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 67 -->
     <ScalarVariable name="turbine_bearing.force_y" valueReference="307" causality="output" variability="continuous" initial="calculated"
         description="Vertical force transmitted by the turbine bearing to the housing">
       <Real declaredType="Force" unit="N" displayUnit="lbf"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 68 -->
     <ScalarVariable name="turbine_bearing.friction_power" valueReference="308" causality="output" variability="continuous" initial="calculated"
         description="Friction power dissipated in both films of the turbine bearing">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
+    <ScalarVariable name="turbine_bearing.friction_torque" valueReference="309" causality="output" variability="continuous" initial="calculated"
+        description="Drag torque of the turbine bearing&apos;s inner film on the journal (its only film when seized), as a loss: positive when it brakes the spin">
+      <Real declaredType="Torque" unit="N.m" displayUnit="lbf.in"/>
+    </ScalarVariable>
+    <!-- 70 -->
     <ScalarVariable name="total_friction_power" valueReference="400" causality="output" variability="continuous" initial="calculated"
         description="Friction power of both bearings">
       <Real declaredType="Power" unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 71 -->
     <ScalarVariable name="whirl.frequency" valueReference="500" causality="output" variability="continuous" initial="calculated"
         description="Dominant forward sub-synchronous whirl frequency at probe 1 over the trailing window (0.05 to 0.95 of the running speed, synchronous line excluded); 0 when no line exceeds outputs.whirl_threshold x the 1x amplitude; updated every quarter window once a full window is sampled">
       <Real declaredType="Frequency" unit="Hz" displayUnit="cpm"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 72 -->
     <ScalarVariable name="whirl.frequency_ratio" valueReference="501" causality="output" variability="continuous" initial="calculated"
         description="whirl.frequency / running frequency (0 when no sub-synchronous line)">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 73 -->
     <ScalarVariable name="whirl.amplitude" valueReference="502" causality="output" variability="continuous" initial="calculated"
         description="Radius of the forward circular whirl of the strongest sub-synchronous candidate line at probe 1 (also when below the threshold)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 74 -->
     <ScalarVariable name="whirl.synchronous_amplitude" valueReference="503" causality="output" variability="continuous" initial="calculated"
         description="Radius of the forward synchronous (1x) whirl at probe 1 over the trailing window">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 75 -->
     <ScalarVariable name="shaft.angle" valueReference="600" causality="output" variability="continuous" initial="calculated"
         description="Rotor angle since the start time (the time integral of the shaft speed, not wrapped): the phase reference of the unbalance forces">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 76 -->
+    <ScalarVariable name="shaft.running_speed" valueReference="601" causality="output" variability="continuous" initial="calculated"
+        description="Shaft speed the rotor runs at: the input shaft.speed (along its line), or in free-shaft mode the speed from the torque balance">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="shaft.acceleration" valueReference="602" causality="output" variability="continuous" initial="calculated"
+        description="Time derivative of the shaft speed: in free-shaft mode (turbine.torque - compressor.torque - bearings&apos; and rubs&apos; friction torques) / shaft.polar_moment at the end of the step; with a prescribed speed the slope of its line over the step (0 while held)">
+      <Real declaredType="AngularAcceleration" unit="rad/s2" displayUnit="rpm/s"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="shaft.net_torque" valueReference="603" causality="output" variability="continuous" initial="calculated"
+        description="Net spin torque on the rotor, shaft.polar_moment x shaft.acceleration: in free-shaft mode turbine.torque - compressor.torque - the bearings&apos; and rubs&apos; friction torques">
+      <Real declaredType="Torque" unit="N.m" displayUnit="lbf.in"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="shaft.rub_friction_torque" valueReference="604" causality="output" variability="continuous" initial="calculated"
+        description="Sum of the wheel-tip rubs&apos; friction torques on the rotor, as a loss (0 out of contact)">
+      <Real declaredType="Torque" unit="N.m" displayUnit="lbf.in"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="free_shaft" valueReference="9" causality="parameter" variability="fixed" initial="exact"
+        description="True: free-shaft mode, the shaft speed follows the torque balance I_p dOmega/dt = turbine.torque - compressor.torque - bearings&apos; friction torques - rubs&apos; friction torques from shaft.start_speed on (shaft.speed is then ignored); false: the speed is the input shaft.speed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="shaft.start_speed" valueReference="21" causality="parameter" variability="fixed" initial="exact"
+        description="Free-shaft mode: the shaft speed at the start time (the free speed must stay in (0, 50000) rad/s)">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0.0" max="50000.0" start="10471.975511965977"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="turbine.torque" valueReference="19" causality="input" variability="continuous"
+        description="Free-shaft mode: torque of the turbine on the shaft, driving for positive values; held over a communication step or extrapolated with its derivative. No effect with a prescribed speed">
+      <Real declaredType="Torque" unit="N.m" displayUnit="lbf.in" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="compressor.torque" valueReference="20" causality="input" variability="continuous"
+        description="Free-shaft mode: torque the compressor takes from the shaft, braking for positive values; held over a communication step or extrapolated with its derivative. No effect with a prescribed speed">
+      <Real declaredType="Torque" unit="N.m" displayUnit="lbf.in" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="shaft.polar_moment" valueReference="708" causality="calculatedParameter" variability="fixed" initial="calculated"
+        description="Polar moment of inertia of the rotor about its axis (shaft rho J L plus the disks&apos; polar inertias, in full: independent of the disks&apos; gyroscopic factor): the spin inertia of free-shaft mode">
+      <Real declaredType="MomentOfInertia" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 85 -->
     <ScalarVariable name="compressor_bearing.in_effect.seized" valueReference="5" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="Whether the compressor bearing ring runs seized to the shaft (the model file&apos;s flag or the seized parameter)">
       <Boolean/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 86 -->
     <ScalarVariable name="compressor_bearing.in_effect.ring_torque_balance" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="Whether the compressor bearing ring spin is a torque-balance state (as the model file says, or as the parameters change it)">
       <Boolean/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 87 -->
     <ScalarVariable name="compressor_bearing.in_effect.ring_speed_ratio" valueReference="700" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="The prescribed ring speed / shaft speed the compressor bearing runs with (the model file&apos;s or ring_speed_ratio); 0 when its ring spin is a torque-balance state">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 88 -->
     <ScalarVariable name="compressor_bearing.in_effect.inner_clearance" valueReference="701" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="The radial clearance of the compressor bearing&apos;s inner film the rotor runs with (the model file&apos;s or the parameter)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 89 -->
     <ScalarVariable name="compressor_bearing.in_effect.outer_clearance" valueReference="702" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="The radial clearance of the compressor bearing&apos;s outer film the rotor runs with (the model file&apos;s or the parameter)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 90 -->
     <ScalarVariable name="turbine_bearing.in_effect.seized" valueReference="7" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="Whether the turbine bearing ring runs seized to the shaft (the model file&apos;s flag or the seized parameter)">
       <Boolean/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 91 -->
     <ScalarVariable name="turbine_bearing.in_effect.ring_torque_balance" valueReference="8" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="Whether the turbine bearing ring spin is a torque-balance state (as the model file says, or as the parameters change it)">
       <Boolean/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 92 -->
     <ScalarVariable name="turbine_bearing.in_effect.ring_speed_ratio" valueReference="703" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="The prescribed ring speed / shaft speed the turbine bearing runs with (the model file&apos;s or ring_speed_ratio); 0 when its ring spin is a torque-balance state">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 93 -->
     <ScalarVariable name="turbine_bearing.in_effect.inner_clearance" valueReference="704" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="The radial clearance of the turbine bearing&apos;s inner film the rotor runs with (the model file&apos;s or the parameter)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 94 -->
     <ScalarVariable name="turbine_bearing.in_effect.outer_clearance" valueReference="705" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="The radial clearance of the turbine bearing&apos;s outer film the rotor runs with (the model file&apos;s or the parameter)">
       <Real declaredType="Displacement" unit="m" displayUnit="mil"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 95 -->
     <ScalarVariable name="unbalance[1].in_effect.phase" valueReference="706" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="Phase of the model&apos;s first unbalance with unbalance[1].phase_shift added; 0 when the model has no first unbalance">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 96 -->
     <ScalarVariable name="unbalance[2].in_effect.phase" valueReference="707" causality="calculatedParameter" variability="fixed" initial="calculated"
         description="Phase of the model&apos;s second unbalance with unbalance[2].phase_shift added; 0 when the model has no second unbalance">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
@@ -590,6 +665,12 @@
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -647,12 +728,19 @@
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

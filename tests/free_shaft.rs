@@ -116,7 +116,11 @@ fn energy_balance_of_a_spool_up() {
         100.0 * error
     );
     assert!(w > 6500.0, "the shaft must spool up: {w}");
-    assert!(error.abs() < 5e-3, "energy balance off by {:.3} %", 100.0 * error);
+    assert!(
+        error.abs() < 5e-3,
+        "energy balance off by {:.3} %",
+        100.0 * error
+    );
 }
 
 /// No drive torque: the shaft runs down on its friction, and the speed lost equals the integral
@@ -148,7 +152,11 @@ fn friction_run_down_matches_the_integral_of_the_friction_torque() {
     assert!(error.abs() < 5e-3, "{:.3} %", 100.0 * error);
     // The acceleration output is the balance at the end.
     let a = sim.state().shaft.acceleration;
-    assert!((a + loss / ip).abs() < 1e-9 * a.abs(), "{a} vs {}", -loss / ip);
+    assert!(
+        (a + loss / ip).abs() < 1e-9 * a.abs(),
+        "{a} vs {}",
+        -loss / ip
+    );
 }
 
 /// A prescribed speed ramp 6,000 -> 9,000 rad/s over 0.1 s; the turbine torque it needs at each
@@ -192,7 +200,11 @@ fn a_free_run_fed_the_needed_torque_reproduces_the_prescribed_speed() {
     for n in 0..steps {
         let t = n as f64 * h;
         let slope = (needed[n + 1] - needed[n]) / h;
-        advance_free(&mut free, t + h, &free_lines(line(needed[n], slope), held(0.0)));
+        advance_free(
+            &mut free,
+            t + h,
+            &free_lines(line(needed[n], slope), held(0.0)),
+        );
         let e = (free.state().shaft_speed - speeds[n + 1]) / speeds[n + 1];
         worst = worst.max(e.abs());
     }
@@ -210,7 +222,12 @@ fn bad_torques_and_a_speed_leaving_the_range_are_errors() {
     let mut sim = simulator(3000.0);
     let nan = free_lines(held(f64::NAN), held(0.0));
     let e = sim
-        .advance_free_to(1e-3, &nan, &RunningOutputs::max_knot_interval, &mut |_, _| {})
+        .advance_free_to(
+            1e-3,
+            &nan,
+            &RunningOutputs::max_knot_interval,
+            &mut |_, _| {},
+        )
         .unwrap_err()
         .to_string();
     assert!(e.contains("turbine torque") && e.contains("NaN"), "{e}");
@@ -218,7 +235,12 @@ fn bad_torques_and_a_speed_leaving_the_range_are_errors() {
     // A large braking torque stops the shaft: an error naming the speed, never NaN.
     let brake = free_lines(held(0.0), held(50.0));
     let e = sim
-        .advance_free_to(0.01, &brake, &RunningOutputs::max_knot_interval, &mut |_, _| {})
+        .advance_free_to(
+            0.01,
+            &brake,
+            &RunningOutputs::max_knot_interval,
+            &mut |_, _| {},
+        )
         .unwrap_err()
         .to_string();
     assert!(e.contains("outside the valid range"), "{e}");

@@ -57,6 +57,14 @@ impl Instance {
             .ok_or_else(|| FmuError::Simulation("the model is not loaded".into()))
     }
 
+    fn live_simulator(&mut self) -> Result<&crate::transient::Simulator, FmuError> {
+        self.outputs()?;
+        self.live
+            .as_ref()
+            .map(|live| &live.simulator)
+            .ok_or_else(|| FmuError::Simulation("no simulator (initialization failed)".into()))
+    }
+
     fn running(&mut self) -> Result<&RunningOutputs, FmuError> {
         self.outputs()?;
         self.live
@@ -83,8 +91,14 @@ impl Instance {
             Binding::Setting(Setting::RunningWindow) => p.pp_window,
             Binding::Setting(Setting::SampleInterval) => p.sample_interval,
             Binding::Setting(Setting::WhirlThreshold) => p.whirl_threshold,
+            Binding::Setting(Setting::StartSpeed) => p.start_speed,
+            Binding::Setting(Setting::TurbineTorque) => self.state.turbine_torque,
+            Binding::Setting(Setting::CompressorTorque) => self.state.compressor_torque,
             Binding::Setting(
-                s @ (Setting::ModelFile | Setting::Seized(_) | Setting::RingTorqueBalance(_)),
+                s @ (Setting::ModelFile
+                | Setting::Seized(_)
+                | Setting::RingTorqueBalance(_)
+                | Setting::FreeShaft),
             ) => {
                 unreachable!("{s:?} is not Real")
             }
@@ -95,6 +109,7 @@ impl Instance {
                     InEffect::InnerClearance(s) => e.inner_clearance[slot_index(s)],
                     InEffect::OuterClearance(s) => e.outer_clearance[slot_index(s)],
                     InEffect::UnbalancePhase(k) => e.unbalance_phase[k],
+                    InEffect::PolarMoment => e.polar_moment,
                     InEffect::Seized(_) | InEffect::RingTorqueBalance(_) => {
                         unreachable!("{q:?} is not Real")
                     }
@@ -134,6 +149,7 @@ impl Instance {
                     BearingQuantity::ForceX => b.force_x,
                     BearingQuantity::ForceY => b.force_y,
                     BearingQuantity::FrictionPower => b.friction_power,
+                    BearingQuantity::FrictionTorque => b.friction_torque,
                 }
             }
             Binding::TotalFrictionPower => self.outputs()?.0.total_friction_power,
@@ -150,6 +166,16 @@ impl Instance {
                     .last()
                     .ok_or_else(|| FmuError::Simulation("the simulator state is empty".into()))?
             }
+            Binding::RunningSpeed => self.live_simulator()?.state().shaft_speed,
+            Binding::ShaftAcceleration => self.live_simulator()?.state().shaft.acceleration,
+            Binding::NetTorque => self.live_simulator()?.net_torque(),
+            Binding::RubTorque => self
+                .outputs()?
+                .0
+                .rubs
+                .iter()
+                .map(|r| r.friction_torque)
+                .sum(),
             Binding::PeakToPeak { index, kind } => {
                 let kind = match kind {
                     PeakToPeakKind::X => PeakToPeak::X,
@@ -195,6 +221,7 @@ impl Instance {
                 Binding::Setting(Setting::RingTorqueBalance(s)) => {
                     self.state.parameters.ring_torque_balance[slot_index(s)]
                 }
+                Binding::Setting(Setting::FreeShaft) => self.state.parameters.free_shaft,
                 Binding::InEffect(InEffect::Seized(s)) => self.in_effect()?.seized[slot_index(s)],
                 Binding::InEffect(InEffect::RingTorqueBalance(s)) => {
                     self.in_effect()?.ring_torque_balance[slot_index(s)]
@@ -305,6 +332,9 @@ impl Instance {
                 Binding::Setting(Setting::RunningWindow) => p.pp_window = x,
                 Binding::Setting(Setting::SampleInterval) => p.sample_interval = x,
                 Binding::Setting(Setting::WhirlThreshold) => p.whirl_threshold = x,
+                Binding::Setting(Setting::StartSpeed) => p.start_speed = x,
+                Binding::Setting(Setting::TurbineTorque) => self.state.turbine_torque = x,
+                Binding::Setting(Setting::CompressorTorque) => self.state.compressor_torque = x,
                 other => unreachable!("settable Real bound to {other:?}"),
             }
         }
@@ -363,6 +393,8 @@ impl Instance {
                 Binding::Setting(Setting::ShaftSpeed) => d.shaft_speed = x,
                 Binding::Setting(Setting::OilSupplyTemperature) => d.oil_supply_temperature = x,
                 Binding::Setting(Setting::ViscosityScale) => d.viscosity_scale = x,
+                Binding::Setting(Setting::TurbineTorque) => d.turbine_torque = x,
+                Binding::Setting(Setting::CompressorTorque) => d.compressor_torque = x,
                 other => unreachable!("continuous Real input bound to {other:?}"),
             }
         }
@@ -388,6 +420,7 @@ impl Instance {
                 Binding::Setting(Setting::RingTorqueBalance(s)) => {
                     self.state.parameters.ring_torque_balance[slot_index(s)] = b
                 }
+                Binding::Setting(Setting::FreeShaft) => self.state.parameters.free_shaft = b,
                 other => unreachable!("Boolean variable bound to {other:?}"),
             }
         }

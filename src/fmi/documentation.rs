@@ -50,7 +50,8 @@ const OVERVIEW: &str =
     "TurboRotor simulates the lateral rotor dynamics of an automotive turbocharger \
 on two floating-bush (full-floating ring) bearings: a Timoshenko finite-element rotor with \
 gyroscopics, nonlinear inner and outer oil films, unbalance and Alford aerodynamic cross-coupling. \
-The FMU is an FMI 2.0 Co-Simulation FMU: the master prescribes the shaft speed; the FMU integrates \
+The FMU is an FMI 2.0 Co-Simulation FMU: the master prescribes the shaft speed, or in free-shaft \
+mode the turbine and compressor torques from which the FMU's own speed follows; the FMU integrates \
 the rotor-bearing system over each communication step with its own error-controlled integrator \
 and reports the motion of five probe stations and the state of both bearings.";
 
@@ -96,7 +97,8 @@ naming the variable, the value and the range.";
 
 const INPUT_DERIVATIVE_NOTES: &str = "Input derivatives (canInterpolateInputs=\"true\"). \
 fmi2SetRealInputDerivatives gives the first time derivative (order 1) of the continuous inputs \
-shaft.speed, oil.supply_temperature and oil.viscosity_scale. What the FMI 2.0.x standard fixes \
+shaft.speed, oil.supply_temperature, oil.viscosity_scale, turbine.torque and compressor.torque. \
+What the FMI 2.0.x standard fixes \
 (section 4.2.1 of the Co-Simulation chapter, and the canInterpolateInputs attribute in 4.3.1): \
 order 1 is the first derivative and order 0 is not allowed; the call has the same restrictions \
 as fmi2SetReal; values and derivatives refer to the start of the communication step (the input \
@@ -120,6 +122,26 @@ in pieces of at most 0.1 ms or 1/12 revolution, each at the viscosity of its mid
 (fmi2Warning, logged; the extrapolation is linear). Derivatives of variables that are not inputs, \
 orders < 1, NaN or infinite values and unknown value references give fmi2Error with a logged \
 message naming the variable (or the unknown value reference), and the call changes nothing.";
+
+const FREE_SHAFT_NOTES: &str = "Free-shaft mode (free_shaft = true; default false, the speed \
+prescribed by shaft.speed). The shaft speed is a state of the FMU that starts at shaft.start_speed \
+and follows the spin torque balance I_p dOmega/dt = turbine.torque - compressor.torque - T_bearings \
+- T_rubs, where I_p is shaft.polar_moment (the shaft's rho J L and the disks' polar inertias in \
+full, independent of a disk's gyroscopic factor, which scales only the gyroscopic moments of the \
+lateral motion), T_bearings the drag of each bearing's inner film on its journal (the rings \
+spinning as the model and the ring parameters say: prescribed ratio, torque balance or seized) and \
+T_rubs the friction torques of the wheel-tip rubs. Each step is integrated in pieces of at most \
+0.1 ms or 1/12 revolution: over a piece the rotor runs on the speed ramp the balance gives, with \
+the speed-change terms of the unbalance and gyroscopic forces, and the loss torque enters by the \
+trapezoidal rule (the angular momentum follows it exactly; the speed lags it by a carried \
+correction of about 1e-3 rad/s, part of the FMU state). The torques are held over a communication \
+step or extrapolated with their derivatives (fmi2SetRealInputDerivatives) and must stay within \
++-1000 N m. Outputs: shaft.running_speed (the speed the rotor runs at, in either mode), \
+shaft.acceleration, shaft.net_torque (= I_p x acceleration = drive less losses at the end of the \
+step), each bearing's friction_torque and shaft.rub_friction_torque. The speed, its correction and \
+the torques are part of the FMU state (fmi2GetFMUstate, serialization). A step whose balance \
+drives the speed to 0 or below, or above 50000 rad/s, fails: fmi2DoStep returns fmi2Error with \
+the speed, the time and the torques logged, and the outputs keep the last piece inside the range.";
 
 fn fmpy_example() -> String {
     let (_, stop, _, _) = DEFAULT_EXPERIMENT;
@@ -167,7 +189,7 @@ pub fn index_html() -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>TurboRotor FMU</title>\n\
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left}}</style></head>\n<body>\n\
-         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
+         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
          <h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th>\
          <th>Start</th><th>Range</th><th>Description</th></tr>\n{rows}</table>\n\
          <h2>Using it from Python (fmpy)</h2>\n<pre>{}</pre>\n</body>\n</html>\n",
@@ -175,6 +197,7 @@ pub fn index_html() -> String {
         html_escape(MODEL_NOTES),
         html_escape(RUNNING_NOTES),
         html_escape(INPUT_DERIVATIVE_NOTES),
+        html_escape(FREE_SHAFT_NOTES),
         html_escape(COMMUNICATION_NOTES),
         html_escape(ERROR_NOTES),
         html_escape(&fmpy_example()),
@@ -227,6 +250,8 @@ pub fn markdown() -> String {
     md.push_str(RUNNING_NOTES);
     md.push_str("\n\n");
     md.push_str(INPUT_DERIVATIVE_NOTES);
+    md.push_str("\n\n");
+    md.push_str(FREE_SHAFT_NOTES);
     md.push_str("\n\n");
     md.push_str(COMMUNICATION_NOTES);
     md.push_str("\n\n");

@@ -15,7 +15,9 @@ use super::parameters::{real_start, ModelInEffect};
 use super::variables::{self, BaseType, Setting, Variable};
 use crate::model::{load_model_file, RotorModel};
 use crate::transient::running::{RunningOutputs, RunningSettings, RunningState};
-use crate::transient::{InputLine, InputLines, SimError, SimSettings, SimState, Simulator};
+use crate::transient::{
+    FreeShaftLines, InputLine, InputLines, SimError, SimSettings, SimState, Simulator,
+};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
@@ -56,6 +58,11 @@ pub struct InstanceState {
     pub oil_supply_temperature: f64,
     /// Input `oil.viscosity_scale` [-].
     pub viscosity_scale: f64,
+    /// Inputs `turbine.torque` and `compressor.torque` [N m] (free-shaft mode).
+    #[serde(default)]
+    pub turbine_torque: f64,
+    #[serde(default)]
+    pub compressor_torque: f64,
     /// First time derivatives of the continuous inputs (fmi2SetRealInputDerivatives).
     #[serde(default)]
     pub input_derivatives: InputDerivatives,
@@ -78,6 +85,8 @@ impl Default for InstanceState {
             shaft_speed: real_start(Setting::ShaftSpeed),
             oil_supply_temperature: real_start(Setting::OilSupplyTemperature),
             viscosity_scale: real_start(Setting::ViscosityScale),
+            turbine_torque: real_start(Setting::TurbineTorque),
+            compressor_torque: real_start(Setting::CompressorTorque),
             input_derivatives: InputDerivatives::default(),
             experiment: Experiment::default(),
             time: 0.0,
@@ -286,12 +295,19 @@ impl Instance {
             let model = self.model(&key.parameters.model_file)?;
             let layout = bearing_layout(&model)?;
             let model = apply_parameters(&model, layout, &key.parameters)?;
-            let in_effect = ModelInEffect::of(&model, layout);
+            let mut in_effect = ModelInEffect::of(&model, layout);
             let settings = self.settings();
             let mut simulator = Simulator::new(&model, &settings, key.experiment.start_time)
                 .map_err(|e| FmuError::Model(e.to_string()))?;
+            in_effect.polar_moment = simulator.system().polar_moment();
+            // Free-shaft mode starts at its start speed; else the input's speed.
+            let speed = if key.parameters.free_shaft {
+                key.parameters.start_speed
+            } else {
+                self.state.shaft_speed
+            };
             simulator
-                .set_shaft_speed(self.state.shaft_speed)
+                .set_shaft_speed(speed)
                 .map_err(|e| FmuError::Simulation(e.to_string()))?;
             let running = running_outputs(&key.parameters, &simulator)?;
             simulator
@@ -444,7 +460,10 @@ impl Instance {
             }
         }
         let slopes = self.state.input_derivatives;
-        let [speed_var, supply_var, scale_var] = *variables::continuous_inputs();
+        if self.state.parameters.free_shaft {
+            return self.do_free_step(current, t_end);
+        }
+        let [speed_var, supply_var, scale_var, _, _] = *variables::continuous_inputs();
         let lines = InputLines {
             shaft_speed: input_line(speed_var, self.state.shaft_speed, slopes.shaft_speed),
             oil_supply_temperature: input_line(
@@ -500,6 +519,63 @@ impl Instance {
             );
             return Ok(StepStatus::InputClamped);
         }
+        Ok(StepStatus::Completed)
+    }
+
+    /// fmi2DoStep in free-shaft mode: the speed from the torque balance (the library's
+    /// `Simulator::advance_free_to`); a speed leaving its range or a failed integration puts the
+    /// instance in the Error state with the reason logged by the caller.
+    fn do_free_step(&mut self, current: f64, t_end: f64) -> Result<StepStatus, FmuError> {
+        let slopes = self.state.input_derivatives;
+        let [_, supply_var, scale_var, turbine_var, compressor_var] =
+            *variables::continuous_inputs();
+        let lines = FreeShaftLines {
+            turbine_torque: input_line(
+                turbine_var,
+                self.state.turbine_torque,
+                slopes.turbine_torque,
+            ),
+            compressor_torque: input_line(
+                compressor_var,
+                self.state.compressor_torque,
+                slopes.compressor_torque,
+            ),
+            oil_supply_temperature: input_line(
+                supply_var,
+                self.state.oil_supply_temperature,
+                slopes.oil_supply_temperature,
+            ),
+            viscosity_scale: input_line(
+                scale_var,
+                self.state.viscosity_scale,
+                slopes.viscosity_scale,
+            ),
+        };
+        let live = self.stepping_simulator()?;
+        let running = &mut live.running;
+        let reached = live.simulator.advance_free_to(
+            t_end,
+            &lines,
+            &RunningOutputs::max_knot_interval,
+            &mut |t: f64, y: &[f64]| running.knot(t, y),
+        );
+        let reached = match reached {
+            Ok(reached) => reached,
+            Err(e) => {
+                let message = format!("step from t = {current} to {t_end}: {e}");
+                self.fail(format!("fmi2DoStep failed: {message}"));
+                return Err(FmuError::Simulation(message));
+            }
+        };
+        if reached.integrated {
+            live.running.finish_step(live.simulator.state().shaft_speed);
+        }
+        self.state.turbine_torque = reached.turbine_torque;
+        self.state.compressor_torque = reached.compressor_torque;
+        self.state.oil_supply_temperature = reached.oil_supply_temperature;
+        self.state.viscosity_scale = reached.viscosity_scale;
+        self.state.time = t_end;
+        self.state.last_successful_time = t_end;
         Ok(StepStatus::Completed)
     }
 

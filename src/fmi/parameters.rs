@@ -28,6 +28,15 @@ pub struct Parameters {
     pub pp_window: f64,
     pub sample_interval: f64,
     pub whirl_threshold: f64,
+    /// Free-shaft mode (the speed from the torque balance) and its start speed [rad/s].
+    #[serde(default)]
+    pub free_shaft: bool,
+    #[serde(default = "default_start_speed")]
+    pub start_speed: f64,
+}
+
+fn default_start_speed() -> f64 {
+    real_start(Setting::StartSpeed)
 }
 
 pub(super) fn slot_index(slot: BearingSlot) -> usize {
@@ -95,6 +104,8 @@ impl Default for Parameters {
             pp_window: real_start(Setting::RunningWindow),
             sample_interval: real_start(Setting::SampleInterval),
             whirl_threshold: real_start(Setting::WhirlThreshold),
+            free_shaft: boolean_start(Setting::FreeShaft),
+            start_speed: real_start(Setting::StartSpeed),
         }
     }
 }
@@ -127,11 +138,19 @@ pub struct InputDerivatives {
     pub shaft_speed: f64,
     pub oil_supply_temperature: f64,
     pub viscosity_scale: f64,
+    #[serde(default)]
+    pub turbine_torque: f64,
+    #[serde(default)]
+    pub compressor_torque: f64,
 }
 
 impl InputDerivatives {
     pub fn is_zero(&self) -> bool {
-        self.shaft_speed == 0.0 && self.oil_supply_temperature == 0.0 && self.viscosity_scale == 0.0
+        self.shaft_speed == 0.0
+            && self.oil_supply_temperature == 0.0
+            && self.viscosity_scale == 0.0
+            && self.turbine_torque == 0.0
+            && self.compressor_torque == 0.0
     }
 }
 
@@ -200,6 +219,8 @@ pub struct ModelInEffect {
     pub outer_clearance: [f64; 2],
     /// Phases of the first two unbalances [rad]; 0 where the model has none.
     pub unbalance_phase: [f64; 2],
+    /// The rotor's polar moment of inertia [kg m^2] (set from the built system).
+    pub polar_moment: f64,
 }
 
 impl ModelInEffect {
@@ -212,6 +233,7 @@ impl ModelInEffect {
             inner_clearance: [0.0; 2],
             outer_clearance: [0.0; 2],
             unbalance_phase: [0.0; 2],
+            polar_moment: 0.0,
         };
         for slot in 0..2 {
             if let BearingKind::FloatingBush(fb) = &model.bearings[layout.index[slot]].kind {

@@ -50,10 +50,14 @@ pub enum Quantity {
     Frequency,
     Temperature,
     Angle,
+    Torque,
+    AngularAcceleration,
+    /// Moment of inertia [kg m^2].
+    PolarMoment,
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 11] = [
+    pub const ALL: [Quantity; 14] = [
         Quantity::Time,
         Quantity::AngularVelocity,
         Quantity::Acceleration,
@@ -65,6 +69,9 @@ impl Quantity {
         Quantity::Frequency,
         Quantity::Temperature,
         Quantity::Angle,
+        Quantity::Torque,
+        Quantity::AngularAcceleration,
+        Quantity::PolarMoment,
     ];
 
     /// Name of the SimpleType in `<TypeDefinitions>`.
@@ -81,6 +88,9 @@ impl Quantity {
             Quantity::Frequency => "Frequency",
             Quantity::Temperature => "Temperature",
             Quantity::Angle => "Angle",
+            Quantity::Torque => "Torque",
+            Quantity::AngularAcceleration => "AngularAcceleration",
+            Quantity::PolarMoment => "MomentOfInertia",
         }
     }
 
@@ -98,6 +108,9 @@ impl Quantity {
             Quantity::Frequency => "Frequency",
             Quantity::Temperature => "ThermodynamicTemperature",
             Quantity::Angle => "Angle",
+            Quantity::Torque => "Torque",
+            Quantity::AngularAcceleration => "AngularAcceleration",
+            Quantity::PolarMoment => "MomentOfInertia",
         }
     }
 
@@ -113,6 +126,9 @@ impl Quantity {
             Quantity::Frequency => "Hz",
             Quantity::Temperature => "K",
             Quantity::Angle => "rad",
+            Quantity::Torque => "N.m",
+            Quantity::AngularAcceleration => "rad/s2",
+            Quantity::PolarMoment => "kg.m2",
         }
     }
 
@@ -126,6 +142,8 @@ impl Quantity {
             Quantity::Frequency => Some("cpm"),
             Quantity::Temperature => Some("degC"),
             Quantity::Angle => Some("deg"),
+            Quantity::Torque => Some("lbf.in"),
+            Quantity::AngularAcceleration => Some("rpm/s"),
             _ => None,
         }
     }
@@ -150,6 +168,8 @@ pub const RPM_PER_RAD_S: f64 = 9.549296585513721;
 pub const MIL_PER_M: f64 = 39370.07874015748;
 /// 1 / 4.4482216152605: N -> lbf.
 pub const LBF_PER_N: f64 = 0.2248089430997105;
+/// 1 / (4.4482216152605 N * 0.0254 m): N.m -> lbf.in.
+pub const LBF_IN_PER_N_M: f64 = 8.850745791327185;
 /// 1 / (0.028349523125 kg * 0.0254 m): kg.m -> oz*in (unbalance).
 pub const OZ_IN_PER_KG_M: f64 = 1388.7386594322995;
 
@@ -245,6 +265,33 @@ pub static UNITS: &[UnitDefinition] = &[
         display_units: &[("deg", 180.0 / std::f64::consts::PI, 0.0)],
     },
     UnitDefinition {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        k: 0,
+        rad: 0,
+        display_units: &[("lbf.in", LBF_IN_PER_N_M, 0.0)],
+    },
+    UnitDefinition {
+        name: "rad/s2",
+        kg: 0,
+        m: 0,
+        s: -2,
+        k: 0,
+        rad: 1,
+        display_units: &[("rpm/s", RPM_PER_RAD_S, 0.0)],
+    },
+    UnitDefinition {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        k: 0,
+        rad: 0,
+        display_units: &[],
+    },
+    UnitDefinition {
         name: "1",
         kg: 0,
         m: 0,
@@ -283,6 +330,8 @@ pub enum BearingQuantity {
     ForceX,
     ForceY,
     FrictionPower,
+    /// Drag torque of the films on the journal, as a loss [N m].
+    FrictionTorque,
 }
 
 /// The parameter or input a settable variable stands for.
@@ -313,6 +362,13 @@ pub enum Setting {
     SampleInterval,
     /// Sub-synchronous line threshold relative to the 1x line.
     WhirlThreshold,
+    /// Free-shaft mode: the speed from the torque balance instead of the input.
+    FreeShaft,
+    /// Free-shaft mode: the shaft speed at the start time [rad/s].
+    StartSpeed,
+    /// Free-shaft inputs: turbine and compressor torques [N m].
+    TurbineTorque,
+    CompressorTorque,
 }
 
 /// Running amplitude of a probe over the trailing window.
@@ -344,6 +400,8 @@ pub enum InEffect {
     OuterClearance(BearingSlot),
     /// Phase of the model's unbalance k (0-based) with its shift; 0 when the model has none.
     UnbalancePhase(usize),
+    /// The rotor's polar moment of inertia [kg m^2].
+    PolarMoment,
 }
 
 /// Where a variable's value comes from.
@@ -367,6 +425,14 @@ pub enum Binding {
     Whirl(WhirlQuantity),
     /// Rotor angle: the time integral of the shaft speed.
     ShaftAngle,
+    /// The speed the rotor runs at (the input, or the free shaft's state).
+    RunningSpeed,
+    /// dOmega/dt.
+    ShaftAcceleration,
+    /// I_p dOmega/dt.
+    NetTorque,
+    /// Sum of the rubs' friction torques.
+    RubTorque,
 }
 
 /// Start value of a variable (by base type).
@@ -532,6 +598,8 @@ use BearingSlot::{Compressor as C, Turbine as T};
 pub const DEFAULT_SHAFT_SPEED: f64 = 10471.975511965977;
 /// Upper bound of the shaft speed input [rad/s] (the simulator's accepted range).
 pub const MAX_SHAFT_SPEED: f64 = 50_000.0;
+/// Range of the torque inputs [N m]: +-1000.
+pub const MAX_TORQUE: f64 = 1000.0;
 /// Start value (nominal) of the oil supply temperature input: 90 degC in K. The film
 /// temperatures of a model file are read as the film temperatures at this supply temperature.
 pub use crate::transient::NOMINAL_SUPPLY_TEMPERATURE;
@@ -1092,6 +1160,14 @@ pub static VARIABLES: &[Variable] = &[
         "Friction power dissipated in both films of the compressor bearing",
     ),
     bearing(
+        "compressor_bearing.friction_torque",
+        209,
+        C,
+        BQ::FrictionTorque,
+        Quantity::Torque,
+        "Drag torque of the compressor bearing's inner film on the journal (its only film when seized), as a loss: positive when it brakes the spin",
+    ),
+    bearing(
         "turbine_bearing.ring_speed",
         300,
         T,
@@ -1163,6 +1239,14 @@ pub static VARIABLES: &[Variable] = &[
         Quantity::Power,
         "Friction power dissipated in both films of the turbine bearing",
     ),
+    bearing(
+        "turbine_bearing.friction_torque",
+        309,
+        T,
+        BQ::FrictionTorque,
+        Quantity::Torque,
+        "Drag torque of the turbine bearing's inner film on the journal (its only film when seized), as a loss: positive when it brakes the spin",
+    ),
     output(
         "total_friction_power",
         400,
@@ -1204,6 +1288,79 @@ pub static VARIABLES: &[Variable] = &[
         Quantity::Angle,
         "Rotor angle since the start time (the time integral of the shaft speed, not wrapped): the phase reference of the unbalance forces",
         Binding::ShaftAngle,
+    ),
+    output(
+        "shaft.running_speed",
+        601,
+        Quantity::AngularVelocity,
+        "Shaft speed the rotor runs at: the input shaft.speed (along its line), or in free-shaft mode the speed from the torque balance",
+        Binding::RunningSpeed,
+    ),
+    output(
+        "shaft.acceleration",
+        602,
+        Quantity::AngularAcceleration,
+        "Time derivative of the shaft speed: in free-shaft mode (turbine.torque - compressor.torque - bearings' and rubs' friction torques) / shaft.polar_moment at the end of the step; with a prescribed speed the slope of its line over the step (0 while held)",
+        Binding::ShaftAcceleration,
+    ),
+    output(
+        "shaft.net_torque",
+        603,
+        Quantity::Torque,
+        "Net spin torque on the rotor, shaft.polar_moment x shaft.acceleration: in free-shaft mode turbine.torque - compressor.torque - the bearings' and rubs' friction torques",
+        Binding::NetTorque,
+    ),
+    output(
+        "shaft.rub_friction_torque",
+        604,
+        Quantity::Torque,
+        "Sum of the wheel-tip rubs' friction torques on the rotor, as a loss (0 out of contact)",
+        Binding::RubTorque,
+    ),
+    boolean_parameter(
+        "free_shaft",
+        9,
+        "True: free-shaft mode, the shaft speed follows the torque balance I_p dOmega/dt = turbine.torque - compressor.torque - bearings' friction torques - rubs' friction torques from shaft.start_speed on (shaft.speed is then ignored); false: the speed is the input shaft.speed",
+        Setting::FreeShaft,
+    ),
+    real_parameter(
+        "shaft.start_speed",
+        21,
+        Quantity::AngularVelocity,
+        DEFAULT_SHAFT_SPEED,
+        0.0,
+        MAX_SHAFT_SPEED,
+        true,
+        "Free-shaft mode: the shaft speed at the start time (the free speed must stay in (0, 50000) rad/s)",
+        Setting::StartSpeed,
+    ),
+    continuous_input(
+        "turbine.torque",
+        19,
+        Quantity::Torque,
+        0.0,
+        -MAX_TORQUE,
+        MAX_TORQUE,
+        "Free-shaft mode: torque of the turbine on the shaft, driving for positive values; held over a communication step or extrapolated with its derivative. No effect with a prescribed speed",
+        Setting::TurbineTorque,
+    ),
+    continuous_input(
+        "compressor.torque",
+        20,
+        Quantity::Torque,
+        0.0,
+        -MAX_TORQUE,
+        MAX_TORQUE,
+        "Free-shaft mode: torque the compressor takes from the shaft, braking for positive values; held over a communication step or extrapolated with its derivative. No effect with a prescribed speed",
+        Setting::CompressorTorque,
+    ),
+    in_effect(
+        "shaft.polar_moment",
+        708,
+        BaseType::Real,
+        Some(Quantity::PolarMoment),
+        "Polar moment of inertia of the rotor about its axis (shaft rho J L plus the disks' polar inertias, in full: independent of the disks' gyroscopic factor): the spin inertia of free-shaft mode",
+        InEffect::PolarMoment,
     ),
     in_effect(
         "compressor_bearing.in_effect.seized",
@@ -1336,14 +1493,16 @@ fn lookup_table() -> &'static [Vec<u16>; 3] {
 }
 
 /// The variables of the continuous Real inputs: [shaft speed, oil supply temperature, viscosity
-/// scale] (looked up once; fmi2DoStep needs their ranges).
-pub fn continuous_inputs() -> &'static [&'static Variable; 3] {
-    static INPUTS: std::sync::OnceLock<[&'static Variable; 3]> = std::sync::OnceLock::new();
+/// scale, turbine torque, compressor torque] (looked up once; fmi2DoStep needs their ranges).
+pub fn continuous_inputs() -> &'static [&'static Variable; 5] {
+    static INPUTS: std::sync::OnceLock<[&'static Variable; 5]> = std::sync::OnceLock::new();
     INPUTS.get_or_init(|| {
         [
             setting_variable(Setting::ShaftSpeed),
             setting_variable(Setting::OilSupplyTemperature),
             setting_variable(Setting::ViscosityScale),
+            setting_variable(Setting::TurbineTorque),
+            setting_variable(Setting::CompressorTorque),
         ]
     })
 }
@@ -1420,6 +1579,10 @@ mod tests {
             Setting::RunningWindow,
             Setting::SampleInterval,
             Setting::WhirlThreshold,
+            Setting::FreeShaft,
+            Setting::StartSpeed,
+            Setting::TurbineTorque,
+            Setting::CompressorTorque,
         ];
         for s in settings {
             let n = VARIABLES
@@ -1477,6 +1640,7 @@ mod tests {
         assert!((MIL_PER_M * 25.4e-6 - 1.0).abs() < 1e-14);
         assert!((LBF_PER_N * 4.4482216152605 - 1.0).abs() < 1e-14);
         assert!((OZ_IN_PER_KG_M * 0.028349523125 * 0.0254 - 1.0).abs() < 1e-12);
+        assert!((LBF_IN_PER_N_M * 4.4482216152605 * 0.0254 - 1.0).abs() < 1e-14);
         assert!((DEFAULT_SHAFT_SPEED * RPM_PER_RAD_S - 100_000.0).abs() < 1e-8);
     }
 }

@@ -81,8 +81,20 @@ impl Simulator {
         for (field, line) in [
             ("turbine torque", tt),
             ("compressor torque", tc),
-            ("turbine torque derivative", InputLine { value: tt.slope, ..tt }),
-            ("compressor torque derivative", InputLine { value: tc.slope, ..tc }),
+            (
+                "turbine torque derivative",
+                InputLine {
+                    value: tt.slope,
+                    ..tt
+                },
+            ),
+            (
+                "compressor torque derivative",
+                InputLine {
+                    value: tc.slope,
+                    ..tc
+                },
+            ),
         ] {
             if !line.value.is_finite() {
                 return Err(SimError::InvalidInput {
@@ -122,7 +134,11 @@ impl Simulator {
             let omega_a = self.state().shaft_speed;
             let knot = max_step(omega_a);
             let pieces = ((left / knot) * (1.0 - 1e-9)).ceil().max(1.0);
-            let b = if pieces <= 1.0 { target } else { a + left / pieces };
+            let b = if pieces <= 1.0 {
+                target
+            } else {
+                a + left / pieces
+            };
             let h = b - a;
             if oil_ramps {
                 let mid = 0.5 * (a + b) - t0;

@@ -131,7 +131,11 @@ impl Simulator {
         if oil_ramps {
             self.set_oil(supply_end, scale_end)?;
         }
-        let rate = if held_from.is_some() { 0.0 } else { speed.slope };
+        let rate = if held_from.is_some() {
+            0.0
+        } else {
+            speed.slope
+        };
         self.state_mut().shaft = super::ShaftBalance {
             acceleration: rate,
             ..Default::default()
