@@ -17,3 +17,7 @@ for svg in "$tmp"/*.svg; do
   pairs+=("$svg" "docs/figures/$(basename "${svg%.svg}").png")
 done
 target/release/examples/svg_to_png "${pairs[@]}"
+# The turbo-lag co-simulation figure (fmpy master, the packaged FMU in free-shaft mode).
+cargo run --release --quiet --features packager --bin package-fmu
+.venv/bin/python examples/turbo_lag.py --out "$tmp/turbo-lag" >/dev/null
+cp "$tmp/turbo-lag/turbo-lag.png" docs/figures/turbo-lag.png
