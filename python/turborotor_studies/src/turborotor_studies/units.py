@@ -83,6 +83,7 @@ class Quantity(enum.Enum):
     INERTIA = ("a moment of inertia (mass*length^2)", "kg*m^2", Dim(mass=1, length=2))
     UNBALANCE = ("an unbalance (mass*length)", "kg*m", Dim(mass=1, length=1))
     ANGULAR_SPEED = ("a rotational speed", "rad/s", Dim(time=-1))
+    ANGULAR_ACCELERATION = ("an angular acceleration", "rad/s^2", Dim(time=-2))
     ANGLE = ("an angle", "rad", Dim(angle=1))
     TEMPERATURE = ("a temperature", "K", Dim(temperature=1))
     FREQUENCY = ("a frequency", "Hz", Dim(time=-1))
@@ -103,7 +104,7 @@ class Quantity(enum.Enum):
     def accepts(self, dim: Dim) -> bool:
         """Whether a unit of dimension ``dim`` can express this quantity."""
         want = self.dimension
-        if self in (Quantity.ANGULAR_SPEED, Quantity.FREQUENCY):
+        if self in (Quantity.ANGULAR_SPEED, Quantity.FREQUENCY, Quantity.ANGULAR_ACCELERATION):
             # rad/s, rpm, Hz (angle 1) and a bare 1/s (angle 0) all work.
             return 0 <= dim.angle <= 1 and dim == Dim(want.mass, want.length, want.time, want.temperature, dim.angle)
         return dim == want
@@ -133,6 +134,7 @@ EXAMPLES: dict[Quantity, str] = {
     Quantity.INERTIA: "0.092 lb*in^2",
     Quantity.UNBALANCE: "0.005 oz*in",
     Quantity.ANGULAR_SPEED: "100000 rpm",
+    Quantity.ANGULAR_ACCELERATION: "5000 rpm/s",
     Quantity.ANGLE: "90 deg",
     Quantity.TEMPERATURE: "90 degC",
     Quantity.FREQUENCY: "1000 Hz",
@@ -540,6 +542,9 @@ FMU_UNITS: dict[str, Quantity] = {
     "W": Quantity.POWER,
     "N": Quantity.FORCE,
     "K": Quantity.TEMPERATURE,
+    "N.m": Quantity.TORQUE,
+    "rad/s2": Quantity.ANGULAR_ACCELERATION,
+    "kg.m2": Quantity.INERTIA,
 }
 
 
