@@ -211,6 +211,7 @@ fn steady_stepping_allocates_nothing() {
     assert!(x[0] > 0.0, "p-p {}", x[0]);
 
     ramping_fmu_steps_allocate_nothing();
+    free_shaft_fmu_steps_allocate_nothing();
 }
 
 /// FMU steps with a shaft speed derivative: every landing point is a `Simulator::advance_ramp_to`
@@ -249,5 +250,69 @@ fn ramping_fmu_steps_allocate_nothing() {
     assert_eq!(
         n, 0,
         "FMU: {n} allocations in 200 ramping doStep + getReal calls"
+    );
+}
+
+/// FMU steps in free-shaft mode: the speed from the torque balance, torques set between steps and
+/// ramped with a derivative. Called from the single test above.
+fn free_shaft_fmu_steps_allocate_nothing() {
+    let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        CString::new("free").unwrap(),
+        false,
+    );
+    let vr = |setting: Setting| variables::setting_variable(setting).value_reference;
+    let mut fmu = Instance::new(logger, Ok(resources)).unwrap();
+    fmu.setup_experiment(None, 0.0, None).unwrap();
+    fmu.enter_initialization_mode().unwrap();
+    fmu.set_boolean(&[vr(Setting::FreeShaft)], &[true]).unwrap();
+    fmu.set_real(&[vr(Setting::TurbineTorque)], &[0.4]).unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    let outputs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.base_type == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut values = vec![0.0; outputs.len()];
+    let comm = 1e-4;
+    let mut t = 0.0;
+    for _ in 0..40 {
+        fmu.do_step(t, comm).unwrap();
+        t += comm;
+    }
+    let (turbine, compressor) = (vr(Setting::TurbineTorque), vr(Setting::CompressorTorque));
+    let speed = variables::VARIABLES
+        .iter()
+        .find(|v| v.name == "shaft.running_speed")
+        .unwrap()
+        .value_reference;
+    let mut before = [0.0];
+    fmu.get_real(&[speed], &mut before).unwrap();
+    let n = allocations_in(|| {
+        for k in 0..200 {
+            if k == 50 {
+                fmu.set_real_input_derivatives(&[turbine], &[1], &[20.0])
+                    .unwrap();
+            }
+            if k % 10 == 0 {
+                fmu.set_real(&[compressor], &[1e-3 * k as f64]).unwrap();
+            }
+            fmu.do_step(t, comm).unwrap();
+            t += comm;
+            fmu.get_real(&outputs, &mut values).unwrap();
+        }
+    });
+    let mut after = [0.0];
+    fmu.get_real(&[speed], &mut after).unwrap();
+    assert!(values.iter().all(|v| v.is_finite()));
+    assert!(
+        after[0] > before[0],
+        "the shaft spooled up: {before:?} -> {after:?}"
+    );
+    assert_eq!(
+        n, 0,
+        "FMU: {n} allocations in 200 free-shaft doStep + getReal calls"
     );
 }
