@@ -166,6 +166,7 @@ fn library_value(o: &SimOutputs, index: [usize; 2], binding: Binding) -> f64 {
                 BearingQuantity::ForceX => b.force_x,
                 BearingQuantity::ForceY => b.force_y,
                 BearingQuantity::FrictionPower => b.friction_power,
+                BearingQuantity::FrictionTorque => b.friction_torque,
             }
         }
         Binding::TotalFrictionPower => o.total_friction_power,
