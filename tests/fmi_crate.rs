@@ -38,8 +38,8 @@ fn fmi_crate_imports_and_steps_the_fmu() {
         .collect();
     assert_eq!(
         outputs.len(),
-        49,
-        "10 probe + 15 running p-p + 18 bearing + total friction + 4 whirl outputs + shaft angle"
+        55,
+        "10 probe + 15 running p-p + 20 bearing + total friction + 4 whirl outputs + shaft angle, running speed, acceleration, net torque, rub torque"
     );
     let output_vrs: Vec<u32> = outputs.iter().map(|(_, vr)| *vr).collect();
     let speed_vr = md
@@ -75,6 +75,14 @@ fn fmi_crate_imports_and_steps_the_fmu() {
         .position(|(name, _)| name == "shaft.angle")
         .expect("shaft.angle is an output");
     assert!((values[angle] - 9.0).abs() < 1e-11, "{}", values[angle]);
+    let running = outputs
+        .iter()
+        .position(|(name, _)| name == "shaft.running_speed")
+        .expect("shaft.running_speed is an output");
+    assert_eq!(
+        values[running], 9000.0,
+        "the prescribed speed runs the rotor"
+    );
     let mut speed = [0.0];
     Common::get_real(&mut instance, &[speed_vr], &mut speed).expect("get input");
     assert_eq!(speed[0], 9000.0);
