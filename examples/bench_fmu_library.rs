@@ -7,8 +7,9 @@
 //! landing points) from the master's.
 //!
 //! cargo run --release --example bench_fmu_library [-- simulated_seconds [library|instance]]
-//! (the second argument runs one side only, for profiling; best of `BENCH_REPEATS` runs, default 3;
-//! `BENCH_H` picks one communication step size)
+//! (default 10 s simulated, about a second of wall time per run; the second argument runs one
+//! side only, for profiling; library and instance runs alternate, best of `BENCH_REPEATS` each,
+//! default 5; `BENCH_H` picks one communication step size)
 
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -23,87 +24,84 @@ fn main() {
     let t_end: f64 = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())
-        .unwrap_or(0.1);
+        .unwrap_or(10.0);
     let only = std::env::args().nth(2).unwrap_or_default();
     let repeats: usize = std::env::var("BENCH_REPEATS")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(3);
+        .unwrap_or(5);
     let model = reference_model();
-    // Alternate library and instance runs so that both see the same machine load.
     // BENCH_H=<s>: one communication step size only.
     let steps: Vec<f64> = match std::env::var("BENCH_H").ok().and_then(|s| s.parse().ok()) {
         Some(h) => vec![h],
         None => vec![5e-5, 1e-3],
     };
     for h in steps {
+        // Library and instance runs alternate, so that both see the same machine load; the
+        // fastest of each is kept (the machine is shared).
+        let (mut library_best, mut instance_best) = (f64::INFINITY, f64::INFINITY);
+        let (mut library_steps, mut instance_steps, mut checksum) = (0, 0, 0.0);
+        for _ in 0..repeats {
+            if only != "instance" {
+                let (wall, steps, x) = exit_on_error(time_library(&model, h, t_end));
+                library_best = library_best.min(wall);
+                (library_steps, checksum) = (steps, x);
+            }
+            if only != "library" {
+                let (wall, steps) = exit_on_error(time_instance(h, t_end));
+                instance_best = instance_best.min(wall);
+                instance_steps = steps;
+            }
+        }
         if only != "instance" {
-            library(&model, h, t_end, repeats);
+            println!(
+                "library h={h} simulated={t_end} wall={library_best:.4} rtf={:.4} steps={library_steps} (checksum {checksum:.3e})",
+                t_end / library_best
+            );
         }
         if only != "library" {
-            instance(h, t_end, repeats);
+            println!(
+                "instance h={h} simulated={t_end} wall={instance_best:.4} rtf={:.4} steps={instance_steps}",
+                t_end / instance_best
+            );
+        }
+        if only.is_empty() {
+            println!(
+                "instance / library h={h}: {:.3} (best of {repeats} each)",
+                library_best / instance_best
+            );
         }
     }
 }
 
-fn library(model: &turborotor::model::RotorModel, h: f64, t_end: f64, repeats: usize) {
-    {
-        let mut best = f64::INFINITY;
-        let mut last_x = 0.0;
-        let mut steps = 0;
-        // Best of `repeats` (the machine is shared).
-        for _ in 0..repeats {
-            let mut sim = match Simulator::new(model, &SimSettings::default(), 0.0) {
-                Ok(s) => s,
-                Err(e) => {
-                    eprintln!("cannot build the simulator: {e}");
-                    std::process::exit(1);
-                }
-            };
-            if let Err(e) = sim.set_shaft_speed(100_000.0 * std::f64::consts::PI / 30.0) {
-                eprintln!("{e}");
-                std::process::exit(1);
-            }
-            let n = (t_end / h).round() as usize;
-            let start = Instant::now();
-            for k in 1..=n {
-                if let Err(e) = sim.advance_to(k as f64 * h) {
-                    eprintln!("step {k}: {e}");
-                    std::process::exit(1);
-                }
-                last_x += sim.outputs().probes[0].x;
-            }
-            best = best.min(start.elapsed().as_secs_f64());
-            steps = sim.state().control.accepted;
-        }
-        println!(
-            "library h={h} simulated={t_end} wall={best:.4} rtf={:.4} steps={steps} (checksum {last_x:.3e})",
-            t_end / best
-        );
-    }
+fn exit_on_error<T>(r: Result<T, String>) -> T {
+    r.unwrap_or_else(|e| {
+        eprintln!("{e}");
+        std::process::exit(1)
+    })
 }
 
-fn instance(h: f64, t_end: f64, repeats: usize) {
-    {
-        let mut best = f64::INFINITY;
-        let mut steps = 0;
-        for _ in 0..repeats {
-            match time_instance(h, t_end) {
-                Ok((w, s)) => {
-                    best = best.min(w);
-                    steps = s;
-                }
-                Err(e) => {
-                    eprintln!("FMU instance: {e}");
-                    std::process::exit(1);
-                }
-            }
-        }
-        println!(
-            "instance h={h} simulated={t_end} wall={best:.4} rtf={:.4} steps={steps}",
-            t_end / best
-        );
+/// Wall time of `t_end` simulated by the library at 100,000 rpm with `advance_to` at every
+/// communication point `h`, its integrator steps and a checksum of probe 1's x.
+fn time_library(
+    model: &turborotor::model::RotorModel,
+    h: f64,
+    t_end: f64,
+) -> Result<(f64, u64, f64), String> {
+    let mut sim = Simulator::new(model, &SimSettings::default(), 0.0)
+        .map_err(|e| format!("cannot build the simulator: {e}"))?;
+    sim.set_shaft_speed(100_000.0 * std::f64::consts::PI / 30.0)
+        .map_err(|e| e.to_string())?;
+    let n = (t_end / h).round() as usize;
+    let mut checksum = 0.0;
+    let start = Instant::now();
+    for k in 1..=n {
+        sim.advance_to(k as f64 * h)
+            .map_err(|e| format!("step {k}: {e}"))?;
+        checksum += sim.outputs().probes[0].x;
     }
+    let wall = start.elapsed().as_secs_f64();
+    Ok((wall, sim.state().control.accepted, checksum))
 }
 
 /// Wall time of `t_end` simulated through an FMU instance at 100,000 rpm with steps `h`, and the
