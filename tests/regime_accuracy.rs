@@ -34,17 +34,7 @@ fn published_cell(name: &str, column: &str) -> String {
             n => panic!("no published row for {n}"),
         }
     };
-    let mut table = text
-        .lines()
-        .skip_while(|l| !l.starts_with("| case | default: errors |"))
-        .take_while(|l| l.starts_with('|'));
-    let cells = |l: &str| -> Vec<String> {
-        l.trim()
-            .trim_matches('|')
-            .split('|')
-            .map(|c| c.trim().to_string())
-            .collect()
-    };
+    let mut table = table_lines(&text, "| case | default: errors |");
     let header = cells(table.next().expect("docs/performance.md: the regime table"));
     let index = header
         .iter()
@@ -87,6 +77,23 @@ fn published_errors(name: &str) -> [Option<f64>; 4] {
     four_errors(&cell).unwrap_or_else(|| panic!("{name}: {cell:?} is not four errors"))
 }
 
+/// The lines of the markdown table whose header starts with `header`, header first.
+fn table_lines<'a>(text: &'a str, header: &str) -> impl Iterator<Item = &'a str> {
+    let header = header.to_string();
+    text.lines()
+        .skip_while(move |l| !l.starts_with(&header))
+        .take_while(|l| l.starts_with('|'))
+}
+
+/// The trimmed cells of a markdown table row.
+fn cells(line: &str) -> Vec<String> {
+    line.trim()
+        .trim_matches('|')
+        .split('|')
+        .map(|c| c.trim().to_string())
+        .collect()
+}
+
 fn performance_page() -> String {
     std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/performance.md"))
         .expect("docs/performance.md")
@@ -122,17 +129,7 @@ struct BenchRow {
 /// bench_realtime"), their errors found by the table's column headers.
 fn published_bench_realtime_rows() -> Vec<BenchRow> {
     let text = performance_page();
-    let mut rows = text
-        .lines()
-        .skip_while(|l| !l.starts_with("| setting | RTF |"))
-        .take_while(|l| l.starts_with('|'));
-    let cells = |l: &str| -> Vec<String> {
-        l.trim()
-            .trim_matches('|')
-            .split('|')
-            .map(|c| c.trim().to_string())
-            .collect()
-    };
+    let mut rows = table_lines(&text, "| setting | RTF |");
     let header = cells(
         rows.next()
             .expect("docs/performance.md: the bench_realtime table"),

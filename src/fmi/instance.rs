@@ -463,41 +463,20 @@ impl Instance {
         if self.state.parameters.free_shaft {
             return self.do_free_step(current, t_end);
         }
-        let [speed_var, supply_var, scale_var, _, _] = *variables::continuous_inputs();
+        let [speed_var, ..] = *variables::continuous_inputs();
+        let (oil_supply_temperature, viscosity_scale) = self.oil_lines();
         let lines = InputLines {
             shaft_speed: input_line(speed_var, self.state.shaft_speed, slopes.shaft_speed),
-            oil_supply_temperature: input_line(
-                supply_var,
-                self.state.oil_supply_temperature,
-                slopes.oil_supply_temperature,
-            ),
-            viscosity_scale: input_line(
-                scale_var,
-                self.state.viscosity_scale,
-                slopes.viscosity_scale,
-            ),
+            oil_supply_temperature,
+            viscosity_scale,
         };
-        let live = self.stepping_simulator()?;
-        let running = &mut live.running;
         // Integrator steps no longer than the running outputs' resampler allows (at the higher
         // end of a speed ramp); every accepted step is a knot of the resampler.
-        let reached = live.simulator.advance_inputs_to(
-            t_end,
-            &lines,
-            &RunningOutputs::max_knot_interval,
-            &mut |t: f64, y: &[f64]| running.knot(t, y),
-        );
-        let reached = match reached {
-            Ok(reached) => reached,
-            Err(e) => {
-                let message = format!("step from t = {current} to {t_end}: {e}");
-                self.fail(format!("fmi2DoStep failed: {message}"));
-                return Err(FmuError::Simulation(message));
-            }
-        };
-        if reached.integrated {
-            live.running.finish_step(live.simulator.state().shaft_speed);
-        }
+        let reached = self.integrate(current, t_end, |sim, knot| {
+            let r =
+                sim.advance_inputs_to(t_end, &lines, &RunningOutputs::max_knot_interval, knot)?;
+            Ok((r.integrated, r))
+        })?;
         // Below the simulator's time resolution nothing was integrated: the FMU's time still
         // advances exactly, and the interval is integrated with the next step beyond it.
         self.state.shaft_speed = reached.shaft_speed;
@@ -522,13 +501,59 @@ impl Instance {
         Ok(StepStatus::Completed)
     }
 
+    /// The oil inputs' lines over the step from the current time.
+    fn oil_lines(&self) -> (InputLine, InputLine) {
+        let slopes = self.state.input_derivatives;
+        let [_, supply_var, scale_var, _, _] = *variables::continuous_inputs();
+        (
+            input_line(
+                supply_var,
+                self.state.oil_supply_temperature,
+                slopes.oil_supply_temperature,
+            ),
+            input_line(
+                scale_var,
+                self.state.viscosity_scale,
+                slopes.viscosity_scale,
+            ),
+        )
+    }
+
+    /// Run `advance` on the live simulator with every accepted step fed to the running outputs
+    /// (it returns whether it integrated, and what it reached); a failure puts the instance in
+    /// the Error state with the reason logged.
+    fn integrate<R>(
+        &mut self,
+        current: f64,
+        t_end: f64,
+        advance: impl FnOnce(&mut Simulator, &mut dyn FnMut(f64, &[f64])) -> Result<(bool, R), SimError>,
+    ) -> Result<R, FmuError> {
+        let live = self.stepping_simulator()?;
+        let running = &mut live.running;
+        match advance(&mut live.simulator, &mut |t: f64, y: &[f64]| {
+            running.knot(t, y)
+        }) {
+            Ok((integrated, reached)) => {
+                if integrated {
+                    live.running.finish_step(live.simulator.state().shaft_speed);
+                }
+                Ok(reached)
+            }
+            Err(e) => {
+                let message = format!("step from t = {current} to {t_end}: {e}");
+                self.fail(format!("fmi2DoStep failed: {message}"));
+                Err(FmuError::Simulation(message))
+            }
+        }
+    }
+
     /// fmi2DoStep in free-shaft mode: the speed from the torque balance (the library's
     /// `Simulator::advance_free_to`); a speed leaving its range or a failed integration puts the
     /// instance in the Error state with the reason logged by the caller.
     fn do_free_step(&mut self, current: f64, t_end: f64) -> Result<StepStatus, FmuError> {
         let slopes = self.state.input_derivatives;
-        let [_, supply_var, scale_var, turbine_var, compressor_var] =
-            *variables::continuous_inputs();
+        let [_, _, _, turbine_var, compressor_var] = *variables::continuous_inputs();
+        let (oil_supply_temperature, viscosity_scale) = self.oil_lines();
         let lines = FreeShaftLines {
             turbine_torque: input_line(
                 turbine_var,
@@ -540,36 +565,13 @@ impl Instance {
                 self.state.compressor_torque,
                 slopes.compressor_torque,
             ),
-            oil_supply_temperature: input_line(
-                supply_var,
-                self.state.oil_supply_temperature,
-                slopes.oil_supply_temperature,
-            ),
-            viscosity_scale: input_line(
-                scale_var,
-                self.state.viscosity_scale,
-                slopes.viscosity_scale,
-            ),
+            oil_supply_temperature,
+            viscosity_scale,
         };
-        let live = self.stepping_simulator()?;
-        let running = &mut live.running;
-        let reached = live.simulator.advance_free_to(
-            t_end,
-            &lines,
-            &RunningOutputs::max_knot_interval,
-            &mut |t: f64, y: &[f64]| running.knot(t, y),
-        );
-        let reached = match reached {
-            Ok(reached) => reached,
-            Err(e) => {
-                let message = format!("step from t = {current} to {t_end}: {e}");
-                self.fail(format!("fmi2DoStep failed: {message}"));
-                return Err(FmuError::Simulation(message));
-            }
-        };
-        if reached.integrated {
-            live.running.finish_step(live.simulator.state().shaft_speed);
-        }
+        let reached = self.integrate(current, t_end, |sim, knot| {
+            let r = sim.advance_free_to(t_end, &lines, &RunningOutputs::max_knot_interval, knot)?;
+            Ok((r.integrated, r))
+        })?;
         self.state.turbine_torque = reached.turbine_torque;
         self.state.compressor_torque = reached.compressor_torque;
         self.state.oil_supply_temperature = reached.oil_supply_temperature;
