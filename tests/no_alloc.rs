@@ -52,6 +52,11 @@ fn allocations_in(f: impl FnOnce()) -> usize {
 /// An initialised FMU instance on the default model (resources directory, default parameters)
 /// and the value references of all its Real outputs.
 fn fmu_instance(name: &str) -> (Instance, Vec<u32>) {
+    fmu_instance_with(name, |_| {})
+}
+
+/// As `fmu_instance`, with `configure` run in initialization mode (parameters, start inputs).
+fn fmu_instance_with(name: &str, configure: impl FnOnce(&mut Instance)) -> (Instance, Vec<u32>) {
     let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
     let logger = Logger::new(
         None,
@@ -62,6 +67,7 @@ fn fmu_instance(name: &str) -> (Instance, Vec<u32>) {
     let mut fmu = Instance::new(logger, Ok(resources)).unwrap();
     fmu.setup_experiment(None, 0.0, None).unwrap();
     fmu.enter_initialization_mode().unwrap();
+    configure(&mut fmu);
     fmu.exit_initialization_mode().unwrap();
     let outputs = VARIABLES
         .iter()
@@ -256,25 +262,11 @@ fn ramping_fmu_steps_allocate_nothing() {
 /// FMU steps in free-shaft mode: the speed from the torque balance, torques set between steps and
 /// ramped with a derivative. Called from the single test above.
 fn free_shaft_fmu_steps_allocate_nothing() {
-    let resources = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
-    let logger = Logger::new(
-        None,
-        std::ptr::null_mut(),
-        CString::new("free").unwrap(),
-        false,
-    );
     let vr = |setting: Setting| variables::setting_variable(setting).value_reference;
-    let mut fmu = Instance::new(logger, Ok(resources)).unwrap();
-    fmu.setup_experiment(None, 0.0, None).unwrap();
-    fmu.enter_initialization_mode().unwrap();
-    fmu.set_boolean(&[vr(Setting::FreeShaft)], &[true]).unwrap();
-    fmu.set_real(&[vr(Setting::TurbineTorque)], &[0.4]).unwrap();
-    fmu.exit_initialization_mode().unwrap();
-    let outputs: Vec<u32> = VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Output && v.base_type == BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
+    let (mut fmu, outputs) = fmu_instance_with("free", |fmu| {
+        fmu.set_boolean(&[vr(Setting::FreeShaft)], &[true]).unwrap();
+        fmu.set_real(&[vr(Setting::TurbineTorque)], &[0.4]).unwrap();
+    });
     let mut values = vec![0.0; outputs.len()];
     let comm = 1e-4;
     let mut t = 0.0;
