@@ -12,42 +12,17 @@
 //! cargo run --release --example regenerate_references [-- CASE ...]
 //! (CASE: a regime case or `bench-realtime`)
 
+#[path = "../tests/support/regeneration.rs"]
+mod regeneration;
 #[path = "../tests/support/regime.rs"]
 mod regime;
 
+use regeneration::{commit, ros4};
 use regime::{
     bench_realtime_case, bench_realtime_reference, cases, errors, reference_path, run, Reference,
     BENCH_REALTIME_REFERENCE_RTOL,
 };
-use turborotor::transient::{SimSettings, SolverKind};
-
-fn ros4(rtol: f64) -> SimSettings {
-    SimSettings {
-        solver: SolverKind::Rosenbrock4,
-        relative_tolerance: rtol,
-        ..SimSettings::default()
-    }
-}
-
-fn commit() -> String {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    let id = git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
-    let dirty =
-        git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
-    if dirty {
-        format!("{id} (with uncommitted changes)")
-    } else {
-        id
-    }
-}
+use turborotor::transient::SimSettings;
 
 fn main() {
     let only: Vec<String> = std::env::args().skip(1).collect();

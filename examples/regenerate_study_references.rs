@@ -4,41 +4,15 @@
 //!
 //! cargo run --release --example regenerate_study_references [-- STUDY ...]
 
+#[path = "../tests/support/regeneration.rs"]
+mod regeneration;
 #[path = "../tests/support/study_table.rs"]
 mod study_table;
 
+use regeneration::{commit, ros4};
 use study_table::{
     reference_path, rel, run_study, StudyReference, DURATION_S, RPM, SAMPLE_S, STUDIES,
 };
-use turborotor::transient::{SimSettings, SolverKind};
-
-fn ros4(rtol: f64) -> SimSettings {
-    SimSettings {
-        solver: SolverKind::Rosenbrock4,
-        relative_tolerance: rtol,
-        ..SimSettings::default()
-    }
-}
-
-fn commit() -> String {
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    let id = git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
-    let dirty =
-        git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
-    if dirty {
-        format!("{id} (with uncommitted changes)")
-    } else {
-        id
-    }
-}
 
 fn main() {
     let only: Vec<String> = std::env::args().skip(1).collect();
