@@ -15,11 +15,16 @@ pub fn next_power_of_two(n: usize) -> usize {
     n.max(1).next_power_of_two()
 }
 
-/// Forward DFT X_k = sum_n x_n exp(-2 pi i k n / N) in place, any length (rustfft; planned per
-/// call: for one-off spectra, not for hot loops, which keep their own plans).
+/// Forward DFT X_k = sum_n x_n exp(-2 pi i k n / N) in place, any length (rustfft). Plans are
+/// kept per thread and length: planning computes the twiddle factors, which for the long records
+/// of a transient costs as much as the transform itself.
 pub fn fft_forward(data: &mut [Complex64]) {
+    thread_local! {
+        static PLANNER: std::cell::RefCell<FftPlanner<f64>> = std::cell::RefCell::new(FftPlanner::new());
+    }
     if data.len() > 1 {
-        FftPlanner::new().plan_fft_forward(data.len()).process(data);
+        let plan = PLANNER.with(|p| p.borrow_mut().plan_fft_forward(data.len()));
+        plan.process(data);
     }
 }
 
@@ -51,26 +56,107 @@ pub fn twiddle_table(m: usize) -> Vec<Complex> {
         .collect()
 }
 
-/// Windowed DTFT of uniformly sampled `z` at frequency `f` [Hz]: sum_n w_n z_n exp(-2 pi i f n dt).
-pub fn dtft_at(z: &[Complex], window: &[f64], dt: f64, f: f64) -> Complex {
-    let step = -2.0 * PI * f * dt;
-    let (sr, si) = (step.cos(), step.sin());
-    let (mut c, mut s) = (1.0, 0.0);
-    let (mut re, mut im) = (0.0, 0.0);
-    for (n, (zn, wn)) in z.iter().zip(window).enumerate() {
-        re += wn * (zn.0 * c - zn.1 * s);
-        im += wn * (zn.0 * s + zn.1 * c);
-        // Re-seed the rotating phasor now and then: the recurrence drifts over long records.
-        if n % 1024 == 1023 {
-            let a = step * (n + 1) as f64;
-            (c, s) = (a.cos(), a.sin());
+/// Moments of the DTFT of the (already windowed) samples v_n = re_n + i im_n at the angular
+/// frequency `theta` [rad per sample]: S_j = sum_n m^j v_n exp(-i theta m) for j < J, with the
+/// centred index m = n - (N - 1) / 2 (a pure phase factor on S_0; it keeps the derivative sums
+/// small). dS_0/dtheta = -i S_1 and d2S_0/dtheta2 = -S_2, so J = 3 gives what a Newton step on
+/// |S_0|^2 needs in one pass. Four interleaved phasor chains, re-seeded every 4096 samples
+/// (the recurrence's round-off grows like its length times 1e-16), keep the lanes independent
+/// (SIMD).
+pub fn dtft_moments<const J: usize>(re: &[f64], im: &[f64], theta: f64) -> [Complex; J] {
+    const LANES: usize = 4;
+    const RESEED: usize = 1024;
+    let n = re.len().min(im.len());
+    let (re, im) = (&re[..n], &im[..n]);
+    let centre = 0.5 * (n as f64 - 1.0);
+    let phasor = |k: usize| {
+        let (s, c) = (-theta * (k as f64 - centre)).sin_cos();
+        (c, s)
+    };
+    let seed = |k: usize| {
+        let ph: [Complex; LANES] = std::array::from_fn(|r| phasor(k + r));
+        (ph.map(|p| p.0), ph.map(|p| p.1))
+    };
+    let (ai, ar) = (-theta * LANES as f64).sin_cos();
+    let (mut cr, mut ci) = seed(0);
+    let mut m: [f64; LANES] = std::array::from_fn(|r| r as f64 - centre);
+    let (mut sr, mut si) = ([[0.0; LANES]; J], [[0.0; LANES]; J]);
+    let re_chunks = re.chunks_exact(LANES);
+    let n_full = n - re_chunks.remainder().len();
+    for (k, (zr, zi)) in re_chunks.zip(im.chunks_exact(LANES)).enumerate() {
+        for r in 0..LANES {
+            let mut vr = zr[r] * cr[r] - zi[r] * ci[r];
+            let mut vi = zr[r] * ci[r] + zi[r] * cr[r];
+            for j in 0..J {
+                sr[j][r] += vr;
+                si[j][r] += vi;
+                vr *= m[r];
+                vi *= m[r];
+            }
+            m[r] += LANES as f64;
+        }
+        if k % RESEED == RESEED - 1 {
+            (cr, ci) = seed(LANES * (k + 1));
         } else {
-            let c_next = c * sr - s * si;
-            s = c * si + s * sr;
-            c = c_next;
+            for r in 0..LANES {
+                (cr[r], ci[r]) = (cr[r] * ar - ci[r] * ai, cr[r] * ai + ci[r] * ar);
+            }
         }
     }
-    (re, im)
+    let mut out = [(0.0, 0.0); J];
+    for j in 0..J {
+        out[j] = (sr[j].iter().sum(), si[j].iter().sum());
+    }
+    for k in n_full..n {
+        let (c, s) = phasor(k);
+        let (mut vr, mut vi) = (re[k] * c - im[k] * s, re[k] * s + im[k] * c);
+        for o in out.iter_mut() {
+            o.0 += vr;
+            o.1 += vi;
+            vr *= k as f64 - centre;
+            vi *= k as f64 - centre;
+        }
+    }
+    out
+}
+
+/// The local maximum of |S(f)| (S the DTFT of the windowed samples `re` + i `im`, taken every `dt`
+/// seconds) in [lo, hi] Hz, from `start`: safeguarded Newton steps on |S|^2 (a bisection step
+/// whenever Newton would leave the bracket or the curvature is not negative), converged to a
+/// millionth of a bin. Returns the frequency and |S| there. Three or four passes over the
+/// samples, where a golden-section search needs forty.
+pub fn dtft_peak(re: &[f64], im: &[f64], dt: f64, lo: f64, hi: f64, start: f64) -> (f64, f64) {
+    let per_hz = 2.0 * PI * dt;
+    let n = re.len().min(im.len()).max(1);
+    let tolerance = 1e-6 * 2.0 * PI / n as f64;
+    let (mut a, mut b) = (lo * per_hz, hi * per_hz);
+    let mut theta = (start * per_hz).clamp(a, b);
+    let mut amplitude = 0.0;
+    for _ in 0..60 {
+        let [s0, s1, s2] = dtft_moments::<3>(re, im, theta);
+        amplitude = s0.0.hypot(s0.1);
+        // dS/dtheta = -i S_1; d|S|^2/dtheta = 2 Re(conj(S) dS), the second derivative
+        // 2 (|dS|^2 + Re(conj(S) d2S)) with d2S = -S_2.
+        let ds = (s1.1, -s1.0);
+        let slope = 2.0 * (s0.0 * ds.0 + s0.1 * ds.1);
+        let curvature = 2.0 * (ds.0 * ds.0 + ds.1 * ds.1 - (s0.0 * s2.0 + s0.1 * s2.1));
+        if slope > 0.0 {
+            a = theta;
+        } else {
+            b = theta;
+        }
+        let newton = theta - slope / curvature;
+        let next = if curvature < 0.0 && newton > a && newton < b {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        if (next - theta).abs() <= tolerance || b - a <= tolerance {
+            break;
+        }
+        theta = next;
+    }
+    (theta / per_hz, amplitude)
 }
 
 /// Hann window of length n (periodic form, sums to n/2).
@@ -157,12 +243,62 @@ mod tests {
         fft_in_place(&mut y);
         for k in [0usize, 3, 100, 4000] {
             let f = k as f64 / (n as f64 * dt);
-            let d = dtft_at(&x, &ones, dt, f);
+            let (re, im): (Vec<f64>, Vec<f64>) =
+                x.iter().zip(&ones).map(|(v, w)| (w * v.0, w * v.1)).unzip();
+            let [d] = dtft_moments::<1>(&re, &im, 2.0 * PI * f * dt);
+            // The centred index turns the bin by exp(i theta (N - 1) / 2): undo it.
+            let phase = -2.0 * PI * f * dt * 0.5 * (n as f64 - 1.0);
+            let (c, s) = (phase.cos(), phase.sin());
+            let d = (d.0 * c - d.1 * s, d.0 * s + d.1 * c);
             assert!(
                 (d.0 - y[k].0).abs() < 1e-8 && (d.1 - y[k].1).abs() < 1e-8,
                 "bin {k}"
             );
         }
         assert!((hann(8).iter().sum::<f64>() - 4.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn dtft_moments_are_the_derivatives_of_the_transform() {
+        let n = 5001;
+        let (re, im): (Vec<f64>, Vec<f64>) = (0..n)
+            .map(|i| ((i as f64 * 0.013).cos() + 0.3, (i as f64 * 0.021).sin()))
+            .unzip();
+        let theta = 0.0125;
+        let h = 1e-6;
+        let [s0, s1, s2] = dtft_moments::<3>(&re, &im, theta);
+        let [p] = dtft_moments::<1>(&re, &im, theta + h);
+        let [m] = dtft_moments::<1>(&re, &im, theta - h);
+        assert_eq!(dtft_moments::<1>(&re, &im, theta)[0], s0);
+        // dS/dtheta = -i S_1, d2S/dtheta2 = -S_2 (central differences).
+        let d1 = ((p.0 - m.0) / (2.0 * h), (p.1 - m.1) / (2.0 * h));
+        let d2 = (
+            (p.0 - 2.0 * s0.0 + m.0) / (h * h),
+            (p.1 - 2.0 * s0.1 + m.1) / (h * h),
+        );
+        let scale1 = s1.0.hypot(s1.1);
+        assert!((d1.0 - s1.1).abs() < 1e-6 * scale1 && (d1.1 + s1.0).abs() < 1e-6 * scale1);
+        let scale2 = s2.0.hypot(s2.1);
+        assert!((d2.0 + s2.0).abs() < 1e-3 * scale2 && (d2.1 + s2.1).abs() < 1e-3 * scale2);
+    }
+
+    #[test]
+    fn dtft_peak_finds_a_windowed_tone_between_bins() {
+        let (n, dt) = (3000usize, 2e-5);
+        let w = hann(n);
+        for (f, r) in [(1234.567, 2.5e-5), (-333.3, 1e-6), (800.0, 1.0)] {
+            let (re, im): (Vec<f64>, Vec<f64>) = (0..n)
+                .map(|i| {
+                    let a = 2.0 * PI * f * i as f64 * dt;
+                    (w[i] * r * a.cos(), w[i] * r * a.sin())
+                })
+                .unzip();
+            let bin = 1.0 / (n as f64 * dt);
+            let (found, amplitude) =
+                dtft_peak(&re, &im, dt, f - 0.9 * bin, f + 0.7 * bin, f + 0.4 * bin);
+            let sum: f64 = w.iter().sum();
+            assert!((found - f).abs() < 1e-6 * bin, "{f}: found {found}");
+            assert!((amplitude / sum - r).abs() < 1e-9 * r, "{f}: {amplitude}");
+        }
     }
 }

@@ -15,7 +15,8 @@ mod spectrum;
 pub mod streaming;
 
 pub use fft::{
-    dtft_at, fft_forward, fft_in_place, hann, next_power_of_two, twiddle_table, Complex, Complex64,
+    dtft_moments, dtft_peak, fft_forward, fft_in_place, hann, next_power_of_two, twiddle_table,
+    Complex, Complex64,
 };
 pub use limit_cycle::{classify, LimitCycle, OrbitState};
 pub use orbit::{max_diameter, orbit_size, OrbitSize};

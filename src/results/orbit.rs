@@ -66,7 +66,7 @@ fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
 /// Convex hull, counter-clockwise, without collinear points (Andrew's monotone chain).
 fn convex_hull(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     pts.retain(|p| p.0.is_finite() && p.1.is_finite());
-    pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    pts.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     pts.dedup();
     if pts.len() < 3 {
         return pts;
@@ -92,9 +92,67 @@ fn convex_hull(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     hull
 }
 
+/// Directions of the lower bound in `diameter_candidates`.
+const BOUND_DIRECTIONS: usize = 16;
+
+/// The points that can end a longest chord. With c the centre of the bounding box, R the
+/// largest distance from c and L <= D a lower bound on the diameter (the largest extent over a
+/// few directions: two points are that far apart along it), an end p of a longest chord
+/// (p, q) has D = |p - q| <= |p - c| + R, so |p - c| >= L - R. On a long orbit record that
+/// keeps a few percent of the points, and the hull's sort with them.
+fn diameter_candidates(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    let points = x.iter().copied().zip(y.iter().copied());
+    let finite = || {
+        points
+            .clone()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+    };
+    let (mut lo, mut hi) = (
+        (f64::INFINITY, f64::INFINITY),
+        (f64::NEG_INFINITY, f64::NEG_INFINITY),
+    );
+    for p in finite() {
+        lo = (lo.0.min(p.0), lo.1.min(p.1));
+        hi = (hi.0.max(p.0), hi.1.max(p.1));
+    }
+    if !(lo.0 <= hi.0) {
+        return Vec::new();
+    }
+    let c = (0.5 * (lo.0 + hi.0), 0.5 * (lo.1 + hi.1));
+    let directions: [(f64, f64); BOUND_DIRECTIONS] = std::array::from_fn(|k| {
+        let a = std::f64::consts::PI * k as f64 / BOUND_DIRECTIONS as f64;
+        (a.cos(), a.sin())
+    });
+    let (mut low, mut high) = (
+        [f64::INFINITY; BOUND_DIRECTIONS],
+        [f64::NEG_INFINITY; BOUND_DIRECTIONS],
+    );
+    let mut r2: f64 = 0.0;
+    for p in finite() {
+        let d = (p.0 - c.0, p.1 - c.1);
+        r2 = r2.max(d.0 * d.0 + d.1 * d.1);
+        for (k, u) in directions.iter().enumerate() {
+            let s = d.0 * u.0 + d.1 * u.1;
+            low[k] = low[k].min(s);
+            high[k] = high[k].max(s);
+        }
+    }
+    let bound = (0..BOUND_DIRECTIONS)
+        .map(|k| high[k] - low[k])
+        .fold(0.0, f64::max);
+    // A hair below the bound, so that round-off cannot drop an end of the longest chord
+    // (compared squared: a square root per point costs more than the hull of the survivors).
+    let r = r2.sqrt();
+    let keep = (bound - r - 1e-9 * r).max(0.0);
+    let keep2 = keep * keep;
+    finite()
+        .filter(|p| (p.0 - c.0).powi(2) + (p.1 - c.1).powi(2) >= keep2)
+        .collect()
+}
+
 /// Largest distance between two of the points (x[i], y[i]).
 pub fn max_diameter(x: &[f64], y: &[f64]) -> f64 {
-    let hull = convex_hull(x.iter().copied().zip(y.iter().copied()).collect());
+    let hull = convex_hull(diameter_candidates(x, y));
     let m = hull.len();
     match m {
         0 | 1 => 0.0,
@@ -173,5 +231,27 @@ mod tests {
         assert_eq!(max_diameter(&[1.0], &[2.0]), 0.0);
         assert_eq!(max_diameter(&[0.0, 3.0], &[0.0, 4.0]), 5.0);
         assert_eq!(max_diameter(&[], &[]), 0.0);
+    }
+
+    #[test]
+    fn the_candidates_keep_the_longest_chord_of_long_records() {
+        // A drifting, wobbling orbit: the diameter of the candidates is the brute-force one.
+        let n = 3000;
+        let (x, y): (Vec<f64>, Vec<f64>) = (0..n)
+            .map(|i| {
+                let t = i as f64 * 0.1047;
+                let r = 1.0 + 0.3 * (i as f64 * 1e-3).sin() + 0.05 * (3.3 * t).cos();
+                (r * t.cos() + 1e-4 * i as f64, 0.8 * r * t.sin())
+            })
+            .unzip();
+        let mut brute: f64 = 0.0;
+        for i in 0..n {
+            for j in i + 1..n {
+                brute = brute.max(dist((x[i], y[i]), (x[j], y[j])));
+            }
+        }
+        assert_eq!(max_diameter(&x, &y), brute);
+        let kept = diameter_candidates(&x, &y).len();
+        assert!(kept < n / 4, "{kept} of {n} points kept");
     }
 }

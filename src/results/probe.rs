@@ -28,6 +28,11 @@ pub struct AnalysisOptions {
     /// Lines below this fraction of running speed count as sub-synchronous.
     pub subsynchronous_below: f64,
     pub lines: LineOptions,
+    /// The whirl lines come from at most this many of the record's last samples (the settled
+    /// window's end): the spectrum's cost stays bounded on long runs, and 65,536 samples (0.66 s
+    /// at the default 10 us) resolve lines 3 Hz apart, a two-hundredth of running speed at
+    /// 40,000 rpm.
+    pub max_spectrum_samples: usize,
 }
 
 impl Default for AnalysisOptions {
@@ -40,6 +45,7 @@ impl Default for AnalysisOptions {
             window_line_fraction: 0.1,
             subsynchronous_below: 0.95,
             lines: LineOptions::default(),
+            max_spectrum_samples: 1 << 16,
         }
     }
 }
@@ -53,8 +59,11 @@ pub struct OrbitAnalysis {
     pub settle_revolutions: f64,
     /// Orbit size over the record after the start-up transient.
     pub orbit: OrbitSize,
-    /// Whirl lines after the transient, strongest first.
+    /// Whirl lines after the transient, strongest first ...
     pub lines: Vec<WhirlLine>,
+    /// ... from the samples from this index on (the settled window's last
+    /// `max_spectrum_samples` at most).
+    pub spectrum_start_index: usize,
     /// Strongest line below `subsynchronous_below` x running speed.
     pub subsynchronous: Option<WhirlLine>,
     pub limit_cycle: LimitCycle,
@@ -90,7 +99,7 @@ pub fn analyse_orbit(
     let revolutions = (t[n - 1] - t[0]) / period;
     // Window length: a whole number of revolutions spanning a few periods of the slowest
     // significant whirl line of the second half, but short enough for enough windows.
-    let half = n / 2;
+    let half = (n / 2).max(n.saturating_sub(options.max_spectrum_samples.max(16)));
     let late = whirl_lines(&x[half..], &y[half..], dt, &options.lines)?;
     let strongest = late.first().map_or(0.0, |l| l.amplitude);
     let slowest = late
@@ -144,7 +153,13 @@ pub fn analyse_orbit(
     }
     let from = settling.start_index;
     let orbit = orbit_size(&x[from..], &y[from..]);
-    let lines = whirl_lines(&x[from..], &y[from..], dt, &options.lines)?;
+    let spectral_from = from.max(n.saturating_sub(options.max_spectrum_samples.max(16)));
+    // On long records both spectra are of the same last samples.
+    let lines = if spectral_from == half {
+        late
+    } else {
+        whirl_lines(&x[spectral_from..], &y[spectral_from..], dt, &options.lines)?
+    };
     let subsynchronous = dominant_subsynchronous(&lines, running_hz, options.subsynchronous_below);
     let limit_cycle = classify(&settling, period, t[0]);
     Ok(OrbitAnalysis {
@@ -153,6 +168,7 @@ pub fn analyse_orbit(
         settling,
         orbit,
         lines,
+        spectrum_start_index: spectral_from,
         subsynchronous,
         limit_cycle,
     })

@@ -10,7 +10,7 @@
 //! FFT. Peaks are refined between bins by maximising the windowed DTFT, which also gives their
 //! amplitude free of the window's scalloping loss.
 
-use super::fft::{dtft_at, fft_forward, hann, next_power_of_two, Complex, Complex64};
+use super::fft::{dtft_peak, fft_forward, hann, next_power_of_two, Complex64};
 use super::ResultsError;
 use serde::{Deserialize, Serialize};
 
@@ -81,8 +81,9 @@ impl Default for LineOptions {
 
 /// A uniformly sampled orbit record with its window, ready for spectra and line search.
 struct Prepared {
-    z: Vec<Complex>,
-    window: Vec<f64>,
+    /// Windowed, mean-free samples, real and imaginary parts apart (the DTFT vectorises).
+    re: Vec<f64>,
+    im: Vec<f64>,
     window_sum: f64,
     dt: f64,
 }
@@ -114,12 +115,13 @@ fn prepare(x: &[f64], y: &[f64], dt: f64) -> Result<Prepared, ResultsError> {
         x.iter().sum::<f64>() / n as f64,
         y.iter().sum::<f64>() / n as f64,
     );
-    let z: Vec<Complex> = x.iter().zip(y).map(|(a, b)| (a - mx, b - my)).collect();
     let window = hann(n);
     let window_sum = window.iter().sum();
+    let re = x.iter().zip(&window).map(|(a, w)| w * (a - mx)).collect();
+    let im = y.iter().zip(&window).map(|(b, w)| w * (b - my)).collect();
     Ok(Prepared {
-        z,
-        window,
+        re,
+        im,
         window_sum,
         dt,
     })
@@ -127,11 +129,11 @@ fn prepare(x: &[f64], y: &[f64], dt: f64) -> Result<Prepared, ResultsError> {
 
 impl Prepared {
     fn spectrum(&self) -> Spectrum {
-        let n = self.z.len();
+        let n = self.re.len();
         let nfft = next_power_of_two(2 * n);
         let mut buf = vec![Complex64::new(0.0, 0.0); nfft];
-        for (b, (z, w)) in buf.iter_mut().zip(self.z.iter().zip(&self.window)) {
-            *b = Complex64::new(z.0 * w, z.1 * w);
+        for (b, (re, im)) in buf.iter_mut().zip(self.re.iter().zip(&self.im)) {
+            *b = Complex64::new(*re, *im);
         }
         fft_forward(&mut buf);
         let df = 1.0 / (nfft as f64 * self.dt);
@@ -145,7 +147,7 @@ impl Prepared {
                 k as f64
             };
             f.push(signed * df);
-            a.push(buf[k].re.hypot(buf[k].im) / self.window_sum);
+            a.push((buf[k].re * buf[k].re + buf[k].im * buf[k].im).sqrt() / self.window_sum);
         }
         Spectrum {
             frequency_hz: f,
@@ -155,34 +157,11 @@ impl Prepared {
         }
     }
 
-    fn amplitude_at(&self, f: f64) -> f64 {
-        let (re, im) = dtft_at(&self.z, &self.window, self.dt, f);
-        re.hypot(im) / self.window_sum
-    }
-
-    /// Golden-section search for the local maximum of |DTFT| in [a, b].
-    fn refine(&self, mut a: f64, mut b: f64) -> (f64, f64) {
-        let g = 0.5 * (5f64.sqrt() - 1.0);
-        let mut c = b - g * (b - a);
-        let mut d = a + g * (b - a);
-        let (mut fc, mut fd) = (self.amplitude_at(c), self.amplitude_at(d));
-        for _ in 0..40 {
-            if fc > fd {
-                b = d;
-                d = c;
-                fd = fc;
-                c = b - g * (b - a);
-                fc = self.amplitude_at(c);
-            } else {
-                a = c;
-                c = d;
-                fc = fd;
-                d = a + g * (b - a);
-                fd = self.amplitude_at(d);
-            }
-        }
-        let f = 0.5 * (a + b);
-        (f, self.amplitude_at(f))
+    /// The local maximum of the windowed DTFT's magnitude in [a, b] Hz, from `start`: its
+    /// frequency and window-normalised amplitude.
+    fn refine(&self, a: f64, b: f64, start: f64) -> (f64, f64) {
+        let (f, magnitude) = dtft_peak(&self.re, &self.im, self.dt, a, b, start);
+        (f, magnitude / self.window_sum)
     }
 }
 
@@ -225,7 +204,7 @@ pub fn whirl_lines(
         {
             continue;
         }
-        let (f, amp) = p.refine(f0 - df, f0 + df);
+        let (f, amp) = p.refine(f0 - df, f0 + df, f0);
         if f.abs() < min_f || amp < options.relative_threshold * strongest {
             continue;
         }

@@ -7,7 +7,9 @@ use super::{StudyError, M_PER_MIL, N_PER_LBF};
 use crate::analysis::{static_equilibrium, EquilibriumOptions};
 use crate::fe::Rotor;
 use crate::model::{BearingKind, RingSpeed, RotorModel};
-use crate::results::{analyse_orbit, AnalysisOptions, LimitCycle, OrbitAnalysis, Whirl, WhirlLine};
+use crate::results::{
+    analyse_orbit, AnalysisOptions, LimitCycle, OrbitAnalysis, ResultsError, Whirl, WhirlLine,
+};
 use crate::transient::{SimSettings, Simulator, UniformSampler, MAX_SHAFT_SPEED};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -312,25 +314,7 @@ pub fn run_constant_speed_with_progress(
         n + 1,
     );
     series.push(0.0, settings.speed, sim.outputs());
-    // The integrator keeps its own steps; the samples are interpolated inside them, so the
-    // solution does not depend on the sampling. It lands only at the end of each chunk.
-    let mut sampler = UniformSampler::new(&sim, settings.sample)?;
-    let end = n as f64 * settings.sample;
-    // (A hair of tolerance: a duration of whole chunks must not leave a sliver of a last chunk.)
-    let chunks = (end / SAMPLING_CHUNK * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-    let mut out = sim.outputs().clone();
-    for c in 1..=chunks {
-        let t_end = if c == chunks {
-            end
-        } else {
-            c as f64 * SAMPLING_CHUNK
-        };
-        for (t, y) in sampler.advance(&mut sim, t_end, None)? {
-            sim.outputs_at(*t, y, &mut out);
-            series.push(*t, settings.speed, &out);
-        }
-        progress(c as f64 / chunks as f64);
-    }
+    let series = record_on_a_second_thread(&mut sim, settings, n, series, progress)?;
     if series.time.len() != n + 1 {
         return Err(StudyError::Model(format!(
             "internal: {} samples recorded, {} expected",
@@ -338,26 +322,132 @@ pub fn run_constant_speed_with_progress(
             n + 1
         )));
     }
-    let analyses = model
-        .probes
-        .iter()
-        .enumerate()
-        .map(|(i, _)| {
-            analyse_orbit(
-                &series.time,
-                &series.probe_x[i],
-                &series.probe_y[i],
-                settings.speed / (2.0 * PI),
-                &settings.analysis,
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let analyses = analyse_probes(&series, settings.speed / (2.0 * PI), &settings.analysis)?;
     let summary = summarise(model, settings, &series, &analyses);
     Ok(TransientRun {
         series,
         analyses,
         summary,
     })
+}
+
+/// Samples of one integration chunk for the recorder: (t, y) rows of `stride` values, and the
+/// quasi-static rings' warm starts at the chunk's end.
+#[derive(Default)]
+struct Chunk {
+    rows: Vec<f64>,
+    ring_guess: Vec<f64>,
+}
+
+/// Integrate `sim` to sample `n` and record every sample into `series`. The integrator keeps its
+/// own steps; the samples are interpolated inside them, so the solution does not depend on the
+/// sampling, and it lands only at the end of each chunk. The outputs of the samples (bearing
+/// reports: films, forces, friction) are evaluated on a second thread while the integrator goes
+/// on: they cost about half as much as the integration at the default 10 us.
+fn record_on_a_second_thread(
+    sim: &mut Simulator,
+    settings: &RunSettings,
+    n: usize,
+    mut series: TimeSeries,
+    progress: &mut dyn FnMut(f64),
+) -> Result<TimeSeries, StudyError> {
+    let mut sampler = UniformSampler::new(sim, settings.sample)?;
+    let end = n as f64 * settings.sample;
+    // (A hair of tolerance: a duration of whole chunks must not leave a sliver of a last chunk.)
+    let chunks = (end / SAMPLING_CHUNK * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    let stride = 1 + sim.state().y.len();
+    let mut evaluator = sim.output_evaluator();
+    let mut out = sim.outputs().clone();
+    let speed = settings.speed;
+    std::thread::scope(|scope| {
+        let (to_recorder, arriving) = std::sync::mpsc::sync_channel::<Chunk>(16);
+        let (give_back, spare) = std::sync::mpsc::channel::<Chunk>();
+        let recorder = scope.spawn(move || {
+            for chunk in arriving {
+                evaluator.sync(&chunk.ring_guess);
+                for row in chunk.rows.chunks_exact(stride) {
+                    evaluator.outputs_at(row[0], &row[1..], &mut out);
+                    series.push(row[0], speed, &out);
+                }
+                // The integrating side may have stopped already; the buffer is then dropped.
+                let _ = give_back.send(chunk);
+            }
+            series
+        });
+        let integrated = (|| -> Result<(), StudyError> {
+            for c in 1..=chunks {
+                let t_end = if c == chunks {
+                    end
+                } else {
+                    c as f64 * SAMPLING_CHUNK
+                };
+                let mut chunk = spare.try_recv().unwrap_or_default();
+                chunk.rows.clear();
+                for (t, y) in sampler.advance(sim, t_end, None)? {
+                    chunk.rows.push(*t);
+                    chunk.rows.extend_from_slice(y);
+                }
+                chunk.ring_guess.clear();
+                chunk.ring_guess.extend(sim.system().ring_guess());
+                if to_recorder.send(chunk).is_err() {
+                    break; // the recorder has panicked: its join below reports it
+                }
+                progress(c as f64 / chunks as f64);
+            }
+            Ok(())
+        })();
+        drop(to_recorder);
+        let series = recorder
+            .join()
+            .unwrap_or_else(|e| std::panic::resume_unwind(e));
+        integrated.map(|()| series)
+    })
+}
+
+/// The orbit analysis of every probe, spread over the machine's cores (the probes are
+/// independent and each analysis reads only its own record).
+fn analyse_probes(
+    series: &TimeSeries,
+    running_hz: f64,
+    options: &AnalysisOptions,
+) -> Result<Vec<OrbitAnalysis>, StudyError> {
+    let count = series.probe_x.len();
+    let analyse = |i: usize| {
+        analyse_orbit(
+            &series.time,
+            &series.probe_x[i],
+            &series.probe_y[i],
+            running_hz,
+            options,
+        )
+    };
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(count);
+    if threads <= 1 {
+        return Ok((0..count).map(analyse).collect::<Result<Vec<_>, _>>()?);
+    }
+    let mut done: Vec<(usize, Result<OrbitAnalysis, ResultsError>)> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|w| {
+                s.spawn(move || {
+                    (w..count)
+                        .step_by(threads)
+                        .map(|i| (i, analyse(i)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    done.sort_by_key(|(i, _)| *i);
+    Ok(done
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect::<Result<Vec<_>, _>>()?)
 }
 
 fn summarise(

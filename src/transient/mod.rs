@@ -22,7 +22,7 @@ pub use oil::{OilLaw, NOMINAL_SUPPLY_TEMPERATURE};
 pub use sampling::UniformSampler;
 
 pub use simulator::{
-    BearingOutput, ProbeOutput, RubOutput, SimError, SimOutputs, SimSettings, SimState, Simulator,
-    SolverKind, AUTO_IMPLICIT_RTOL, DEFAULT_RELATIVE_TOLERANCE, FIXED_COST_STEP, MAX_SHAFT_SPEED,
-    TIME_RESOLUTION,
+    BearingOutput, OutputEvaluator, ProbeOutput, RubOutput, SimError, SimOutputs, SimSettings,
+    SimState, Simulator, SolverKind, AUTO_IMPLICIT_RTOL, DEFAULT_RELATIVE_TOLERANCE,
+    FIXED_COST_STEP, MAX_SHAFT_SPEED, TIME_RESOLUTION,
 };

@@ -173,6 +173,26 @@ fn fill_outputs(sys: &RotorBearingSystem, w: f64, t: f64, y: &[f64], out: &mut S
     }
 }
 
+/// [`Simulator::outputs_at`] detached from the simulator, for states it has passed at the speed
+/// it had when the evaluator was made. Quasi-static rings start their solution from the warm
+/// starts last given by `sync`, as `outputs_at` starts from the simulator's current ones.
+#[derive(Debug, Clone)]
+pub struct OutputEvaluator {
+    system: RotorBearingSystem,
+    shaft_speed: f64,
+}
+
+impl OutputEvaluator {
+    /// Take over the simulator's current warm starts of quasi-static rings.
+    pub fn sync(&mut self, ring_guess: &[f64]) {
+        self.system.set_ring_guess(ring_guess);
+    }
+
+    pub fn outputs_at(&self, t: f64, y: &[f64], out: &mut SimOutputs) {
+        fill_outputs(&self.system, self.shaft_speed, t, y, out);
+    }
+}
+
 /// Error of the transient layer; the system's and the integrator's errors are kept as sources.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum SimError {
@@ -686,6 +706,15 @@ impl Simulator {
     /// between two of its steps: `UniformSampler`), at the current shaft speed.
     pub fn outputs_at(&self, t: f64, y: &[f64], out: &mut SimOutputs) {
         fill_outputs(&self.system, self.state.shaft_speed, t, y, out);
+    }
+
+    /// A copy of this simulator's output evaluation ([`Simulator::outputs_at`]) that can run on
+    /// another thread while the simulator integrates on: a constant-speed run's recorder.
+    pub fn output_evaluator(&self) -> OutputEvaluator {
+        OutputEvaluator {
+            system: self.system.clone(),
+            shaft_speed: self.state.shaft_speed,
+        }
     }
 
     pub fn outputs(&self) -> &SimOutputs {

@@ -538,7 +538,7 @@ fn transient_plot(run: &TransientRun, study: Option<Study>) -> String {
     .subtitle("after the start-up transient, Hann window")
     .legend(LegendPosition::TopLeft);
     for (i, p) in s.probes.iter().enumerate() {
-        let from = run.analyses[i].settling.start_index;
+        let from = run.analyses[i].spectrum_start_index;
         if let Ok(sp) = turborotor::results::whirl_spectrum(
             &ser.probe_x[i][from..],
             &ser.probe_y[i][from..],
