@@ -64,6 +64,24 @@ pub fn twiddle_table(m: usize) -> Vec<Complex> {
 /// (the recurrence's round-off grows like its length times 1e-16), keep the lanes independent
 /// (SIMD).
 pub fn dtft_moments<const J: usize>(re: &[f64], im: &[f64], theta: f64) -> [Complex; J] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        return unsafe { dtft_moments_avx2(re, im, theta) };
+    }
+    dtft_moments_lanes(re, im, theta)
+}
+
+/// The kernel with 4-wide AVX2 arithmetic: plain multiplies and adds (no fused multiply-add),
+/// so the values are the same as the scalar build's.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn dtft_moments_avx2<const J: usize>(re: &[f64], im: &[f64], theta: f64) -> [Complex; J] {
+    dtft_moments_lanes(re, im, theta)
+}
+
+#[inline(always)]
+fn dtft_moments_lanes<const J: usize>(re: &[f64], im: &[f64], theta: f64) -> [Complex; J] {
     const LANES: usize = 4;
     const RESEED: usize = 1024;
     let n = re.len().min(im.len());
@@ -84,17 +102,22 @@ pub fn dtft_moments<const J: usize>(re: &[f64], im: &[f64], theta: f64) -> [Comp
     let re_chunks = re.chunks_exact(LANES);
     let n_full = n - re_chunks.remainder().len();
     for (k, (zr, zi)) in re_chunks.zip(im.chunks_exact(LANES)).enumerate() {
-        for r in 0..LANES {
-            let mut vr = zr[r] * cr[r] - zi[r] * ci[r];
-            let mut vi = zr[r] * ci[r] + zi[r] * cr[r];
-            for j in 0..J {
-                sr[j][r] += vr;
-                si[j][r] += vi;
-                vr *= m[r];
-                vi *= m[r];
+        // Whole lane arrays, one operation at a time (vector registers).
+        let (Ok(zr), Ok(zi)) = (<&[f64; LANES]>::try_from(zr), <&[f64; LANES]>::try_from(zi))
+        else {
+            break;
+        };
+        let mut vr: [f64; LANES] = std::array::from_fn(|r| zr[r] * cr[r] - zi[r] * ci[r]);
+        let mut vi: [f64; LANES] = std::array::from_fn(|r| zr[r] * ci[r] + zi[r] * cr[r]);
+        for j in 0..J {
+            sr[j] = std::array::from_fn(|r| sr[j][r] + vr[r]);
+            si[j] = std::array::from_fn(|r| si[j][r] + vi[r]);
+            if j + 1 < J {
+                vr = std::array::from_fn(|r| vr[r] * m[r]);
+                vi = std::array::from_fn(|r| vi[r] * m[r]);
             }
-            m[r] += LANES as f64;
         }
+        m = std::array::from_fn(|r| m[r] + LANES as f64);
         if k % RESEED == RESEED - 1 {
             (cr, ci) = seed(LANES * (k + 1));
         } else {
@@ -122,13 +145,14 @@ pub fn dtft_moments<const J: usize>(re: &[f64], im: &[f64], theta: f64) -> [Comp
 
 /// The local maximum of |S(f)| (S the DTFT of the windowed samples `re` + i `im`, taken every `dt`
 /// seconds) in [lo, hi] Hz, from `start`: safeguarded Newton steps on |S|^2 (a bisection step
-/// whenever Newton would leave the bracket or the curvature is not negative), converged to a
-/// millionth of a bin. Returns the frequency and |S| there. Three or four passes over the
-/// samples, where a golden-section search needs forty.
+/// whenever Newton would leave the bracket or the curvature is not negative), until a step is
+/// below 1e-5 of a bin. Returns the frequency of the last step and |S| one step before (off by
+/// the square of that step: below 1e-10 relative). Two to four passes over the samples, where
+/// a golden-section search needs forty.
 pub fn dtft_peak(re: &[f64], im: &[f64], dt: f64, lo: f64, hi: f64, start: f64) -> (f64, f64) {
     let per_hz = 2.0 * PI * dt;
     let n = re.len().min(im.len()).max(1);
-    let tolerance = 1e-6 * 2.0 * PI / n as f64;
+    let tolerance = 1e-5 * 2.0 * PI / n as f64;
     let (mut a, mut b) = (lo * per_hz, hi * per_hz);
     let mut theta = (start * per_hz).clamp(a, b);
     let mut amplitude = 0.0;
@@ -151,10 +175,11 @@ pub fn dtft_peak(re: &[f64], im: &[f64], dt: f64, lo: f64, hi: f64, start: f64) 
         } else {
             0.5 * (a + b)
         };
-        if (next - theta).abs() <= tolerance || b - a <= tolerance {
+        let converged = (next - theta).abs() <= tolerance || b - a <= tolerance;
+        theta = next;
+        if converged {
             break;
         }
-        theta = next;
     }
     (theta / per_hz, amplitude)
 }

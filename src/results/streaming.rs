@@ -12,7 +12,7 @@
 //!
 //! Pure numerics: no simulator, no FMI types.
 
-use super::fft::{twiddle_table, Complex, Complex64};
+use super::fft::{dtft_moments, dtft_peak, twiddle_table, Complex, Complex64};
 use rustfft::{Fft, FftPlanner};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -91,12 +91,11 @@ impl HermiteResampler {
                     let h10 = s3 - 2.0 * s2 + s;
                     let h01 = -2.0 * s3 + 3.0 * s2;
                     let h11 = s3 - s2;
-                    for c in 0..n {
-                        self.scratch[c] = h00 * self.last_p[c]
-                            + h * h10 * self.last_v[c]
-                            + h01 * p[c]
-                            + h * h11 * v[c];
-                    }
+                    hermite(
+                        &mut self.scratch[..n],
+                        [h00, h * h10, h01, h * h11],
+                        [&self.last_p[..n], &self.last_v[..n], &p[..n], &v[..n]],
+                    );
                 }
                 emit(&self.scratch[..n]);
                 self.next += 1;
@@ -106,6 +105,15 @@ impl HermiteResampler {
         self.last_t = t;
         self.last_p[..n].copy_from_slice(&p[..n]);
         self.last_v[..n].copy_from_slice(&v[..n]);
+    }
+}
+
+/// out = w0 p0 + w1 v0 + w2 p1 + w3 v1 per channel: slices of their own, so that the compiler
+/// knows `out` aliases none of them (the loop vectorises).
+fn hermite(out: &mut [f64], w: [f64; 4], [p0, v0, p1, v1]: [&[f64]; 4]) {
+    let terms = p0.iter().zip(v0).zip(p1.iter().zip(v1));
+    for (o, ((a, b), (c, d))) in out.iter_mut().zip(terms) {
+        *o = w[0] * a + w[1] * b + w[2] * c + w[3] * d;
     }
 }
 
@@ -235,6 +243,7 @@ pub struct SlidingExtent {
     /// cos and sin of each direction (separate arrays: the projections vectorise).
     cos: Vec<f64>,
     sin: Vec<f64>,
+
     /// Block length = window length = ring capacity.
     capacity: usize,
     /// Samples in the current block (0 .. capacity).
@@ -275,6 +284,7 @@ impl SlidingExtent {
             pairs: pairs.to_vec(),
             cos: dirs.iter().map(|d| d.0).collect(),
             sin: dirs.iter().map(|d| d.1).collect(),
+
             capacity,
             head_len: 0,
             has_tail: false,
@@ -328,18 +338,24 @@ impl SlidingExtent {
     fn absorb(&mut self, ring: &SampleRing, seq: u64) {
         let lanes = self.lanes();
         let row = self.head_len * lanes..(self.head_len + 1) * lanes;
-        let projected = &mut self.tail_max[row];
-        Self::project((&self.pairs, &self.cos, &self.sin), ring, seq, projected);
-        for ((hi, lo), &v) in self
-            .head_max
-            .iter_mut()
-            .zip(self.head_min.iter_mut())
-            .zip(projected.iter())
-        {
-            // Selects (maxpd/minpd), the same operations in every replay.
-            *hi = if v > *hi { v } else { *hi };
-            *lo = if v < *lo { v } else { *lo };
+        let args = AbsorbLanes {
+            projected: &mut self.tail_max[row],
+            hi: &mut self.head_max,
+            lo: &mut self.head_min,
+            cos: &self.cos,
+            sin: &self.sin,
+            pairs: &self.pairs,
+            ring,
+            seq,
+        };
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            unsafe { absorb_lanes_avx2(args) };
+            self.head_len += 1;
+            return;
         }
+        absorb_lanes(args);
         self.head_len += 1;
     }
 
@@ -462,11 +478,112 @@ impl SlidingExtent {
     }
 }
 
+/// Lanes of `absorb`: the tail row taking the projections, the head's running max and min,
+/// the directions' cosines and sines, the orbits' (x, y) channels, and the sample.
+struct AbsorbLanes<'a> {
+    projected: &'a mut [f64],
+    hi: &'a mut [f64],
+    lo: &'a mut [f64],
+    cos: &'a [f64],
+    sin: &'a [f64],
+    pairs: &'a [(usize, usize)],
+    ring: &'a SampleRing,
+    seq: u64,
+}
+
+/// Projection and running extrema of every lane. Plain multiplies and adds (no fused
+/// multiply-add) and selects: the vector and scalar builds give the same values.
+#[inline(always)]
+fn absorb_lanes(l: AbsorbLanes) {
+    if l.cos.len() == DIRECTIONS_UNROLLED {
+        absorb_orbits::<DIRECTIONS_UNROLLED>(l);
+    } else {
+        absorb_orbits_any(l);
+    }
+}
+
+/// The running outputs' direction count: their orbits' lanes as fixed-size arrays, which the
+/// compiler unrolls into whole vector registers.
+const DIRECTIONS_UNROLLED: usize = 12;
+
+#[inline(always)]
+fn absorb_orbits<const D: usize>(l: AbsorbLanes) {
+    let (Ok(cos), Ok(sin)) = (<&[f64; D]>::try_from(l.cos), <&[f64; D]>::try_from(l.sin)) else {
+        return;
+    };
+    let orbits = l
+        .projected
+        .chunks_exact_mut(D)
+        .zip(l.hi.chunks_exact_mut(D))
+        .zip(l.lo.chunks_exact_mut(D))
+        .zip(l.pairs);
+    for (((o, h), w), &(cx, cy)) in orbits {
+        let (Ok(o), Ok(h), Ok(w)) = (
+            <&mut [f64; D]>::try_from(o),
+            <&mut [f64; D]>::try_from(h),
+            <&mut [f64; D]>::try_from(w),
+        ) else {
+            return;
+        };
+        let (x, y) = (l.ring.value(l.seq, cx), l.ring.value(l.seq, cy));
+        // Whole arrays computed before they are stored: no store can alias a later load, so
+        // the compiler keeps them in vector registers.
+        let v: [f64; D] = std::array::from_fn(|j| x * cos[j] + y * sin[j]);
+        let high: [f64; D] = std::array::from_fn(|j| if v[j] > h[j] { v[j] } else { h[j] });
+        let low: [f64; D] = std::array::from_fn(|j| if v[j] < w[j] { v[j] } else { w[j] });
+        (*o, *h, *w) = (v, high, low);
+    }
+}
+
+#[inline(always)]
+fn absorb_orbits_any(l: AbsorbLanes) {
+    let d = l.cos.len();
+    let orbits = l
+        .projected
+        .chunks_exact_mut(d)
+        .zip(l.hi.chunks_exact_mut(d))
+        .zip(l.lo.chunks_exact_mut(d))
+        .zip(l.pairs);
+    for (((o, h), w), &(cx, cy)) in orbits {
+        let (x, y) = (l.ring.value(l.seq, cx), l.ring.value(l.seq, cy));
+        for j in 0..d {
+            let v = x * l.cos[j] + y * l.sin[j];
+            o[j] = v;
+            h[j] = if v > h[j] { v } else { h[j] };
+            w[j] = if v < w[j] { v } else { w[j] };
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn absorb_lanes_avx2(lanes: AbsorbLanes) {
+    absorb_lanes(lanes);
+}
+
 /// One row of the suffix pass: running extrema `hi`, `lo` take in the projections in `th`,
-/// which become the row's suffix max, and `tl` its suffix min. A function of its own so that
-/// the four slices are known not to overlap (the loop vectorises).
-#[inline(never)]
+/// which become the row's suffix max, and `tl` its suffix min (4-wide AVX2 where the CPU has
+/// it: selects only, the same values).
 fn suffix_row(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        unsafe { suffix_row_avx2(hi, lo, th, tl) };
+        return;
+    }
+    suffix_row_lanes(hi, lo, th, tl);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn suffix_row_avx2(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
+    suffix_row_lanes(hi, lo, th, tl);
+}
+
+/// A function of its own so that the four slices are known not to overlap (the loop
+/// vectorises).
+#[inline(always)]
+fn suffix_row_lanes(hi: &mut [f64], lo: &mut [f64], th: &mut [f64], tl: &mut [f64]) {
     for (((h, l), t), u) in hi.iter_mut().zip(lo.iter_mut()).zip(th).zip(tl) {
         let v = *t;
         *h = if v > *h { v } else { *h };
@@ -655,52 +772,8 @@ impl WhirlEstimator {
     /// |windowed DTFT| / window sum of the stored samples at `f` [Hz]: the radius of a forward
     /// circular component at exactly f (negative f: backward).
     fn amplitude_at(&self, f: f64, dt: f64) -> f64 {
-        const LANES: usize = 4;
-        /// Chunks of LANES samples between re-seeds of the phasors (round-off of the recurrence
-        /// grows like its length times 1e-16).
-        const RESEED: usize = 1024;
-        let step = -2.0 * PI * f * dt;
-        let phasor = |k: usize| {
-            let (s, c) = (step * k as f64).sin_cos();
-            (c, s)
-        };
-        let mul = |a: Complex, b: Complex| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
-        // Four interleaved phasor chains (samples 4 j + r), each advanced by four steps: the
-        // recurrences are independent, and real and imaginary parts sit in lane arrays, so the
-        // lanes run in parallel (SIMD).
-        let p1 = phasor(1);
-        let p2 = mul(p1, p1);
-        let (ar, ai) = mul(p2, p2);
-        let seed = |base: Complex| {
-            let ph = [base, mul(base, p1), mul(base, p2), mul(mul(base, p2), p1)];
-            (ph.map(|p| p.0), ph.map(|p| p.1))
-        };
-        let (mut cr, mut ci) = seed((1.0, 0.0));
-        let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
-        let re_chunks = self.z_re.chunks_exact(LANES);
-        let n_full = self.z_re.len() - re_chunks.remainder().len();
-        for (j, (zr, zi)) in re_chunks.zip(self.z_im.chunks_exact(LANES)).enumerate() {
-            for r in 0..LANES {
-                sr[r] += zr[r] * cr[r] - zi[r] * ci[r];
-                si[r] += zr[r] * ci[r] + zi[r] * cr[r];
-            }
-            if j % RESEED == RESEED - 1 {
-                (cr, ci) = seed(phasor(LANES * (j + 1)));
-            } else {
-                for r in 0..LANES {
-                    (cr[r], ci[r]) = (cr[r] * ar - ci[r] * ai, cr[r] * ai + ci[r] * ar);
-                }
-            }
-        }
-        let (mut re, mut im) = (sr.iter().sum::<f64>(), si.iter().sum::<f64>());
-        // The tail continues chain 0.
-        let mut p = (cr[0], ci[0]);
-        for (zr, zi) in self.z_re[n_full..].iter().zip(&self.z_im[n_full..]) {
-            re += zr * p.0 - zi * p.1;
-            im += zr * p.1 + zi * p.0;
-            p = mul(p, p1);
-        }
-        (re * re + im * im).sqrt() / self.window_sum
+        let [s] = dtft_moments::<1>(&self.z_re, &self.z_im, 2.0 * PI * f * dt);
+        (s.0 * s.0 + s.1 * s.1).sqrt() / self.window_sum
     }
 
     /// Dominant forward sub-synchronous whirl of z = x + i y (channels `cx`, `cy`), sampled every
@@ -779,8 +852,8 @@ impl WhirlEstimator {
         let Some((k, _)) = best else {
             return result;
         };
-        // Parabola through the log magnitudes of the three bins, then on the DTFT itself with
-        // shrinking spacing (the windowed tone's |DTFT| peaks exactly at its frequency).
+        // Parabola through the log magnitudes of the three bins for the start, then Newton
+        // steps on the DTFT itself within the neighbouring bins.
         let (a, b, c) = (
             mag(k - 1).max(1e-300).ln(),
             mag(k).max(1e-300).ln(),
@@ -792,21 +865,15 @@ impl WhirlEstimator {
         } else {
             0.0
         };
-        let mut f = (k as f64 + delta) * df;
-        let mut h = 0.25 * df;
-        for _ in 0..3 {
-            let (a, b, c) = (
-                self.amplitude_at(f - h, dt),
-                self.amplitude_at(f, dt),
-                self.amplitude_at(f + h, dt),
-            );
-            let den = a - 2.0 * b + c;
-            if den < 0.0 {
-                f += h * (0.5 * (a - c) / den).clamp(-1.0, 1.0);
-            }
-            h *= 0.25;
-        }
-        let amplitude = self.amplitude_at(f, dt);
+        let (f, magnitude) = dtft_peak(
+            &self.z_re,
+            &self.z_im,
+            dt,
+            (k - 1) as f64 * df,
+            (k + 1) as f64 * df,
+            (k as f64 + delta) * df,
+        );
+        let amplitude = magnitude / self.window_sum;
         result.amplitude = amplitude;
         if amplitude >= self.search.threshold * sync && amplitude >= self.search.floor {
             result.frequency = f;

@@ -152,18 +152,7 @@ impl RunningOutputs {
     /// Take in the ODE state `y` at time `t` (after an accepted integrator step) as a knot.
     pub fn knot(&mut self, t: f64, y: &[f64]) {
         let nr = self.nr;
-        let (q, dq) = (&y[..nr], &y[nr..2 * nr]);
-        // All channels at once (independent sums, vectorised), each summed over k in order.
-        const C: usize = 2 * PROBE_COUNT;
-        let (mut p, mut v) = ([0.0; C], [0.0; C]);
-        for ((row, &qk), &vk) in self.rows.chunks_exact(C).zip(q).zip(dq) {
-            let row: &[f64; C] = row.try_into().unwrap_or(&[0.0; C]);
-            for c in 0..C {
-                p[c] += row[c] * qk;
-                v[c] += row[c] * vk;
-            }
-        }
-        (self.p, self.v) = (p, v);
+        (self.p, self.v) = probe_motion(&self.rows, &y[..nr], &y[nr..2 * nr]);
         let RunningState {
             resampler,
             ring,
@@ -253,6 +242,43 @@ impl RunningOutputs {
         self.update_amplitudes();
         Ok(())
     }
+}
+
+const CHANNELS: usize = 2 * PROBE_COUNT;
+
+/// Probe positions and velocities (x, y per probe) from the reduced positions `q` and
+/// velocities `dq`: all channels at once (independent sums), each summed over k in order. With
+/// 4-wide AVX2 arithmetic where the CPU has it: plain multiplies and adds, the same values.
+fn probe_motion(rows: &[f64], q: &[f64], dq: &[f64]) -> ([f64; CHANNELS], [f64; CHANNELS]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        return unsafe { probe_motion_avx2(rows, q, dq) };
+    }
+    probe_motion_lanes(rows, q, dq)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn probe_motion_avx2(
+    rows: &[f64],
+    q: &[f64],
+    dq: &[f64],
+) -> ([f64; CHANNELS], [f64; CHANNELS]) {
+    probe_motion_lanes(rows, q, dq)
+}
+
+#[inline(always)]
+fn probe_motion_lanes(rows: &[f64], q: &[f64], dq: &[f64]) -> ([f64; CHANNELS], [f64; CHANNELS]) {
+    let (mut p, mut v) = ([0.0; CHANNELS], [0.0; CHANNELS]);
+    for ((row, &qk), &vk) in rows.chunks_exact(CHANNELS).zip(q).zip(dq) {
+        let row: &[f64; CHANNELS] = row.try_into().unwrap_or(&[0.0; CHANNELS]);
+        for c in 0..CHANNELS {
+            p[c] += row[c] * qk;
+            v[c] += row[c] * vk;
+        }
+    }
+    (p, v)
 }
 
 /// Which running amplitude of a probe.
