@@ -1,17 +1,15 @@
-//! Generates Rust bindings for the project's own FMI 2.0 header (include/fmi2_turborotor.h).
-//! The FMI exports in src/fmi/exports.rs are type-checked against these bindings.
+//! Generates Rust bindings for the project's own FMI headers: include/fmi2_turborotor.h (FMI 2.0)
+//! and include/fmi3_turborotor.h (FMI 3.0). The C exports in src/fmi/exports.rs and
+//! src/fmi/fmi3/exports.rs are type-checked against these bindings.
 
 use std::path::PathBuf;
 
-fn main() {
-    let header = "include/fmi2_turborotor.h";
+fn bind(header: &str, prefix: &str, configure: impl FnOnce(bindgen::Builder) -> bindgen::Builder) {
     println!("cargo:rerun-if-changed={header}");
-    println!("cargo:rerun-if-changed=build.rs");
-
-    let bindings = bindgen::Builder::default()
+    let builder = bindgen::Builder::default()
         .header(header)
-        .allowlist_type("fmi2.*")
-        .allowlist_var("fmi2.*")
+        .allowlist_type(format!("{prefix}.*"))
+        .allowlist_var(format!("{prefix}.*"))
         // Enums arriving from C may hold any integer: newtype structs keep that defined behaviour.
         .default_enum_style(bindgen::EnumVariation::NewType {
             is_bitfield: false,
@@ -19,12 +17,23 @@ fn main() {
         })
         .derive_debug(true)
         .derive_default(false)
-        .layout_tests(false)
+        .layout_tests(false);
+    let bindings = configure(builder)
         .generate()
         .unwrap_or_else(|e| panic!("bindgen failed on {header}: {e}"));
-
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
     bindings
-        .write_to_file(out_dir.join("fmi2_bindings.rs"))
-        .unwrap_or_else(|e| panic!("cannot write fmi2 bindings: {e}"));
+        .write_to_file(out_dir.join(format!("{prefix}_bindings.rs")))
+        .unwrap_or_else(|e| panic!("cannot write {prefix} bindings: {e}"));
+}
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    bind("include/fmi2_turborotor.h", "fmi2", |b| b);
+    // C's bool as Rust's bool would make any byte other than 0 or 1 from an importer undefined
+    // behaviour; src/fmi/fmi3/bindings.rs declares fmi3Boolean and fmi3Clock as u8 (same size
+    // and passing convention), read as "non-zero is true".
+    bind("include/fmi3_turborotor.h", "fmi3", |b| {
+        b.blocklist_type("fmi3Boolean").blocklist_type("fmi3Clock")
+    });
 }

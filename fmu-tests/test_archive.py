@@ -118,11 +118,13 @@ def _dynamic_symbols(path, *flags):
     return [line.split()[-1] for line in out.splitlines() if line.strip()]
 
 
-def test_only_fmi2_symbols_exported(unzipdir):
+def test_only_fmi_symbols_exported(unzipdir):
+    # One library serves both FMUs: the 34 FMI 2.0 and the 75 FMI 3.0 functions, nothing else.
     defined = _dynamic_symbols(f"{unzipdir}/binaries/linux64/TurboRotor.so", "--defined-only")
-    functions = [s for s in defined if not s.startswith("fmi2")]
+    functions = [s for s in defined if not s.startswith(("fmi2", "fmi3"))]
     assert functions == [], f"non-FMI symbols exported: {functions[:10]}"
-    assert len(defined) == 34
+    assert len([s for s in defined if s.startswith("fmi2")]) == 34
+    assert len([s for s in defined if s.startswith("fmi3")]) == 75
 
 
 def test_glibc_floor_and_no_foreign_libraries(unzipdir):

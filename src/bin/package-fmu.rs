@@ -1,14 +1,17 @@
-//! Packages the FMI 2.0 Co-Simulation FMU `target/fmu/TurboRotor.fmu`.
+//! Packages the FMI 2.0 Co-Simulation FMU `target/fmu/TurboRotor.fmu` and the FMI 3.0 one,
+//! `target/fmu/TurboRotor-fmi3.fmu`, from one build of the shared library (it exports both
+//! standards' functions).
 //!
 //! Usage (the packager is behind the `packager` feature, which brings its `zip` dependency):
 //!   cargo run --release --features packager --bin package-fmu
-//!       build the portable cdylib (glibc 2.17, baseline x86_64) and write the FMU
+//!       build the portable cdylib (glibc 2.17, baseline x86_64) and write both FMUs
 //!   cargo run --features packager --bin package-fmu -- --debug
 //!       package a debug build (quick checks)
 //!   cargo run --features packager --bin package-fmu -- --host
 //!       build with the host's linker and glibc instead (no zig; the FMU then needs the host's glibc)
 //!   cargo run --features packager --bin package-fmu -- --write-model-description
-//!       regenerate the committed modelDescription/modelDescription.xml and docs/fmu.md
+//!       regenerate the committed modelDescription/modelDescription.xml,
+//!       modelDescription/fmi3/modelDescription.xml and docs/fmu.md
 //!
 //! A binary target does not build the crate's cdylib, so package-fmu builds it itself and takes
 //! the library path from cargo's JSON messages (that also honours CARGO_TARGET_DIR). The portable
@@ -21,7 +24,28 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 use turborotor::fmi::documentation;
+use turborotor::fmi::fmi3;
 use turborotor::fmi::model_description::{self, MODEL_IDENTIFIER};
+
+/// What differs between the two FMUs: the model description and the binaries' platform folder.
+struct Standard {
+    fmu_file: &'static str,
+    model_description: fn() -> String,
+    platform: &'static str,
+}
+
+const STANDARDS: [Standard; 2] = [
+    Standard {
+        fmu_file: "target/fmu/TurboRotor.fmu",
+        model_description: model_description::model_description_xml,
+        platform: "linux64",
+    },
+    Standard {
+        fmu_file: "target/fmu/TurboRotor-fmi3.fmu",
+        model_description: fmi3::model_description::model_description_xml,
+        platform: "x86_64-linux",
+    },
+];
 
 fn repo_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -33,6 +57,10 @@ fn write_committed_files() -> Result<(), String> {
         (
             model_description::COMMITTED_PATH,
             model_description::model_description_xml(),
+        ),
+        (
+            fmi3::model_description::COMMITTED_PATH,
+            fmi3::model_description::model_description_xml(),
         ),
         (documentation::MARKDOWN_PATH, documentation::markdown()),
     ] {
@@ -198,7 +226,7 @@ fn glibc_floor(library: &[u8]) -> Option<(Vec<u32>, String)> {
     best
 }
 
-fn package(library: &Path, fmu: &Path, portable: bool) -> Result<(), String> {
+fn package(library: &Path, fmu: &Path, standard: &Standard, portable: bool) -> Result<(), String> {
     use zip::write::SimpleFileOptions;
     let root = repo_root();
     let so =
@@ -225,11 +253,11 @@ fn package(library: &Path, fmu: &Path, portable: bool) -> Result<(), String> {
     let entries: Vec<(String, Vec<u8>, u32)> = vec![
         (
             "modelDescription.xml".into(),
-            model_description::model_description_xml().into_bytes(),
+            (standard.model_description)().into_bytes(),
             0o644,
         ),
         (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            format!("binaries/{}/{MODEL_IDENTIFIER}.so", standard.platform),
             so.clone(),
             0o755,
         ),
@@ -300,11 +328,14 @@ fn main() -> ExitCode {
         toolchain
             .and_then(|toolchain| build_cdylib(release, &toolchain))
             .and_then(|so| {
-                package(
-                    &so,
-                    &repo_root().join("target/fmu/TurboRotor.fmu"),
-                    portable,
-                )
+                STANDARDS.iter().try_for_each(|standard| {
+                    package(
+                        &so,
+                        &repo_root().join(standard.fmu_file),
+                        standard,
+                        portable,
+                    )
+                })
             })
     };
     match result {

@@ -6,118 +6,27 @@
 //! only state: `fmi2Component` is a `Box<Instance>`, `fmi2FMUstate` a `Box<SavedState>`.
 
 use super::bindings::*;
+use super::c_api::{self, input_slice, output_slice, Instantiation, FMI2_TAG};
 use super::error::FmuError;
-use super::fmu_state::{self, SavedState};
-use super::instance::{DerivativeOutcome, Instance, StepStatus};
+use super::instance::{DerivativeOutcome, Instance};
 use super::logging::{Category, Logger};
 use super::model_description::{guid, MODEL_IDENTIFIER};
 use super::resource_uri::resource_dir_from_uri;
-use std::ffi::{c_char, CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::path::PathBuf;
+use std::ffi::c_char;
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 const DISCARD: fmi2Status = fmi2Status::fmi2Discard;
+#[cfg_attr(not(test), allow(dead_code))]
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
 const WARNING: fmi2Status = fmi2Status::fmi2Warning;
 
-/// Tag stored first in every instance: a cheap check against foreign or freed pointers.
-const INSTANCE_TAG: u64 = 0x5452_424f_524f_544f;
-
-struct Component {
-    tag: u64,
-    instance: Instance,
-}
-
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic payload".to_string()
-    }
-}
-
-/// Run `body` on the instance behind `c`: NULL check, panic guard, error logging.
+/// Run `body` on the FMI 2.0 instance behind `c` (see `c_api::guarded`).
 fn with_instance(
     c: fmi2Component,
     function: &'static str,
     body: impl FnOnce(&mut Instance) -> Result<fmi2Status, FmuError>,
 ) -> fmi2Status {
-    if c.is_null() {
-        return ERROR; // no instance, hence no logger to report to
-    }
-    // SAFETY: a non-NULL fmi2Component is, per the FMI contract, a pointer returned by
-    // fmi2Instantiate and not yet freed; the tag check catches the most common misuse.
-    let component = unsafe { &mut *(c as *mut Component) };
-    if component.tag != INSTANCE_TAG {
-        return ERROR;
-    }
-    let instance = &mut component.instance;
-    instance
-        .logger
-        .log(OK, Category::Calls, &format!("{function} called"));
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
-        Ok(Ok(status)) => status,
-        Ok(Err(e)) => {
-            instance.logger.error(&format!("{function}: {e}"));
-            ERROR
-        }
-        Err(payload) => {
-            let message = format!(
-                "{function}: internal error (panic): {}",
-                panic_text(&*payload)
-            );
-            instance.logger.error(&message);
-            instance.fail(message);
-            ERROR
-        }
-    }
-}
-
-/// A slice from a C array; NULL is only allowed for an empty array.
-unsafe fn input_slice<'a, T>(
-    ptr: *const T,
-    n: usize,
-    name: &'static str,
-) -> Result<&'a [T], FmuError> {
-    if n == 0 {
-        Ok(&[])
-    } else if ptr.is_null() {
-        Err(FmuError::NullArgument(name))
-    } else {
-        Ok(std::slice::from_raw_parts(ptr, n))
-    }
-}
-
-unsafe fn output_slice<'a, T>(
-    ptr: *mut T,
-    n: usize,
-    name: &'static str,
-) -> Result<&'a mut [T], FmuError> {
-    if n == 0 {
-        Ok(&mut [])
-    } else if ptr.is_null() {
-        Err(FmuError::NullArgument(name))
-    } else {
-        Ok(std::slice::from_raw_parts_mut(ptr, n))
-    }
-}
-
-/// A C string argument as UTF-8.
-unsafe fn c_text(ptr: fmi2String, name: &'static str) -> Result<String, FmuError> {
-    if ptr.is_null() {
-        return Err(FmuError::NullArgument(name));
-    }
-    CStr::from_ptr(ptr)
-        .to_str()
-        .map(str::to_owned)
-        .map_err(|_| FmuError::InvalidValue {
-            name: name.into(),
-            value: "(bytes)".into(),
-            expected: "a UTF-8 string".into(),
-        })
+    c_api::guarded(c, FMI2_TAG, function, body)
 }
 
 // ---- inquiry ------------------------------------------------------------------------------------
@@ -142,17 +51,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance(c, "fmi2SetDebugLogging", |inst| {
-        let names = input_slice(categories, n_categories, "categories")?
-            .iter()
-            .map(|p| c_text(*p, "categories[i]"))
-            .collect::<Result<Vec<_>, _>>()?;
-        inst.logger
-            .set_debug_logging(logging_on != 0, &names)
-            .map_err(|m| FmuError::InvalidValue {
-                name: "categories".into(),
-                value: names.join(","),
-                expected: m,
-            })?;
+        let categories = input_slice(categories, n_categories, "categories")?;
+        c_api::set_debug_logging(inst, logging_on != 0, categories)?;
         Ok(OK)
     })
 }
@@ -179,84 +79,38 @@ pub unsafe extern "C" fn fmi2Instantiate(
     if callbacks.logger.is_none() {
         return std::ptr::null_mut();
     }
-    let name_text = if instance_name.is_null() {
-        None
-    } else {
-        Some(CStr::from_ptr(instance_name).to_owned())
+    let request = Instantiation {
+        function: "fmi2Instantiate",
+        tag: FMI2_TAG,
+        instance_name,
+        logging_on: logging_on != 0,
+        token_name: "fmuGUID",
+        token: fmu_guid,
+        expected_token: guid(),
     };
-    let shown_name = name_text.clone().unwrap_or_else(|| c"?".to_owned());
-    let early_logger = Logger::new(
-        callbacks.logger,
-        callbacks.componentEnvironment,
-        shown_name,
-        true,
-    );
-    let fail = |message: String| {
-        early_logger.error(&format!("fmi2Instantiate: {message}"));
-        std::ptr::null_mut()
-    };
-    let result = catch_unwind(AssertUnwindSafe(|| -> Result<Box<Component>, String> {
-        let name = match &name_text {
-            Some(n) if !n.to_bytes().is_empty() => n.clone(),
-            _ => return Err("instanceName is NULL or empty".into()),
-        };
+    let logger = |name, on| Logger::new(callbacks.logger, callbacks.componentEnvironment, name, on);
+    c_api::instantiate(request, logger, || {
         if fmu_type != fmi2Type::fmi2CoSimulation {
             return Err(format!(
                 "fmuType = {} is not supported: {MODEL_IDENTIFIER} is a Co-Simulation FMU only (fmi2CoSimulation = 1)",
                 fmu_type.0
             ));
         }
-        let expected = guid();
-        let given = c_text(fmu_guid, "fmuGUID").map_err(|e| e.to_string())?;
-        if given != expected {
-            return Err(format!(
-                "fmuGUID '{given}' does not match this binary's GUID '{expected}'"
-            ));
-        }
-        let resource_dir: Result<PathBuf, String> = if fmu_resource_location.is_null() {
+        Ok(if fmu_resource_location.is_null() {
             Err("fmuResourceLocation was NULL".into())
         } else {
-            let uri =
-                c_text(fmu_resource_location, "fmuResourceLocation").map_err(|e| e.to_string())?;
+            let uri = c_api::c_text(fmu_resource_location, "fmuResourceLocation")
+                .map_err(|e| e.to_string())?;
             resource_dir_from_uri(&uri).map_err(|e| e.to_string())
-        };
-        let logger = Logger::new(
-            callbacks.logger,
-            callbacks.componentEnvironment,
-            name,
-            logging_on != 0,
-        );
-        let instance = Instance::new(logger, resource_dir).map_err(|e| e.to_string())?;
-        instance
-            .logger
-            .event(&format!("instantiated (GUID {expected})"));
-        Ok(Box::new(Component {
-            tag: INSTANCE_TAG,
-            instance,
-        }))
-    }));
-    match result {
-        Ok(Ok(component)) => Box::into_raw(component) as fmi2Component,
-        Ok(Err(message)) => fail(message),
-        Err(payload) => fail(format!("internal error (panic): {}", panic_text(&*payload))),
-    }
+        })
+    })
 }
 
 /// # Safety
 /// `c` must be NULL or an instance from fmi2Instantiate that was not freed yet.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let component = c as *mut Component;
-    if (*component).tag != INSTANCE_TAG {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        (*component).tag = 0;
-        drop(Box::from_raw(component));
-    }));
+    c_api::free_instance(c, FMI2_TAG);
 }
 
 /// # Safety
@@ -349,11 +203,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     with_instance(c, "fmi2GetInteger", |_inst| {
         let vrs = input_slice(vr, nvr, "vr")?;
         output_slice(value, nvr, "value")?;
-        if let Some(first) = vrs.first() {
-            return Err(FmuError::Unsupported(format!(
-                "Integer value reference #r{first}#: this FMU has no Integer variables"
-            )));
-        }
+        c_api::no_variables("Integer", vrs)?;
         Ok(OK)
     })
 }
@@ -370,11 +220,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     with_instance(c, "fmi2GetBoolean", |inst| {
         let vrs = input_slice(vr, nvr, "vr")?;
         let out = output_slice(value, nvr, "value")?;
-        let mut values = vec![false; nvr];
-        inst.get_boolean(vrs, &mut values)?;
-        for (o, b) in out.iter_mut().zip(values) {
-            *o = b as fmi2Boolean;
-        }
+        c_api::get_booleans(inst, vrs, out)?;
         Ok(OK)
     })
 }
@@ -391,15 +237,8 @@ pub unsafe extern "C" fn fmi2GetString(
     with_instance(c, "fmi2GetString", |inst| {
         let vrs = input_slice(vr, nvr, "vr")?;
         let out = output_slice(value, nvr, "value")?;
-        let texts = inst.get_string(vrs)?;
         // Valid until the next call on this instance (FMI 2.0 section 2.1.7).
-        inst.string_buffer = texts
-            .into_iter()
-            .map(|t| CString::new(t).unwrap_or_default())
-            .collect();
-        for (o, s) in out.iter_mut().zip(&inst.string_buffer) {
-            *o = s.as_ptr();
-        }
+        c_api::get_strings(inst, vrs, out)?;
         Ok(OK)
     })
 }
@@ -433,11 +272,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     with_instance(c, "fmi2SetInteger", |_inst| {
         let vrs = input_slice(vr, nvr, "vr")?;
         input_slice(value, nvr, "value")?;
-        if let Some(first) = vrs.first() {
-            return Err(FmuError::Unsupported(format!(
-                "Integer value reference #r{first}#: this FMU has no Integer variables"
-            )));
-        }
+        c_api::no_variables("Integer", vrs)?;
         Ok(OK)
     })
 }
@@ -453,11 +288,8 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 ) -> fmi2Status {
     with_instance(c, "fmi2SetBoolean", |inst| {
         let vrs = input_slice(vr, nvr, "vr")?;
-        let values: Vec<bool> = input_slice(value, nvr, "value")?
-            .iter()
-            .map(|b| *b != 0)
-            .collect();
-        inst.set_boolean(vrs, &values)?;
+        let values = input_slice(value, nvr, "value")?;
+        c_api::set_booleans(inst, vrs, values)?;
         Ok(OK)
     })
 }
@@ -474,10 +306,7 @@ pub unsafe extern "C" fn fmi2SetString(
     with_instance(c, "fmi2SetString", |inst| {
         let vrs = input_slice(vr, nvr, "vr")?;
         // Copied: the caller's strings are only valid during the call.
-        let values = input_slice(value, nvr, "value")?
-            .iter()
-            .map(|p| c_text(*p, "value[i]"))
-            .collect::<Result<Vec<_>, _>>()?;
+        let values = c_api::c_texts(input_slice(value, nvr, "value")?, "value[i]")?;
         inst.set_string(vrs, &values)?;
         Ok(OK)
     })
@@ -485,42 +314,12 @@ pub unsafe extern "C" fn fmi2SetString(
 
 // ---- FMU state ----------------------------------------------------------------------------------
 
-/// A saved-state handle from the importer, checked.
-unsafe fn saved_state<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, FmuError> {
-    if state.is_null() {
-        return Err(FmuError::NullArgument("FMUstate"));
-    }
-    let saved = &mut *(state as *mut SavedState);
-    if !saved.is_valid() {
-        return Err(FmuError::State(
-            "the FMUstate handle is not a live state of this FMU".into(),
-        ));
-    }
-    Ok(saved)
-}
-
-/// Store `state` in `*target`: overwrite the state it points to, or allocate a new one.
-unsafe fn store_state(
-    target: *mut fmi2FMUstate,
-    state: super::instance::InstanceState,
-) -> Result<(), FmuError> {
-    if (*target).is_null() {
-        *target = Box::into_raw(Box::new(SavedState::new(state))) as fmi2FMUstate;
-    } else {
-        saved_state(*target)?.state = state;
-    }
-    Ok(())
-}
-
 /// # Safety
 /// `state` must point to NULL or to a live state of this FMU.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with_instance(c, "fmi2GetFMUstate", |inst| {
-        if state.is_null() {
-            return Err(FmuError::NullArgument("FMUstate"));
-        }
-        store_state(state, inst.snapshot())?;
+        c_api::get_fmu_state(inst, state)?;
         Ok(OK)
     })
 }
@@ -530,8 +329,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with_instance(c, "fmi2SetFMUstate", |inst| {
-        let snapshot = saved_state(state)?.state.clone();
-        inst.restore(&snapshot)?;
+        c_api::set_fmu_state(inst, state)?;
         Ok(OK)
     })
 }
@@ -544,16 +342,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, "fmi2FreeFMUstate", |_inst| {
-        if state.is_null() {
-            return Err(FmuError::NullArgument("FMUstate"));
-        }
-        if (*state).is_null() {
-            return Ok(OK);
-        }
-        let saved = saved_state(*state)?;
-        saved.invalidate();
-        drop(Box::from_raw(saved as *mut SavedState));
-        *state = std::ptr::null_mut();
+        c_api::free_fmu_state(state)?;
         Ok(OK)
     })
 }
@@ -567,10 +356,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     with_instance(c, "fmi2SerializedFMUstateSize", |_inst| {
-        if size.is_null() {
-            return Err(FmuError::NullArgument("size"));
-        }
-        *size = fmu_state::serialize(&saved_state(state)?.state, &guid())?.len();
+        c_api::serialized_size(state, &guid(), size)?;
         Ok(OK)
     })
 }
@@ -585,16 +371,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     with_instance(c, "fmi2SerializeFMUstate", |_inst| {
-        let bytes = fmu_state::serialize(&saved_state(state)?.state, &guid())?;
-        if size < bytes.len() {
-            return Err(FmuError::InvalidValue {
-                name: "size".into(),
-                value: size.to_string(),
-                expected: format!(">= {} (see fmi2SerializedFMUstateSize)", bytes.len()),
-            });
-        }
-        let out = output_slice(serialized as *mut u8, bytes.len(), "serializedState")?;
-        out.copy_from_slice(&bytes);
+        let out = serialized as *mut u8;
+        c_api::serialize(state, &guid(), out, size, "fmi2SerializedFMUstateSize")?;
         Ok(OK)
     })
 }
@@ -609,12 +387,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, "fmi2DeSerializeFMUstate", |_inst| {
-        if state.is_null() {
-            return Err(FmuError::NullArgument("FMUstate"));
-        }
-        let bytes = input_slice(serialized as *const u8, size, "serializedState")?;
-        let decoded = fmu_state::deserialize(bytes, &guid())?;
-        store_state(state, decoded)?;
+        c_api::deserialize(serialized as *const u8, size, &guid(), state)?;
         Ok(OK)
     })
 }
@@ -704,12 +477,8 @@ pub unsafe extern "C" fn fmi2DoStep(
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
     with_instance(c, "fmi2DoStep", |inst| {
-        Ok(
-            match inst.do_step(current_communication_point, communication_step_size)? {
-                StepStatus::Completed => OK,
-                StepStatus::InputClamped => WARNING,
-            },
-        )
+        let status = inst.do_step(current_communication_point, communication_step_size)?;
+        Ok(c_api::step_status(status))
     })
 }
 
@@ -844,15 +613,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 
 // ---- compile-time check of every export against the header's function types -----------------
 
-macro_rules! assert_signatures {
-    ($($name:ident : $ty:ident),* $(,)?) => {
-        $(const _: $ty = Some($name);)*
-        /// Names of all exported FMI functions (34 = 25 common + 9 Co-Simulation).
-        pub const EXPORTED_FUNCTIONS: &[&str] = &[$(stringify!($name)),*];
-    };
-}
-
-assert_signatures! {
+c_api::assert_signatures! {
     fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
     fmi2GetVersion: fmi2GetVersionTYPE,
     fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,

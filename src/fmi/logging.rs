@@ -1,8 +1,12 @@
 //! Logging through the importer's callback. Messages are passed as the argument of a "%s" format
 //! so that `%` in paths never reaches the importer's printf. Error messages are always reported
 //! (category logStatusError); the other categories follow loggingOn / fmi2SetDebugLogging.
+//!
+//! The shared core words its messages with the FMI 2.0 names (functions, states, types); a logger
+//! of an FMI 3.0 instance renames them (`fmi3_wording`) before they reach the importer.
 
 use super::bindings::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use super::fmi3::bindings::{fmi3LogMessageCallback, fmi3Status};
 use std::ffi::CString;
 
 /// Log categories declared in modelDescription.xml: (name, description).
@@ -36,9 +40,40 @@ impl Category {
     }
 }
 
+/// The importer's callback: FMI 2.0's printf-style logger or FMI 3.0's message callback.
+#[derive(Clone, Copy)]
+enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
+/// FMI 2.0 wording to FMI 3.0 wording: function names (fmi2* to fmi3*, FMUstate to FMUState),
+/// fmi2SetupExperiment's arguments now given to fmi3EnterInitializationMode, the state
+/// StepComplete now called Step Mode, the base type Real now Float64.
+pub fn fmi3_wording(message: &str) -> String {
+    if !message.contains("fmi2")
+        && !message.contains("FMI 2.0")
+        && !message.contains("StepComplete")
+        && !message.contains("type Real")
+    {
+        return message.to_string();
+    }
+    message
+        .replace("fmi2SetupExperiment", "fmi3EnterInitializationMode")
+        .replace("FMUstate", "FMUState")
+        .replace("fmi2DeSerialize", "fmi3Deserialize")
+        .replace("fmi2GetReal", "fmi3GetFloat64")
+        .replace("fmi2SetReal", "fmi3SetFloat64")
+        .replace("fmi2", "fmi3")
+        .replace("FMI 2.0.4", "FMI 3.0")
+        .replace("FMI 2.0", "FMI 3.0")
+        .replace("StepComplete", "StepMode")
+        .replace("type Real", "type Float64")
+}
+
 /// The importer's logger, its environment pointer and the copied instance name.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
@@ -53,13 +88,26 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
             environment,
             instance_name,
             logging_on,
             // logCalls is verbose: off until fmi2SetDebugLogging asks for it. With loggingOn
             // false, fmi2SetDebugLogging(true, [c]) enables category c only.
             enabled: [true, logging_on, logging_on, false],
+        }
+    }
+
+    /// The logger of an FMI 3.0 instance: `callback` is its logMessage function.
+    pub fn fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: fmi2ComponentEnvironment,
+        instance_name: CString,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
+            ..Logger::new(None, environment, instance_name, logging_on)
         }
     }
 
@@ -104,22 +152,39 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
-        let text = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
         let category_name = CString::new(category.name()).unwrap_or_default();
-        // SAFETY: the callback is the importer's logger (checked non-NULL at instantiation); all
-        // strings are NUL-terminated and outlive the call; "%s" consumes exactly one char*.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                category_name.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
+        let c_text = |text: &str| CString::new(text.replace('\0', "\\0")).unwrap_or_default();
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                let text = c_text(message);
+                // SAFETY: the callback is the importer's logger (checked non-NULL at
+                // instantiation); all strings are NUL-terminated and outlive the call; "%s"
+                // consumes exactly one char*.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status,
+                        category_name.as_ptr(),
+                        c"%s".as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                let text = c_text(&fmi3_wording(message));
+                // SAFETY: as above; FMI 3.0's callback takes the message itself (no format).
+                // The status values of both standards agree (OK 0 ... Fatal 4).
+                unsafe {
+                    callback(
+                        self.environment,
+                        fmi3Status(status.0),
+                        category_name.as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 

@@ -38,7 +38,7 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
     fnv1a64_from(0xcbf2_9ce4_8422_2325, bytes)
 }
 
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -58,7 +58,7 @@ pub fn number(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -68,7 +68,7 @@ fn causality_name(c: Causality) -> &'static str {
     }
 }
 
-fn variability_name(v: Variability) -> &'static str {
+pub(crate) fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Continuous => "continuous",
@@ -129,33 +129,8 @@ fn scalar_variable(out: &mut String, v: &Variable) {
     out.push_str("    </ScalarVariable>\n");
 }
 
-fn render(guid: &str) -> String {
-    let mut x = String::new();
-    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    // No "--" inside XML comments: the regeneration command is in the Rust test message.
-    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
-    let _ = writeln!(
-        x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n  \
-         description=\"{}\"\n  author=\"TurboRotor contributors\"\n  version=\"{}\"\n  \
-         copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
-         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
-         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
-        escape(DESCRIPTION),
-        env!("CARGO_PKG_VERSION"),
-        escape(env!("CARGO_PKG_LICENSE")),
-        env!("CARGO_PKG_VERSION"),
-    );
-    let _ = writeln!(
-        x,
-        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    needsExecutionTool=\"false\"\n    \
-         canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"true\"\n    \
-         maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    \
-         canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    \
-         canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    \
-         providesDirectionalDerivative=\"false\"/>"
-    );
-
+/// `<UnitDefinitions>` (the same in FMI 2.0 and 3.0).
+pub(crate) fn unit_definitions(x: &mut String) {
     x.push_str("  <UnitDefinitions>\n");
     for u in UNITS {
         let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
@@ -186,6 +161,87 @@ fn render(guid: &str) -> String {
         x.push_str("    </Unit>\n");
     }
     x.push_str("  </UnitDefinitions>\n");
+}
+
+/// `<LogCategories>`; `describe` words a category's description for the standard.
+pub(crate) fn log_categories(x: &mut String, describe: impl Fn(&str) -> String) {
+    x.push_str("  <LogCategories>\n");
+    for (name, description) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(&describe(description))
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+}
+
+/// `<DefaultExperiment>` (the same in FMI 2.0 and 3.0).
+pub(crate) fn default_experiment(x: &mut String) {
+    let (start, stop, tolerance, step) = DEFAULT_EXPERIMENT;
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>",
+        number(start),
+        number(stop),
+        number(tolerance),
+        number(step)
+    );
+}
+
+/// Outputs are rotor states: no direct feedthrough from the inputs (an empty dependency list).
+/// FMI 2.0 section 3.2.2 and FMI 3.0 section 2.4.8 list the same initial unknowns: the
+/// calculated outputs and every calculated parameter.
+pub(crate) fn is_initial_unknown(v: &Variable) -> bool {
+    matches!(
+        v.causality,
+        Causality::Output | Causality::CalculatedParameter
+    ) && v.initial == Initial::Calculated
+}
+
+/// 128 bits of fingerprint of `text`, formatted as 8-4-4-4-12 hex digits (no braces: some
+/// importers use the GUID as a directory name).
+pub(crate) fn fingerprint(text: &str) -> String {
+    let a = fnv1a64(text.as_bytes());
+    let b = fnv1a64_from(0x6c62_272e_07bb_0142, text.as_bytes());
+    format!(
+        "{:08x}-{:04x}-{:04x}-{:04x}-{:012x}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+fn render(guid: &str) -> String {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    // No "--" inside XML comments: the regeneration command is in the Rust test message.
+    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n  \
+         description=\"{}\"\n  author=\"TurboRotor contributors\"\n  version=\"{}\"\n  \
+         copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
+         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
+         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
+        escape(DESCRIPTION),
+        env!("CARGO_PKG_VERSION"),
+        escape(env!("CARGO_PKG_LICENSE")),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    needsExecutionTool=\"false\"\n    \
+         canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"true\"\n    \
+         maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    \
+         canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    \
+         canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    \
+         providesDirectionalDerivative=\"false\"/>"
+    );
+
+    unit_definitions(&mut x);
 
     x.push_str("  <TypeDefinitions>\n");
     for q in Quantity::ALL {
@@ -203,25 +259,8 @@ fn render(guid: &str) -> String {
     }
     x.push_str("  </TypeDefinitions>\n");
 
-    x.push_str("  <LogCategories>\n");
-    for (name, description) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(description)
-        );
-    }
-    x.push_str("  </LogCategories>\n");
-
-    let (start, stop, tolerance, step) = DEFAULT_EXPERIMENT;
-    let _ = writeln!(
-        x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>",
-        number(start),
-        number(stop),
-        number(tolerance),
-        number(step)
-    );
+    log_categories(&mut x, |d| d.to_string());
+    default_experiment(&mut x);
 
     x.push_str("  <ModelVariables>\n");
     for (i, v) in VARIABLES.iter().enumerate() {
@@ -243,12 +282,7 @@ fn render(guid: &str) -> String {
     }
     x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for (i, v) in VARIABLES.iter().enumerate() {
-        // FMI 2.0 section 3.2.2: the calculated outputs and every calculated parameter.
-        if matches!(
-            v.causality,
-            Causality::Output | Causality::CalculatedParameter
-        ) && v.initial == Initial::Calculated
-        {
+        if is_initial_unknown(v) {
             let _ = writeln!(x, "      <Unknown index=\"{}\"/>", i + 1);
         }
     }
@@ -256,20 +290,9 @@ fn render(guid: &str) -> String {
     x
 }
 
-/// The GUID: 128 bits of fingerprint of the description without the GUID, formatted as
-/// 8-4-4-4-12 hex digits (no braces: some importers use the GUID as a directory name).
+/// The GUID: the fingerprint of the description without the GUID.
 pub fn guid() -> String {
-    let text = render("");
-    let a = fnv1a64(text.as_bytes());
-    let b = fnv1a64_from(0x6c62_272e_07bb_0142, text.as_bytes());
-    format!(
-        "{:08x}-{:04x}-{:04x}-{:04x}-{:012x}",
-        a >> 32,
-        (a >> 16) & 0xffff,
-        a & 0xffff,
-        b >> 48,
-        b & 0xffff_ffff_ffff
-    )
+    fingerprint(&render(""))
 }
 
 /// The complete modelDescription.xml.

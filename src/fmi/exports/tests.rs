@@ -1,4 +1,5 @@
 use super::*;
+use std::ffi::{CStr, CString};
 
 use std::sync::Mutex;
 

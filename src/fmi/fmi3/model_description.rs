@@ -1,0 +1,214 @@
+//! The FMI 3.0 `modelDescription.xml`, generated from the same variable table, units, log
+//! categories and default experiment as the FMI 2.0 one (`super::super::model_description`).
+//! What FMI 3.0 words differently: `instantiationToken` for the GUID, `Float64` variables and
+//! `Float64Type` type definitions for FMI 2.0's `Real`, one element per variable type instead of
+//! `ScalarVariable`, String start values as `<Start value=..>`, `<Output>` and `<InitialUnknown>`
+//! naming value references instead of indices, and the Co-Simulation capability flags.
+
+use super::value_reference;
+use crate::fmi::model_description::{
+    causality_name, default_experiment, escape, fingerprint, is_initial_unknown, log_categories,
+    number, unit_definitions, variability_name, DESCRIPTION, GENERATION_DATE, MODEL_IDENTIFIER,
+    MODEL_NAME,
+};
+use crate::fmi::variables::{BaseType, Causality, Initial, Quantity, Start, Variable, VARIABLES};
+use std::fmt::Write as _;
+
+/// Path of the committed copy, relative to the repository root.
+pub const COMMITTED_PATH: &str = "modelDescription/fmi3/modelDescription.xml";
+
+/// FMI 3.0 Co-Simulation has no input derivatives (inputs are held over a communication step):
+/// the FMI 2.0 description's clause about them is left out.
+const INPUT_DERIVATIVE_CLAUSE: &str =
+    ", or extrapolated linearly with the first derivative given by fmi2SetRealInputDerivatives";
+
+fn description(v: &Variable) -> String {
+    v.description.replace(INPUT_DERIVATIVE_CLAUSE, "")
+}
+
+fn model_variable(out: &mut String, v: &Variable) {
+    let element = super::type_name(v.base_type);
+    let _ = write!(
+        out,
+        "    <{element} name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
+        escape(v.name),
+        value_reference(v),
+        causality_name(v.causality),
+        variability_name(v.variability)
+    );
+    match v.initial {
+        Initial::None => {}
+        Initial::Exact => out.push_str(" initial=\"exact\""),
+        Initial::Calculated => out.push_str(" initial=\"calculated\""),
+    }
+    let _ = write!(out, "\n      description=\"{}\"", escape(&description(v)));
+    match (v.base_type, v.start) {
+        (BaseType::Real, start) => {
+            let q: Quantity = v.quantity.expect("Real variables have a quantity");
+            let _ = write!(
+                out,
+                " declaredType=\"{}\" unit=\"{}\"",
+                q.type_name(),
+                escape(q.unit())
+            );
+            if let Some(d) = q.display_unit() {
+                let _ = write!(out, " displayUnit=\"{}\"", escape(d));
+            }
+            if let Some(min) = v.min {
+                let _ = write!(out, " min=\"{}\"", number(min));
+            }
+            if let Some(max) = v.max {
+                let _ = write!(out, " max=\"{}\"", number(max));
+            }
+            if let Start::Real(s) = start {
+                let _ = write!(out, " start=\"{}\"", number(s));
+            }
+            out.push_str("/>\n");
+        }
+        (BaseType::Boolean, Start::Boolean(b)) => {
+            let _ = writeln!(out, " start=\"{b}\"/>");
+        }
+        (BaseType::String, Start::String(s)) => {
+            let _ = writeln!(
+                out,
+                ">\n      <Start value=\"{}\"/>\n    </{element}>",
+                escape(s)
+            );
+        }
+        _ => out.push_str("/>\n"),
+    }
+}
+
+fn render(token: &str) -> String {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    // No "--" inside XML comments: the regeneration command is in the Rust test message.
+    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"3.0\"\n  modelName=\"{MODEL_NAME}\"\n  \
+         instantiationToken=\"{token}\"\n  description=\"{}\"\n  author=\"TurboRotor contributors\"\n  \
+         version=\"{}\"\n  copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
+         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
+         variableNamingConvention=\"structured\">",
+        escape(DESCRIPTION),
+        env!("CARGO_PKG_VERSION"),
+        escape(env!("CARGO_PKG_LICENSE")),
+        env!("CARGO_PKG_VERSION"),
+    );
+    // No event mode, no intermediate update, no early return: fmi3DoStep always completes the
+    // communication step (or fails).
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"\n    needsExecutionTool=\"false\"\n    \
+         canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canGetAndSetFMUState=\"true\"\n    \
+         canSerializeFMUState=\"true\"\n    providesDirectionalDerivatives=\"false\"\n    \
+         providesAdjointDerivatives=\"false\"\n    providesPerElementDependencies=\"false\"\n    \
+         canHandleVariableCommunicationStepSize=\"true\"\n    maxOutputDerivativeOrder=\"0\"\n    \
+         providesIntermediateUpdate=\"false\"\n    mightReturnEarlyFromDoStep=\"false\"\n    \
+         canReturnEarlyAfterIntermediateUpdate=\"false\"\n    hasEventMode=\"false\"\n    \
+         providesEvaluateDiscreteStates=\"false\"/>"
+    );
+
+    unit_definitions(&mut x);
+
+    x.push_str("  <TypeDefinitions>\n");
+    for q in Quantity::ALL {
+        let _ = write!(
+            x,
+            "    <Float64Type name=\"{}\" quantity=\"{}\" unit=\"{}\"",
+            q.type_name(),
+            q.quantity(),
+            escape(q.unit())
+        );
+        if let Some(d) = q.display_unit() {
+            let _ = write!(x, " displayUnit=\"{}\"", escape(d));
+        }
+        x.push_str("/>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
+
+    log_categories(&mut x, crate::fmi::logging::fmi3_wording);
+    default_experiment(&mut x);
+
+    x.push_str("  <ModelVariables>\n");
+    for v in VARIABLES {
+        model_variable(&mut x, v);
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    // Outputs are rotor states: no direct feedthrough from the inputs (dependencies="").
+    x.push_str("  <ModelStructure>\n");
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
+        let _ = writeln!(
+            x,
+            "    <Output valueReference=\"{}\" dependencies=\"\"/>",
+            value_reference(v)
+        );
+    }
+    for v in VARIABLES.iter().filter(|v| is_initial_unknown(v)) {
+        let _ = writeln!(
+            x,
+            "    <InitialUnknown valueReference=\"{}\"/>",
+            value_reference(v)
+        );
+    }
+    x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+    x
+}
+
+/// The instantiation token: the fingerprint of the description without the token.
+pub fn instantiation_token() -> String {
+    static TOKEN: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    TOKEN.get_or_init(|| fingerprint(&render(""))).clone()
+}
+
+/// The complete FMI 3.0 modelDescription.xml.
+pub fn model_description_xml() -> String {
+    render(&instantiation_token())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_fmi3_model_description_is_up_to_date() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == model_description_xml(),
+            "{COMMITTED_PATH} differs from the description generated from src/fmi/variables.rs; \
+             regenerate it with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
+        );
+    }
+
+    #[test]
+    fn token_differs_from_the_fmi2_guid_and_is_in_the_description() {
+        assert_ne!(instantiation_token(), crate::fmi::model_description::guid());
+        assert!(model_description_xml()
+            .contains(&format!("instantiationToken=\"{}\"", instantiation_token())));
+    }
+
+    #[test]
+    fn every_variable_once_outputs_and_initial_unknowns_as_in_fmi2() {
+        let xml = model_description_xml();
+        let count = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).count();
+        let n_out = count(Causality::Output);
+        let n_initial = VARIABLES.iter().filter(|v| is_initial_unknown(v)).count();
+        assert_eq!(xml.matches("<Output ").count(), n_out);
+        assert_eq!(xml.matches("<InitialUnknown ").count(), n_initial);
+        assert_eq!(
+            xml.matches(" valueReference=").count(),
+            VARIABLES.len() + n_out + n_initial
+        );
+        assert!(!xml.contains("<Real") && !xml.contains("ScalarVariable"));
+        assert!(
+            !xml.contains("fmi2"),
+            "FMI 2.0 names in the FMI 3.0 description"
+        );
+    }
+}
