@@ -1,6 +1,7 @@
 //! The FMU's documentation, generated from the variable table: `documentation/index.html` inside
 //! the FMU and `docs/fmu.md` in the repository.
 
+use super::fmi3::{self, BOOLEAN_OFFSET, STRING_OFFSET};
 use super::model_description::{number, DEFAULT_EXPERIMENT, MODEL_IDENTIFIER};
 use super::variables::{BaseType, Causality, Start, Variable, VARIABLES};
 
@@ -50,7 +51,8 @@ const OVERVIEW: &str =
     "TurboRotor simulates the lateral rotor dynamics of an automotive turbocharger \
 on two floating-bush (full-floating ring) bearings: a Timoshenko finite-element rotor with \
 gyroscopics, nonlinear inner and outer oil films, unbalance and Alford aerodynamic cross-coupling. \
-The FMU is an FMI 2.0 Co-Simulation FMU: the master prescribes the shaft speed, or in free-shaft \
+The FMU comes as an FMI 2.0 Co-Simulation FMU (TurboRotor.fmu) and as an FMI 3.0 Co-Simulation \
+FMU (TurboRotor-fmi3.fmu), both with the same shared library and variables: the master prescribes the shaft speed, or in free-shaft \
 mode the turbine and compressor torques from which the FMU's own speed follows; the FMU integrates \
 the rotor-bearing system over each communication step with its own error-controlled integrator \
 and reports the motion of five probe stations and the state of both bearings.";
@@ -175,9 +177,10 @@ pub fn index_html() -> String {
     let mut rows = String::new();
     for v in VARIABLES {
         rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             html_escape(v.name),
             v.value_reference,
+            fmi3::value_reference(v),
             causality(v),
             html_escape(&unit(v)),
             html_escape(&start(v)),
@@ -189,8 +192,9 @@ pub fn index_html() -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>TurboRotor FMU</title>\n\
          <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #bbb;padding:0.2em 0.5em;text-align:left}}</style></head>\n<body>\n\
-         <h1>TurboRotor {version}: FMI 2.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
-         <h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th>\
+         <h1>TurboRotor {version}: FMI 2.0 and FMI 3.0 Co-Simulation FMU</h1>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n<p>{}</p>\n\
+         <h2>FMI 2.0 and FMI 3.0</h2>\n<p>{}</p>\n\
+         <h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>VR</th><th>VR 3.0</th><th>Causality</th><th>Unit</th>\
          <th>Start</th><th>Range</th><th>Description</th></tr>\n{rows}</table>\n\
          <h2>Using it from Python (fmpy)</h2>\n<pre>{}</pre>\n</body>\n</html>\n",
         html_escape(OVERVIEW),
@@ -200,6 +204,7 @@ pub fn index_html() -> String {
         html_escape(FREE_SHAFT_NOTES),
         html_escape(COMMUNICATION_NOTES),
         html_escape(ERROR_NOTES),
+        html_escape(&standards_notes()),
         html_escape(&fmpy_example()),
         version = env!("CARGO_PKG_VERSION"),
     )
@@ -238,6 +243,39 @@ puts its own instance in the Error state, and other instances are not affected. 
 returns fmi2Discard from fmi2DoStep or fmi2Pending, so the states stepFailed and stepCanceled do \
 not occur.";
 
+fn standards_notes() -> String {
+    format!(
+        "FMI 2.0 or FMI 3.0. Both FMUs contain the same shared library and the same variables \
+(names, causalities, units and display units, start values, ranges, descriptions), and they give \
+bit-identical results on the same communication grid. Pick TurboRotor.fmu (FMI 2.0) for an \
+importer that reads FMI 2.0 only, or to have inputs extrapolated inside a step with their \
+derivatives (fmi2SetRealInputDerivatives; FMI 3.0 has no input derivatives, its inputs are held \
+over a communication step). Pick TurboRotor-fmi3.fmu (FMI 3.0) for an importer that prefers FMI \
+3.0 (fmpy, FMIKit-Simulink 3, recent system tools); fmpy's simulate_fmu runs either file with \
+the same arguments (the example at the end). The notes on this page name the FMI 2.0 \
+functions; in FMI 3.0: fmi3InstantiateCoSimulation takes the resources directory as a path (not \
+a URI) and the instantiationToken in place of the GUID (the two FMUs have different tokens); \
+fmi3EnterInitializationMode takes the tolerance, start and stop time that FMI 2.0 gives to \
+fmi2SetupExperiment; fmi3ExitInitializationMode enters Step Mode (FMI 2.0's stepComplete). The \
+FMU has no event mode (hasEventMode=\"false\": instantiation with eventModeUsed = true is refused), \
+no intermediate update and no early return (providesIntermediateUpdate, \
+canReturnEarlyAfterIntermediateUpdate and mightReturnEarlyFromDoStep \"false\"; earlyReturnAllowed \
+= true is refused), so fmi3DoStep always reports eventHandlingNeeded, terminateSimulation and \
+earlyReturn false and lastSuccessfulTime the time reached (after a refused or failed step, the \
+time of the last completed one). Value references are unique over all variables in FMI 3.0: \
+Float64 variables keep their FMI 2.0 value reference, Boolean ones are moved up by {BOOLEAN_OFFSET} \
+and String ones by {STRING_OFFSET} (column VR 3.0 of the table). Model Exchange and Scheduled \
+Execution are not provided: fmi3InstantiateModelExchange and fmi3InstantiateScheduledExecution \
+return NULL with a logged reason, and the functions of event mode, clocks, configuration mode, \
+Model Exchange, directional and adjoint derivatives, per-element dependencies and output \
+derivatives return fmi3Error with a logged reason, as do fmi3Get/Set calls naming value \
+references of types the FMU has none of (Float32, the integer types, Binary, Clock). Errors work \
+as in FMI 2.0 (After an error, above), with fmi3Error, fmi3Reset, fmi3SetFMUState and fmi3Get*, and the logged \
+messages name the FMI 3.0 functions and states. A serialized FMU state carries its FMU's GUID or \
+token: each FMU refuses the other's."
+    )
+}
+
 /// docs/fmu.md of the repository.
 pub fn markdown() -> String {
     let mut md = String::new();
@@ -256,22 +294,27 @@ pub fn markdown() -> String {
     md.push_str(COMMUNICATION_NOTES);
     md.push_str("\n\n");
     md.push_str(ERROR_NOTES);
-    md.push_str("\n\n## Building\n\n```sh\ncargo run --release --features packager --bin package-fmu   # writes target/fmu/TurboRotor.fmu\n```\n\n");
+    md.push_str("\n\n## FMI 2.0 and FMI 3.0\n\n");
+    md.push_str(&standards_notes());
+    md.push_str("\n\n## Building\n\n```sh\ncargo run --release --features packager --bin package-fmu   # writes target/fmu/TurboRotor.fmu and TurboRotor-fmi3.fmu\n```\n\n");
     md.push_str(
         "`package-fmu` builds the cdylib itself with `cargo-zigbuild zigbuild --release --lib \
                  --target x86_64-unknown-linux-gnu.2.17` (zig links it against glibc 2.17, so the FMU \
                  loads on Linux systems from RHEL 7 and Ubuntu 18.04 on; `scripts/setup.sh` installs zig \
-                 and cargo-zigbuild) and packages it as \
-                 `binaries/linux64/TurboRotor.so`, with `modelDescription.xml`, \
-                 `resources/reference-turbo.toml` and `documentation/index.html`. The binary needs \
+                 and cargo-zigbuild) and packages it twice, with `modelDescription.xml`, \
+                 `resources/reference-turbo.toml` and `documentation/index.html`: as \
+                 `binaries/linux64/TurboRotor.so` in the FMI 2.0 FMU and as \
+                 `binaries/x86_64-linux/TurboRotor.so` in the FMI 3.0 FMU (the library exports the \
+                 functions of both standards). The binary needs \
                  baseline x86_64 only: AVX kernels are chosen at run time.\n\n",
     );
-    md.push_str("## Variables\n\n| Name | VR | Causality | Unit | Start | Range | Description |\n|---|---|---|---|---|---|---|\n");
+    md.push_str("## Variables\n\n| Name | VR | VR 3.0 | Causality | Unit | Start | Range | Description |\n|---|---|---|---|---|---|---|---|\n");
     for v in VARIABLES {
         md.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} |\n",
             v.name,
             v.value_reference,
+            fmi3::value_reference(v),
             causality(v),
             unit(v),
             start(v),
@@ -279,7 +322,7 @@ pub fn markdown() -> String {
             v.description
         ));
     }
-    md.push_str("\nValue references are unique per base type (Real, Boolean, String).\n\n");
+    md.push_str("\nFMI 2.0 value references (VR) are unique per base type (Real, Boolean, String); the FMI 3.0 ones (VR 3.0) are unique over all variables.\n\n");
     md.push_str("## Using it from Python (fmpy)\n\n```python\n");
     md.push_str(&fmpy_example());
     md.push_str("```\n");
