@@ -335,13 +335,7 @@ mod tests {
 
     #[test]
     fn committed_markdown_is_up_to_date() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(MARKDOWN_PATH);
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == markdown(),
-            "{MARKDOWN_PATH} differs from the text generated from src/fmi/variables.rs; regenerate it \
-             with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
-        );
+        crate::fmi::model_description::assert_committed(MARKDOWN_PATH, &markdown());
     }
 
     #[test]

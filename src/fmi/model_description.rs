@@ -75,12 +75,13 @@ pub(crate) fn variability_name(v: Variability) -> &'static str {
     }
 }
 
-fn scalar_variable(out: &mut String, v: &Variable) {
+/// `    <element name=.. valueReference=.. causality=.. variability=.. [initial=..]` (both
+/// standards; `value_reference` is the standard's).
+pub(crate) fn variable_head(out: &mut String, element: &str, value_reference: u32, v: &Variable) {
     let _ = write!(
         out,
-        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
+        "    <{element} name=\"{}\" valueReference=\"{value_reference}\" causality=\"{}\" variability=\"{}\"",
         escape(v.name),
-        v.value_reference,
         causality_name(v.causality),
         variability_name(v.variability)
     );
@@ -89,28 +90,52 @@ fn scalar_variable(out: &mut String, v: &Variable) {
         Initial::Exact => out.push_str(" initial=\"exact\""),
         Initial::Calculated => out.push_str(" initial=\"calculated\""),
     }
+}
+
+/// ` quantity=.. unit=.. [displayUnit=..]` of a type definition (both standards).
+pub(crate) fn type_attributes(out: &mut String, q: Quantity) {
+    let _ = write!(
+        out,
+        " quantity=\"{}\" unit=\"{}\"",
+        q.quantity(),
+        escape(q.unit())
+    );
+    if let Some(d) = q.display_unit() {
+        let _ = write!(out, " displayUnit=\"{}\"", escape(d));
+    }
+}
+
+/// ` declaredType=.. unit=.. [displayUnit=..] [min=..] [max=..] [start=..]` of a Real (FMI 2.0)
+/// or Float64 (FMI 3.0) variable.
+pub(crate) fn real_attributes(out: &mut String, v: &Variable) {
+    let q: Quantity = v.quantity.expect("Real variables have a quantity");
+    let _ = write!(
+        out,
+        " declaredType=\"{}\" unit=\"{}\"",
+        q.type_name(),
+        escape(q.unit())
+    );
+    if let Some(d) = q.display_unit() {
+        let _ = write!(out, " displayUnit=\"{}\"", escape(d));
+    }
+    if let Some(min) = v.min {
+        let _ = write!(out, " min=\"{}\"", number(min));
+    }
+    if let Some(max) = v.max {
+        let _ = write!(out, " max=\"{}\"", number(max));
+    }
+    if let Start::Real(s) = v.start {
+        let _ = write!(out, " start=\"{}\"", number(s));
+    }
+}
+
+fn scalar_variable(out: &mut String, v: &Variable) {
+    variable_head(out, "ScalarVariable", v.value_reference, v);
     let _ = writeln!(out, "\n        description=\"{}\">", escape(v.description));
     match v.base_type {
         BaseType::Real => {
-            let q: Quantity = v.quantity.expect("Real variables have a quantity");
-            let _ = write!(
-                out,
-                "      <Real declaredType=\"{}\" unit=\"{}\"",
-                q.type_name(),
-                escape(q.unit())
-            );
-            if let Some(d) = q.display_unit() {
-                let _ = write!(out, " displayUnit=\"{}\"", escape(d));
-            }
-            if let Some(min) = v.min {
-                let _ = write!(out, " min=\"{}\"", number(min));
-            }
-            if let Some(max) = v.max {
-                let _ = write!(out, " max=\"{}\"", number(max));
-            }
-            if let Start::Real(s) = v.start {
-                let _ = write!(out, " start=\"{}\"", number(s));
-            }
+            out.push_str("      <Real");
+            real_attributes(out, v);
             out.push_str("/>\n");
         }
         BaseType::Boolean => match v.start {
@@ -127,6 +152,28 @@ fn scalar_variable(out: &mut String, v: &Variable) {
         },
     }
     out.push_str("    </ScalarVariable>\n");
+}
+
+/// The XML declaration and the generated-file comment (both standards).
+pub(crate) fn prologue(x: &mut String) {
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    // No "--" inside XML comments: the regeneration command is in the Rust test message.
+    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
+}
+
+/// The attributes of `<fmiModelDescription>` from description to variableNamingConvention, one
+/// per line (both standards).
+pub(crate) fn header_attributes() -> String {
+    format!(
+        "  description=\"{}\"\n  author=\"TurboRotor contributors\"\n  version=\"{}\"\n  \
+         copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
+         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
+         variableNamingConvention=\"structured\"",
+        escape(DESCRIPTION),
+        env!("CARGO_PKG_VERSION"),
+        escape(env!("CARGO_PKG_LICENSE")),
+        env!("CARGO_PKG_VERSION"),
+    )
 }
 
 /// `<UnitDefinitions>` (the same in FMI 2.0 and 3.0).
@@ -216,20 +263,12 @@ pub(crate) fn fingerprint(text: &str) -> String {
 
 fn render(guid: &str) -> String {
     let mut x = String::new();
-    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    // No "--" inside XML comments: the regeneration command is in the Rust test message.
-    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
+    prologue(&mut x);
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n  \
-         description=\"{}\"\n  author=\"TurboRotor contributors\"\n  version=\"{}\"\n  \
-         copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
-         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
-         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
-        escape(DESCRIPTION),
-        env!("CARGO_PKG_VERSION"),
-        escape(env!("CARGO_PKG_LICENSE")),
-        env!("CARGO_PKG_VERSION"),
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n{}\n  \
+         numberOfEventIndicators=\"0\">",
+        header_attributes()
     );
     let _ = writeln!(
         x,
@@ -247,14 +286,10 @@ fn render(guid: &str) -> String {
     for q in Quantity::ALL {
         let _ = write!(
             x,
-            "    <SimpleType name=\"{}\">\n      <Real quantity=\"{}\" unit=\"{}\"",
-            q.type_name(),
-            q.quantity(),
-            escape(q.unit())
+            "    <SimpleType name=\"{}\">\n      <Real",
+            q.type_name()
         );
-        if let Some(d) = q.display_unit() {
-            let _ = write!(x, " displayUnit=\"{}\"", escape(d));
-        }
+        type_attributes(&mut x, q);
         x.push_str("/>\n    </SimpleType>\n");
     }
     x.push_str("  </TypeDefinitions>\n");
@@ -303,19 +338,25 @@ pub fn model_description_xml() -> String {
 /// Path of the committed copy, relative to the repository root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
 
+/// Fails when the committed file at `relative` (to the repository root) is not `generated`.
+#[cfg(test)]
+pub(crate) fn assert_committed(relative: &str, generated: &str) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        committed == generated,
+        "{relative} differs from the text generated from src/fmi/variables.rs; regenerate it \
+         with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn committed_model_description_is_up_to_date() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == model_description_xml(),
-            "{COMMITTED_PATH} differs from the description generated from src/fmi/variables.rs; \
-             regenerate it with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
-        );
+        assert_committed(COMMITTED_PATH, &model_description_xml());
     }
 
     #[test]

@@ -276,17 +276,6 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Stat
 /// # Safety
 /// `c` must be NULL or a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3EnterEventMode",
-        "event mode (hasEventMode=\"false\"; instantiated with eventModeUsed = false)",
-    )
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
     with_instance(c, "fmi3Terminate", |inst| inst.terminate().map(|_| OK))
 }
@@ -422,37 +411,20 @@ pub unsafe extern "C" fn fmi3SetString(
 }
 
 /// Get and set functions of the types this FMU has no variables of: fmi3OK for no value
-/// references, else fmi3Error naming the first.
+/// references, else fmi3Error naming the first; only the value references are read.
 macro_rules! no_variables_of_type {
-    ($($get:ident, $set:ident, $ty:ty, $name:literal;)*) => {$(
+    ($($name:ident($($arg:ident: $ty:ty),* $(,)?) => $type_name:literal;)*) => {$(
         /// # Safety
         /// `vr` must hold `nvr` elements (or be NULL when `nvr` is 0).
         #[no_mangle]
-        pub unsafe extern "C" fn $get(
+        pub unsafe extern "C" fn $name(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
             nvr: usize,
-            _values: *mut $ty,
-            _n_values: usize,
+            $($arg: $ty),*
         ) -> fmi3Status {
-            with_instance(c, stringify!($get), |_| {
-                c_api::no_variables($name, input_slice(vr, nvr, "valueReferences")?)?;
-                Ok(OK)
-            })
-        }
-
-        /// # Safety
-        /// `vr` must hold `nvr` elements (or be NULL when `nvr` is 0).
-        #[no_mangle]
-        pub unsafe extern "C" fn $set(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: usize,
-            _values: *const $ty,
-            _n_values: usize,
-        ) -> fmi3Status {
-            with_instance(c, stringify!($set), |_| {
-                c_api::no_variables($name, input_slice(vr, nvr, "valueReferences")?)?;
+            with_instance(c, stringify!($name), |_| {
+                c_api::no_variables($type_name, input_slice(vr, nvr, "valueReferences")?)?;
                 Ok(OK)
             })
         }
@@ -460,118 +432,33 @@ macro_rules! no_variables_of_type {
 }
 
 no_variables_of_type! {
-    fmi3GetFloat32, fmi3SetFloat32, fmi3Float32, "Float32";
-    fmi3GetInt8, fmi3SetInt8, fmi3Int8, "Int8";
-    fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8, "UInt8";
-    fmi3GetInt16, fmi3SetInt16, fmi3Int16, "Int16";
-    fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16";
-    fmi3GetInt32, fmi3SetInt32, fmi3Int32, "Int32";
-    fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32";
-    fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64";
-    fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, "UInt64";
-}
-
-/// # Safety
-/// `vr` must hold `nvr` elements (or be NULL when `nvr` is 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetBinary(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    _value_sizes: *mut usize,
-    _values: *mut fmi3Binary,
-    _n_values: usize,
-) -> fmi3Status {
-    with_instance(c, "fmi3GetBinary", |_| {
-        c_api::no_variables("Binary", input_slice(vr, nvr, "valueReferences")?)?;
-        Ok(OK)
-    })
-}
-
-/// # Safety
-/// `vr` must hold `nvr` elements (or be NULL when `nvr` is 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetBinary(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    _value_sizes: *const usize,
-    _values: *const fmi3Binary,
-    _n_values: usize,
-) -> fmi3Status {
-    with_instance(c, "fmi3SetBinary", |_| {
-        c_api::no_variables("Binary", input_slice(vr, nvr, "valueReferences")?)?;
-        Ok(OK)
-    })
-}
-
-/// # Safety
-/// `vr` must hold `nvr` elements (or be NULL when `nvr` is 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetClock(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    _values: *mut fmi3Clock,
-) -> fmi3Status {
-    with_instance(c, "fmi3GetClock", |_| {
-        c_api::no_variables("Clock", input_slice(vr, nvr, "valueReferences")?)?;
-        Ok(OK)
-    })
-}
-
-/// # Safety
-/// `vr` must hold `nvr` elements (or be NULL when `nvr` is 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetClock(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    _values: *const fmi3Clock,
-) -> fmi3Status {
-    with_instance(c, "fmi3SetClock", |_| {
-        c_api::no_variables("Clock", input_slice(vr, nvr, "valueReferences")?)?;
-        Ok(OK)
-    })
+    fmi3GetFloat32(_values: *mut fmi3Float32, _n_values: usize) => "Float32";
+    fmi3SetFloat32(_values: *const fmi3Float32, _n_values: usize) => "Float32";
+    fmi3GetInt8(_values: *mut fmi3Int8, _n_values: usize) => "Int8";
+    fmi3SetInt8(_values: *const fmi3Int8, _n_values: usize) => "Int8";
+    fmi3GetUInt8(_values: *mut fmi3UInt8, _n_values: usize) => "UInt8";
+    fmi3SetUInt8(_values: *const fmi3UInt8, _n_values: usize) => "UInt8";
+    fmi3GetInt16(_values: *mut fmi3Int16, _n_values: usize) => "Int16";
+    fmi3SetInt16(_values: *const fmi3Int16, _n_values: usize) => "Int16";
+    fmi3GetUInt16(_values: *mut fmi3UInt16, _n_values: usize) => "UInt16";
+    fmi3SetUInt16(_values: *const fmi3UInt16, _n_values: usize) => "UInt16";
+    fmi3GetInt32(_values: *mut fmi3Int32, _n_values: usize) => "Int32";
+    fmi3SetInt32(_values: *const fmi3Int32, _n_values: usize) => "Int32";
+    fmi3GetUInt32(_values: *mut fmi3UInt32, _n_values: usize) => "UInt32";
+    fmi3SetUInt32(_values: *const fmi3UInt32, _n_values: usize) => "UInt32";
+    fmi3GetInt64(_values: *mut fmi3Int64, _n_values: usize) => "Int64";
+    fmi3SetInt64(_values: *const fmi3Int64, _n_values: usize) => "Int64";
+    fmi3GetUInt64(_values: *mut fmi3UInt64, _n_values: usize) => "UInt64";
+    fmi3SetUInt64(_values: *const fmi3UInt64, _n_values: usize) => "UInt64";
+    fmi3GetBinary(_sizes: *mut usize, _values: *mut fmi3Binary, _n_values: usize) => "Binary";
+    fmi3SetBinary(_sizes: *const usize, _values: *const fmi3Binary, _n_values: usize) => "Binary";
+    fmi3GetClock(_values: *mut fmi3Clock) => "Clock";
+    fmi3SetClock(_values: *const fmi3Clock) => "Clock";
 }
 
 // ---- variable dependencies ----------------------------------------------------------------------
 
 const NO_PER_ELEMENT_DEPENDENCIES: &str = "per-element dependencies (providesPerElementDependencies=\"false\"; the model description's ModelStructure lists the dependencies)";
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-    c: fmi3Instance,
-    _value_reference: fmi3ValueReference,
-    _n_dependencies: *mut usize,
-) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3GetNumberOfVariableDependencies",
-        NO_PER_ELEMENT_DEPENDENCIES,
-    )
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetVariableDependencies(
-    c: fmi3Instance,
-    _dependent: fmi3ValueReference,
-    _element_indices_of_dependent: *mut usize,
-    _independents: *mut fmi3ValueReference,
-    _element_indices_of_independents: *mut usize,
-    _dependency_kinds: *mut fmi3DependencyKind,
-    _n_dependencies: usize,
-) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3GetVariableDependencies",
-        NO_PER_ELEMENT_DEPENDENCIES,
-    )
-}
 
 // ---- FMU state ----------------------------------------------------------------------------------
 
@@ -658,330 +545,18 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 
 // ---- partial derivatives ------------------------------------------------------------------------
 
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    c: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _n_unknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _n_knowns: usize,
-    _seed: *const fmi3Float64,
-    _n_seed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _n_sensitivity: usize,
-) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3GetDirectionalDerivative",
-        "directional derivatives (providesDirectionalDerivatives=\"false\")",
-    )
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    c: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _n_unknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _n_knowns: usize,
-    _seed: *const fmi3Float64,
-    _n_seed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _n_sensitivity: usize,
-) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3GetAdjointDerivative",
-        "adjoint derivatives (providesAdjointDerivatives=\"false\")",
-    )
-}
-
 // ---- configuration mode, clocks, discrete states ------------------------------------------------
 
 const NO_CONFIGURATION: &str = "configuration mode: this FMU has no structural parameters";
 const NO_CLOCKS: &str = "clocks: this FMU has no Clock variables";
 const NO_EVENTS: &str = "event mode and discrete-state updates (hasEventMode=\"false\", providesEvaluateDiscreteStates=\"false\")";
 
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-    unsupported(c, "fmi3EnterConfigurationMode", NO_CONFIGURATION)
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-    unsupported(c, "fmi3ExitConfigurationMode", NO_CONFIGURATION)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _intervals: *mut fmi3Float64,
-    _qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetIntervalDecimal", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetIntervalFraction(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _counters: *mut fmi3UInt64,
-    _resolutions: *mut fmi3UInt64,
-    _qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetIntervalFraction", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftDecimal(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _shifts: *mut fmi3Float64,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetShiftDecimal", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftFraction(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _counters: *mut fmi3UInt64,
-    _resolutions: *mut fmi3UInt64,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetShiftFraction", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _intervals: *const fmi3Float64,
-) -> fmi3Status {
-    unsupported(c, "fmi3SetIntervalDecimal", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalFraction(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _counters: *const fmi3UInt64,
-    _resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    unsupported(c, "fmi3SetIntervalFraction", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftDecimal(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _shifts: *const fmi3Float64,
-) -> fmi3Status {
-    unsupported(c, "fmi3SetShiftDecimal", NO_CLOCKS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftFraction(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _counters: *const fmi3UInt64,
-    _resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    unsupported(c, "fmi3SetShiftFraction", NO_CLOCKS)
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
-    unsupported(c, "fmi3EvaluateDiscreteStates", NO_EVENTS)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-    c: fmi3Instance,
-    _discrete_states_need_update: *mut fmi3Boolean,
-    _terminate_simulation: *mut fmi3Boolean,
-    _nominals_of_continuous_states_changed: *mut fmi3Boolean,
-    _values_of_continuous_states_changed: *mut fmi3Boolean,
-    _next_event_time_defined: *mut fmi3Boolean,
-    _next_event_time: *mut fmi3Float64,
-) -> fmi3Status {
-    unsupported(c, "fmi3UpdateDiscreteStates", NO_EVENTS)
-}
-
 // ---- Model Exchange -----------------------------------------------------------------------------
 
 const NO_MODEL_EXCHANGE: &str =
     "Model Exchange functions: this is a Co-Simulation instance (the FMU provides no Model Exchange)";
 
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-    unsupported(c, "fmi3EnterContinuousTimeMode", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-    c: fmi3Instance,
-    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
-    _enter_event_mode: *mut fmi3Boolean,
-    _terminate_simulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    unsupported(c, "fmi3CompletedIntegratorStep", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
-    unsupported(c, "fmi3SetTime", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
-    c: fmi3Instance,
-    _continuous_states: *const fmi3Float64,
-    _n_continuous_states: usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3SetContinuousStates", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-    c: fmi3Instance,
-    _derivatives: *mut fmi3Float64,
-    _n_continuous_states: usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetContinuousStateDerivatives", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetEventIndicators(
-    c: fmi3Instance,
-    _event_indicators: *mut fmi3Float64,
-    _n_event_indicators: usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetEventIndicators", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStates(
-    c: fmi3Instance,
-    _continuous_states: *mut fmi3Float64,
-    _n_continuous_states: usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetContinuousStates", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-    c: fmi3Instance,
-    _nominals: *mut fmi3Float64,
-    _n_continuous_states: usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetNominalsOfContinuousStates", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-    c: fmi3Instance,
-    _n_event_indicators: *mut usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetNumberOfEventIndicators", NO_MODEL_EXCHANGE)
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-    c: fmi3Instance,
-    _n_continuous_states: *mut usize,
-) -> fmi3Status {
-    unsupported(c, "fmi3GetNumberOfContinuousStates", NO_MODEL_EXCHANGE)
-}
-
 // ---- Co-Simulation ------------------------------------------------------------------------------
-
-/// Step Mode is entered from Event Mode, which this FMU does not have.
-///
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3EnterStepMode",
-        "leaving event mode (hasEventMode=\"false\"): fmi3ExitInitializationMode enters Step Mode",
-    )
-}
-
-/// # Safety
-/// Nothing is dereferenced except the instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-    c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _orders: *const fmi3Int32,
-    _values: *mut fmi3Float64,
-    _n_values: usize,
-) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3GetOutputDerivatives",
-        "output derivatives (maxOutputDerivativeOrder=\"0\")",
-    )
-}
 
 /// One communication step; never an event, an early return or a request to terminate.
 ///
@@ -1018,19 +593,158 @@ pub unsafe extern "C" fn fmi3DoStep(
     })
 }
 
-/// # Safety
-/// `c` must be NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3ActivateModelPartition(
-    c: fmi3Instance,
-    _clock_reference: fmi3ValueReference,
-    _activation_time: fmi3Float64,
-) -> fmi3Status {
-    unsupported(
-        c,
-        "fmi3ActivateModelPartition",
-        "Scheduled Execution: this is a Co-Simulation instance",
-    )
+// ---- what this FMU does not provide ----------------------------------------------------------
+
+/// Functions that answer fmi3Error with "not supported: `what`" logged; nothing but the instance
+/// is dereferenced.
+macro_rules! unsupported_functions {
+    ($($(#[$doc:meta])* $name:ident($($arg:ident: $ty:ty),* $(,)?) => $what:expr;)*) => {$(
+        $(#[$doc])*
+        /// # Safety
+        /// `c` must be NULL or a live instance; nothing else is dereferenced.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
+            unsupported(c, stringify!($name), $what)
+        }
+    )*};
+}
+
+unsupported_functions! {
+    fmi3EnterEventMode()
+        => "event mode (hasEventMode=\"false\"; instantiated with eventModeUsed = false)";
+    fmi3GetNumberOfVariableDependencies(
+        _value_reference: fmi3ValueReference,
+        _n_dependencies: *mut usize,
+    ) => NO_PER_ELEMENT_DEPENDENCIES;
+    fmi3GetVariableDependencies(
+        _dependent: fmi3ValueReference,
+        _element_indices_of_dependent: *mut usize,
+        _independents: *mut fmi3ValueReference,
+        _element_indices_of_independents: *mut usize,
+        _dependency_kinds: *mut fmi3DependencyKind,
+        _n_dependencies: usize,
+    ) => NO_PER_ELEMENT_DEPENDENCIES;
+    fmi3GetDirectionalDerivative(
+        _unknowns: *const fmi3ValueReference,
+        _n_unknowns: usize,
+        _knowns: *const fmi3ValueReference,
+        _n_knowns: usize,
+        _seed: *const fmi3Float64,
+        _n_seed: usize,
+        _sensitivity: *mut fmi3Float64,
+        _n_sensitivity: usize,
+    ) => "directional derivatives (providesDirectionalDerivatives=\"false\")";
+    fmi3GetAdjointDerivative(
+        _unknowns: *const fmi3ValueReference,
+        _n_unknowns: usize,
+        _knowns: *const fmi3ValueReference,
+        _n_knowns: usize,
+        _seed: *const fmi3Float64,
+        _n_seed: usize,
+        _sensitivity: *mut fmi3Float64,
+        _n_sensitivity: usize,
+    ) => "adjoint derivatives (providesAdjointDerivatives=\"false\")";
+    fmi3EnterConfigurationMode() => NO_CONFIGURATION;
+    fmi3ExitConfigurationMode() => NO_CONFIGURATION;
+    fmi3GetIntervalDecimal(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _intervals: *mut fmi3Float64,
+        _qualifiers: *mut fmi3IntervalQualifier,
+    ) => NO_CLOCKS;
+    fmi3GetIntervalFraction(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _counters: *mut fmi3UInt64,
+        _resolutions: *mut fmi3UInt64,
+        _qualifiers: *mut fmi3IntervalQualifier,
+    ) => NO_CLOCKS;
+    fmi3GetShiftDecimal(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _shifts: *mut fmi3Float64,
+    ) => NO_CLOCKS;
+    fmi3GetShiftFraction(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _counters: *mut fmi3UInt64,
+        _resolutions: *mut fmi3UInt64,
+    ) => NO_CLOCKS;
+    fmi3SetIntervalDecimal(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _intervals: *const fmi3Float64,
+    ) => NO_CLOCKS;
+    fmi3SetIntervalFraction(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _counters: *const fmi3UInt64,
+        _resolutions: *const fmi3UInt64,
+    ) => NO_CLOCKS;
+    fmi3SetShiftDecimal(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _shifts: *const fmi3Float64,
+    ) => NO_CLOCKS;
+    fmi3SetShiftFraction(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _counters: *const fmi3UInt64,
+        _resolutions: *const fmi3UInt64,
+    ) => NO_CLOCKS;
+    fmi3EvaluateDiscreteStates() => NO_EVENTS;
+    fmi3UpdateDiscreteStates(
+        _discrete_states_need_update: *mut fmi3Boolean,
+        _terminate_simulation: *mut fmi3Boolean,
+        _nominals_of_continuous_states_changed: *mut fmi3Boolean,
+        _values_of_continuous_states_changed: *mut fmi3Boolean,
+        _next_event_time_defined: *mut fmi3Boolean,
+        _next_event_time: *mut fmi3Float64,
+    ) => NO_EVENTS;
+    fmi3EnterContinuousTimeMode() => NO_MODEL_EXCHANGE;
+    fmi3CompletedIntegratorStep(
+        _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+        _enter_event_mode: *mut fmi3Boolean,
+        _terminate_simulation: *mut fmi3Boolean,
+    ) => NO_MODEL_EXCHANGE;
+    fmi3SetTime(_time: fmi3Float64) => NO_MODEL_EXCHANGE;
+    fmi3SetContinuousStates(
+        _continuous_states: *const fmi3Float64,
+        _n_continuous_states: usize,
+    ) => NO_MODEL_EXCHANGE;
+    fmi3GetContinuousStateDerivatives(
+        _derivatives: *mut fmi3Float64,
+        _n_continuous_states: usize,
+    ) => NO_MODEL_EXCHANGE;
+    fmi3GetEventIndicators(
+        _event_indicators: *mut fmi3Float64,
+        _n_event_indicators: usize,
+    ) => NO_MODEL_EXCHANGE;
+    fmi3GetContinuousStates(
+        _continuous_states: *mut fmi3Float64,
+        _n_continuous_states: usize,
+    ) => NO_MODEL_EXCHANGE;
+    fmi3GetNominalsOfContinuousStates(
+        _nominals: *mut fmi3Float64,
+        _n_continuous_states: usize,
+    ) => NO_MODEL_EXCHANGE;
+    fmi3GetNumberOfEventIndicators(_n_event_indicators: *mut usize) => NO_MODEL_EXCHANGE;
+    fmi3GetNumberOfContinuousStates(_n_continuous_states: *mut usize) => NO_MODEL_EXCHANGE;
+    /// Step Mode is entered from Event Mode, which this FMU does not have.
+    ///
+    fmi3EnterStepMode()
+        => "leaving event mode (hasEventMode=\"false\"): fmi3ExitInitializationMode enters Step Mode";
+    fmi3GetOutputDerivatives(
+        _vr: *const fmi3ValueReference,
+        _nvr: usize,
+        _orders: *const fmi3Int32,
+        _values: *mut fmi3Float64,
+        _n_values: usize,
+    ) => "output derivatives (maxOutputDerivativeOrder=\"0\")";
+    fmi3ActivateModelPartition(
+        _clock_reference: fmi3ValueReference,
+        _activation_time: fmi3Float64,
+    ) => "Scheduled Execution: this is a Co-Simulation instance";
 }
 
 // ---- compile-time check of every export against the header's function types -----------------

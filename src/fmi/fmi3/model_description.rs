@@ -7,11 +7,11 @@
 
 use super::value_reference;
 use crate::fmi::model_description::{
-    causality_name, default_experiment, escape, fingerprint, is_initial_unknown, log_categories,
-    number, unit_definitions, variability_name, DESCRIPTION, GENERATION_DATE, MODEL_IDENTIFIER,
+    default_experiment, escape, fingerprint, header_attributes, is_initial_unknown, log_categories,
+    prologue, real_attributes, type_attributes, unit_definitions, variable_head, MODEL_IDENTIFIER,
     MODEL_NAME,
 };
-use crate::fmi::variables::{BaseType, Causality, Initial, Quantity, Start, Variable, VARIABLES};
+use crate::fmi::variables::{BaseType, Causality, Quantity, Start, Variable, VARIABLES};
 use std::fmt::Write as _;
 
 /// Path of the committed copy, relative to the repository root.
@@ -28,41 +28,11 @@ fn description(v: &Variable) -> String {
 
 fn model_variable(out: &mut String, v: &Variable) {
     let element = super::type_name(v.base_type);
-    let _ = write!(
-        out,
-        "    <{element} name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
-        escape(v.name),
-        value_reference(v),
-        causality_name(v.causality),
-        variability_name(v.variability)
-    );
-    match v.initial {
-        Initial::None => {}
-        Initial::Exact => out.push_str(" initial=\"exact\""),
-        Initial::Calculated => out.push_str(" initial=\"calculated\""),
-    }
+    variable_head(out, element, value_reference(v), v);
     let _ = write!(out, "\n      description=\"{}\"", escape(&description(v)));
     match (v.base_type, v.start) {
-        (BaseType::Real, start) => {
-            let q: Quantity = v.quantity.expect("Real variables have a quantity");
-            let _ = write!(
-                out,
-                " declaredType=\"{}\" unit=\"{}\"",
-                q.type_name(),
-                escape(q.unit())
-            );
-            if let Some(d) = q.display_unit() {
-                let _ = write!(out, " displayUnit=\"{}\"", escape(d));
-            }
-            if let Some(min) = v.min {
-                let _ = write!(out, " min=\"{}\"", number(min));
-            }
-            if let Some(max) = v.max {
-                let _ = write!(out, " max=\"{}\"", number(max));
-            }
-            if let Start::Real(s) = start {
-                let _ = write!(out, " start=\"{}\"", number(s));
-            }
+        (BaseType::Real, _) => {
+            real_attributes(out, v);
             out.push_str("/>\n");
         }
         (BaseType::Boolean, Start::Boolean(b)) => {
@@ -81,20 +51,12 @@ fn model_variable(out: &mut String, v: &Variable) {
 
 fn render(token: &str) -> String {
     let mut x = String::new();
-    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    // No "--" inside XML comments: the regeneration command is in the Rust test message.
-    x.push_str("<!-- Generated from src/fmi/variables.rs by package-fmu (option write-model-description). Do not edit. -->\n");
+    prologue(&mut x);
     let _ = writeln!(
         x,
         "<fmiModelDescription\n  fmiVersion=\"3.0\"\n  modelName=\"{MODEL_NAME}\"\n  \
-         instantiationToken=\"{token}\"\n  description=\"{}\"\n  author=\"TurboRotor contributors\"\n  \
-         version=\"{}\"\n  copyright=\"Copyright (c) 2026 TurboRotor contributors\"\n  license=\"{}\"\n  \
-         generationTool=\"turborotor {}\"\n  generationDateAndTime=\"{GENERATION_DATE}\"\n  \
-         variableNamingConvention=\"structured\">",
-        escape(DESCRIPTION),
-        env!("CARGO_PKG_VERSION"),
-        escape(env!("CARGO_PKG_LICENSE")),
-        env!("CARGO_PKG_VERSION"),
+         instantiationToken=\"{token}\"\n{}>",
+        header_attributes()
     );
     // No event mode, no intermediate update, no early return: fmi3DoStep always completes the
     // communication step (or fails).
@@ -114,16 +76,8 @@ fn render(token: &str) -> String {
 
     x.push_str("  <TypeDefinitions>\n");
     for q in Quantity::ALL {
-        let _ = write!(
-            x,
-            "    <Float64Type name=\"{}\" quantity=\"{}\" unit=\"{}\"",
-            q.type_name(),
-            q.quantity(),
-            escape(q.unit())
-        );
-        if let Some(d) = q.display_unit() {
-            let _ = write!(x, " displayUnit=\"{}\"", escape(d));
-        }
+        let _ = write!(x, "    <Float64Type name=\"{}\"", q.type_name());
+        type_attributes(&mut x, q);
         x.push_str("/>\n");
     }
     x.push_str("  </TypeDefinitions>\n");
@@ -177,13 +131,7 @@ mod tests {
 
     #[test]
     fn committed_fmi3_model_description_is_up_to_date() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(COMMITTED_PATH);
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == model_description_xml(),
-            "{COMMITTED_PATH} differs from the description generated from src/fmi/variables.rs; \
-             regenerate it with `cargo run --features packager --bin package-fmu -- --write-model-description` and commit it"
-        );
+        crate::fmi::model_description::assert_committed(COMMITTED_PATH, &model_description_xml());
     }
 
     #[test]
