@@ -174,6 +174,8 @@ unsafe fn refuse_interface(
     })
 }
 
+/// A NULL `logMessage` is accepted: the instance then logs nothing.
+///
 /// # Safety
 /// String arguments must be NULL or NUL-terminated; `required_intermediate_variables` must hold
 /// `n_required_intermediate_variables` value references.
@@ -192,10 +194,6 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     log_message: fmi3LogMessageCallback,
     _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    if log_message.is_none() {
-        // No logger: nobody to tell why, but the instance would be unusable for diagnosis.
-        return std::ptr::null_mut();
-    }
     let request = Instantiation {
         function: "fmi3InstantiateCoSimulation",
         tag: FMI3_TAG,

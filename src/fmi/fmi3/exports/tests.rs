@@ -110,7 +110,7 @@ fn initialize_step_save_and_restore_through_the_c_api() {
         .find(|v| v.name == "shaft.angle")
         .unwrap()
         .value_reference;
-    let (mut event, mut terminate, mut early, mut last) = (1u8, 1u8, 1u8, f64::NAN);
+    let (mut terminate, mut early, mut last) = (1u8, 1u8, f64::NAN);
     unsafe {
         let step = |c, t: f64, h: f64, last: &mut f64| {
             let (mut event, mut terminate, mut early) = (1u8, 1u8, 1u8);
@@ -192,7 +192,6 @@ fn initialize_step_save_and_restore_through_the_c_api() {
             ERROR
         );
         assert!(logged(&sink, ERROR, "'eventHandlingNeeded' is NULL"));
-        let _ = &mut event;
         assert_eq!(fmi3FreeFMUState(c, &mut state), OK);
         assert_eq!(fmi3FreeFMUState(c, &mut decoded), OK);
         assert!(state.is_null() && decoded.is_null());
@@ -243,6 +242,34 @@ fn boolean_and_string_value_references_are_moved_up() {
             fmi3GetInt32(c, std::ptr::null(), 0, std::ptr::null_mut(), 0),
             OK
         );
+        fmi3FreeInstance(c);
+    }
+}
+
+#[test]
+fn a_null_log_message_callback_is_accepted_and_logs_nothing() {
+    let resources = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
+    let path = CString::new(format!("{}/", resources.display())).unwrap();
+    let name = CString::new("silent").unwrap();
+    let token = CString::new(instantiation_token()).unwrap();
+    unsafe {
+        let c = fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            path.as_ptr(),
+            0,
+            1,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!c.is_null());
+        // An error with nobody to tell: still fmi3Error, no crash.
+        assert_eq!(fmi3ExitInitializationMode(c), ERROR);
         fmi3FreeInstance(c);
     }
 }
