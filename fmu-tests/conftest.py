@@ -73,11 +73,21 @@ def clear_log():
     yield
 
 
+def packaged(path: pathlib.Path) -> pathlib.Path:
+    """`path` if the packager has written it; otherwise the test fails saying how to make it."""
+    if not path.exists():
+        pytest.fail(f"{path} is missing: run `cargo run --release --features packager --bin package-fmu` first")
+    return path
+
+
+def value_references(model_description) -> dict:
+    """Variable name -> value reference."""
+    return {v.name: v.valueReference for v in model_description.modelVariables}
+
+
 @pytest.fixture(scope="session")
 def fmu_path():
-    if not FMU.exists():
-        pytest.fail(f"{FMU} is missing: run `cargo run --release --features packager --bin package-fmu` first")
-    return FMU
+    return packaged(FMU)
 
 
 @pytest.fixture(scope="session")
@@ -92,8 +102,7 @@ def unzipdir(fmu_path, tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def vrs(model_description):
-    """Variable name -> value reference."""
-    return {v.name: v.valueReference for v in model_description.modelVariables}
+    return value_references(model_description)
 
 
 @pytest.fixture(scope="session")

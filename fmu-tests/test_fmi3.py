@@ -14,7 +14,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3LogMessageCallback, fmi3FMUState
 
-from conftest import FMU, REPO
+from conftest import FMU, REPO, packaged, value_references
 
 FMU3 = pathlib.Path(os.environ.get("TURBOROTOR_FMU3", REPO / "target" / "fmu" / "TurboRotor-fmi3.fmu"))
 ERROR = 3
@@ -43,9 +43,7 @@ def clear_messages():
 
 @pytest.fixture(scope="module")
 def fmu3_path():
-    if not FMU3.exists():
-        pytest.fail(f"{FMU3} is missing: run `cargo run --release --features packager --bin package-fmu` first")
-    return FMU3
+    return packaged(FMU3)
 
 
 @pytest.fixture(scope="module")
@@ -60,7 +58,7 @@ def unzip3(fmu3_path, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def vr3(md3):
-    return {v.name: v.valueReference for v in md3.modelVariables}
+    return value_references(md3)
 
 
 @pytest.fixture
